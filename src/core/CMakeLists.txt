@@ -1,0 +1,7 @@
+# motion_core: curves, arc length, timing, motion, scene document + JSON. std + GLM only
+# (nlohmann-json is used privately by the scene reader/writer and does not leak into headers).
+file(GLOB motion_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(motion_core STATIC ${motion_core_sources})
+add_library(motionpath::core ALIAS motion_core)
+target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(motion_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)

@@ -1,0 +1,62 @@
+// The motion (eq. 1 and the five steps of "Controlling Motion"): a curve, its arc length and a
+// timing function, tied together. Built from a Scene; rebuilt when the scene changes.
+#pragma once
+
+#include "arc_length.hpp"
+#include "curve.hpp"
+#include "scene.hpp"
+
+#include <glm/vec2.hpp>
+
+namespace mp {
+
+struct MotionSample {
+    double t = 0.0;        // normalized time
+    double s = 0.0;        // normalized distance s(t)
+    CurveParam param;      // where on the curve: L_arc(param) = s * L (step 2)
+    glm::dvec2 position{}; // P(param) (step 3)
+    double v = 0.0;        // ds/dt, normalized (multiply by L / duration for units per second)
+};
+
+class Motion {
+public:
+    Motion() = default;
+    // Precondition: validate(scene) is ok (asserted in debug builds).
+    explicit Motion(const Scene& scene);
+
+    const Curve& curve() const { return m_curve; }
+    const ArcLengthTable& arc_length() const { return m_arc_length; }
+    const TimingFunction& timing() const { return m_timing; }
+    double duration() const { return m_duration; }
+    double length() const { return m_arc_length.total_length(); }
+
+    // t in [0, 1] (clamped). at(1) is the curve's last point, bitwise.
+    MotionSample at(double t) const;
+    // Playback time in seconds -> sample; loops (time modulo duration) or ping-pongs when asked.
+    // Derives t from the elapsed time, never accumulates, so 10^7 frames stay on the path.
+    enum class Playback { once, loop, ping_pong };
+    MotionSample at_time(double seconds, Playback mode) const;
+
+private:
+    Curve m_curve;
+    ArcLengthTable m_arc_length;
+    TimingFunction m_timing;
+    double m_duration = 1.0;
+};
+
+// The paper's loop (steps 1-5) with a fixed step dt (normalized): t = 0, dt, 2 dt, ... and the
+// last sample exactly at t = 1 even when 1 / dt is not an integer (the paper's ball stopped short).
+// Sample i is at t = i / steps.
+class MotionStepper {
+public:
+    MotionStepper(const Motion& motion, int steps);
+    bool done() const { return m_index > m_steps; }
+    MotionSample next(); // precondition: !done()
+
+private:
+    const Motion* m_motion;
+    int m_steps;
+    int m_index = 0;
+};
+
+} // namespace mp

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per suite (a folder of *_test.cpp files), registered test by test.
+#   motionpath_add_suite(NAME name DIR dir LIBS libs... LABELS labels...)
+function(motionpath_add_suite)
+  cmake_parse_arguments(arg "" "NAME;DIR" "LIBS;LABELS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${arg_DIR}/*_test.cpp ${arg_DIR}/*_support.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${arg_NAME} ${sources})
+  target_link_libraries(${arg_NAME} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
+                        motionpath_warnings)
+  target_compile_definitions(${arg_NAME} PRIVATE
+    MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    MOTIONPATH_BINARY="$<TARGET_FILE:motionpath>")
+  gtest_discover_tests(${arg_NAME} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core LABELS core)
+if(MOTIONPATH_BUILD_APP)
+  motionpath_add_suite(NAME cli_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli LIBS motion_cli LABELS cli)
+  motionpath_add_suite(NAME render_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/render
+                       LIBS motion_render motion_offscreen LABELS gl)
+  motionpath_add_suite(NAME ui_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/ui LIBS motion_ui LABELS ui)
+  add_subdirectory(e2e)
+endif()
