@@ -1,13 +1,123 @@
-// Placeholder until the info command lands; replaced by its implementation.
+// `motionpath info SCENE [--method exact|table] [--resolution R]`: one JSON object describing the
+// curve (kind, points, segments, pending points, length, each joint's continuity) and the motion
+// (profile with all its parameters, the derived one included; duration; arc-length method).
 #include "cli.hpp"
+#include "command_args.hpp"
 
+#include "core/motion.hpp"
+#include "core/scene_json.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <array>
 #include <ostream>
+#include <string>
 
 namespace mp::cli {
 
-int info_command(std::span<const std::string_view>, std::ostream&, std::ostream& err) {
-    err << "motionpath info: not built yet\n";
-    return exit_internal_error;
+namespace {
+
+constexpr std::string_view usage =
+    R"(usage: motionpath info SCENE [--method exact|table] [--resolution R]
+  Prints one JSON object: kind, points, segments, pending_points, length, continuity (one entry
+  per joint between segments i and i + 1), motion (profile and its parameters, the derived one
+  included), duration, average_speed (length / duration) and arc_length (method, resolution).
+  --method M       arc-length method used for the length, exact or table (default: the scene's)
+  --resolution R   table method u step, 0.0001 to 1 (default: the scene's)
+)";
+
+nlohmann::ordered_json describe_motion(const TimingFunction& timing) {
+    nlohmann::ordered_json m;
+    m["profile"] = std::string(to_string(timing.kind));
+    switch (timing.kind) {
+    case ProfileKind::linear:
+    case ProfileKind::sine:
+        break;
+    case ProfileKind::sine_constant:
+        m["k1"] = timing.sine_constant.k1;
+        m["k2"] = timing.sine_constant.k2;
+        break;
+    case ProfileKind::trapezoid:
+        m["t1"] = timing.trapezoid.t1;
+        m["t2"] = timing.trapezoid.t2;
+        m["v"] = timing.trapezoid.v;
+        m["derived"] = std::string(to_string(timing.derived));
+        break;
+    }
+    return m;
+}
+
+} // namespace
+
+int info_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    static constexpr std::array<OptionSpec, 3> options{
+        {{"--method"}, {"--resolution"}, {"--help", false}}};
+    const Expected<ParsedArgs> parsed = parse_args(args, options);
+    if (!parsed) return usage_error(err, "info", parsed.error(), usage);
+    if (parsed->has("--help")) {
+        out << usage;
+        return exit_ok;
+    }
+    if (parsed->positional.empty())
+        return usage_error(err, "info", Error{"", "", "missing the SCENE file"}, usage);
+    if (parsed->positional.size() > 1)
+        return usage_error(
+            err, "info",
+            Error{"", "", "too many arguments: '" + std::string(parsed->positional[1]) + "'"},
+            usage);
+    std::optional<ArcLengthMethod> method;
+    if (const auto text = parsed->value("--method")) {
+        method = arc_length_method_from_string(*text);
+        if (!method)
+            return usage_error(
+                err, "info",
+                Error{"", "--method",
+                      "unknown method '" + std::string(*text) + "' (expected exact or table)"},
+                usage);
+    }
+    std::optional<double> resolution;
+    if (const auto text = parsed->value("--resolution")) {
+        const Expected<double> r =
+            parse_real("--resolution", *text, min_resolution, max_resolution);
+        if (!r) return usage_error(err, "info", r.error(), usage);
+        resolution = *r;
+    }
+
+    const std::string path(parsed->positional[0]);
+    Expected<Scene> scene = read_scene_file(path);
+    if (!scene) {
+        err << "motionpath info: " << scene.error().describe() << "\n";
+        return exit_bad_input;
+    }
+    Scene s = std::move(scene).value();
+    if (method) s.motion.arc_length.method = *method;
+    if (resolution) s.motion.arc_length.resolution = *resolution;
+    const Motion motion(s);
+
+    nlohmann::ordered_json info;
+    info["file"] = path;
+    info["kind"] = std::string(to_string(s.curve.kind));
+    info["points"] = s.curve.points.size();
+    info["segments"] = motion.curve().segment_count();
+    info["pending_points"] = pending_point_count(s.curve);
+    if (s.curve.kind == CurveKind::catmull_rom) info["alpha"] = s.curve.alpha;
+    info["length"] = motion.length();
+    nlohmann::ordered_json continuity = nlohmann::ordered_json::array();
+    for (Continuity c : motion.curve().joint_continuity())
+        continuity.push_back(std::string(to_string(c)));
+    info["continuity"] = std::move(continuity);
+    info["motion"] = describe_motion(s.motion.timing);
+    info["duration"] = s.motion.duration;
+    info["average_speed"] = motion.length() / s.motion.duration;
+    info["arc_length"] = {{"method", std::string(to_string(s.motion.arc_length.method))},
+                          {"resolution", s.motion.arc_length.resolution}};
+    out << info.dump(2) << "\n";
+    out.flush();
+    if (!out) {
+        err << "motionpath info: cannot write the output\n";
+        return exit_internal_error;
+    }
+    return exit_ok;
 }
 
 } // namespace mp::cli

@@ -26,6 +26,33 @@ struct ArcLengthOptions {
     bool operator==(const ArcLengthOptions&) const = default;
 };
 
+namespace detail {
+
+// P'(u) = (da u + db) u + dc of one segment (da = 3a, db = 2b, dc = c), times `scale`: a power
+// of two that brings the largest coefficient into [1, 2), so that squared speeds neither
+// underflow nor overflow at any curve size and rounding is the same at every scale. The exact
+// method's knot distances are in these scaled units; unscale = 1 / scale converts back.
+struct ArcLengthDerivative {
+    glm::dvec2 da{0.0}, db{0.0}, dc{0.0};
+    double scale = 1.0;
+    double unscale = 1.0;
+};
+
+// One end of a knot interval. Each segment owns a run u_0 = 0 < u_1 < ... < u_m = 1 (both ends
+// stored). exact: interval ends chosen so that an 8-point Gauss-Legendre rule is exact to rounding
+// on every interval; table: the paper's regular u samples.
+struct ArcLengthKnot {
+    double u = 0.0;      // local parameter of the knot
+    double s = 0.0;      // distance from the segment start (compensated sum; exact: scaled)
+    double inv_ds = 0.0; // 1 / (next.s - s), 0 for an empty interval (and for the last knot)
+    // Exact method: the first guess of u(s) inside an interval is the quintic Hermite
+    // interpolant of u(s) from du/ds = 1 / f and d2u/ds2 = -f_u / f^3 at both ends (f the speed).
+    double inv_speed = 0.0; // 1 / f, capped at 1e300 where the speed vanishes
+    double bend = 0.0;      // -f_u / f^3, 0 where the speed vanishes
+};
+
+} // namespace detail
+
 class ArcLengthTable {
 public:
     ArcLengthTable() = default;
@@ -37,7 +64,7 @@ public:
 
     const ArcLengthOptions& options() const { return m_options; }
     double total_length() const { return m_total; } // L >= 0; 0 with no segments or zero length
-    int segment_count() const { return static_cast<int>(m_segments.size()); }
+    int segment_count() const { return static_cast<int>(m_segment_length.size()); }
     double segment_start(int i) const; // distance at the start of segment i
 
     // s in absolute length units. s <= 0 -> {0, 0}; s >= L -> {n - 1, 1} exactly; NaN -> {0, 0}.
@@ -48,14 +75,45 @@ public:
 
 private:
     // The layout below is the implementation's to choose (arc_length.cpp); the table keeps its own
-    // copy of the segments, so it never dangles when the Curve it came from is rebuilt or moved.
+    // copy of the segments (as their derivatives, all the lookup needs), so it never dangles when
+    // the Curve it came from is rebuilt or moved.
+    using Knot = detail::ArcLengthKnot;
+    using Derivative = detail::ArcLengthDerivative;
+
+    // Where a segment's knots live in m_knots: [first, first + count). Runs need not be
+    // contiguous or in order: an update that grows a segment's run moves it to the end of m_knots
+    // instead of shifting every later segment (the hole is reclaimed by compact_knots()).
+    struct KnotRun {
+        int first = 0;
+        int count = 0;
+    };
+    // The running compensated sum at each segment start, kept so that an update resumes it
+    // exactly and gives bitwise the prefix sums of a full rebuild.
+    struct PrefixState {
+        double sum = 0.0;
+        double carry = 0.0;
+    };
+
+    // Rebuilds the knots and lengths of segments first..last of `curve`.
+    void rebuild_range(const Curve& curve, int first, int last);
+    // Rewrites m_knots in segment order without holes.
+    void compact_knots();
+    // Recomputes m_segment_start and m_total from segment `from` on.
+    void update_prefix_sums(int from);
+    // The knot interval of segment i holding distance r from the segment start (the last knot
+    // with knot.s <= r, never the segment's final knot).
+    const Knot* find_interval(int i, double r) const;
+    // Exact method: the local u in segment i at distance r from its start.
+    double solve_exact(int i, double r) const;
+
     ArcLengthOptions m_options;
-    std::vector<CubicSegment> m_segments;
-    std::vector<double> m_segment_start;  // prefix sums (compensated), size n
-    std::vector<double> m_segment_length; // size n
-    std::vector<int> m_first_knot;        // per segment, index into the knot arrays; size n + 1
-    std::vector<double> m_knot_u;         // interval boundaries in local u
-    std::vector<double> m_knot_s;         // distance from the segment start at each knot
+    std::vector<Derivative> m_derivatives; // size n
+    std::vector<double> m_segment_start;   // prefix sums (compensated), size n
+    std::vector<double> m_segment_length;  // size n
+    std::vector<PrefixState> m_prefix;     // size n
+    std::vector<KnotRun> m_runs;           // size n
+    std::vector<Knot> m_knots;
+    std::size_t m_live_knots = 0; // knots referenced by m_runs (the rest are holes)
     double m_total = 0.0;
 };
 

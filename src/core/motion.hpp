@@ -30,10 +30,17 @@ public:
     double duration() const { return m_duration; }
     double length() const { return m_arc_length.total_length(); }
 
-    // t in [0, 1] (clamped). at(1) is the curve's last point, bitwise.
+    // t in [0, 1] (clamped; NaN counts as 0). at(0) is the first point and at(1) the curve's last
+    // point, bitwise (s = 1 is pinned to segment n - 1, u = 1, whatever the arc-length method).
+    // Degenerate curves are defined: with no segment (0 or 1 points, a Bezier short of 4) the
+    // ball stays on the first point ((0, 0) with none); a zero-length path keeps it on that point.
+    // Cost: one timing evaluation and one arc-length lookup (arc_length.hpp).
     MotionSample at(double t) const;
     // Playback time in seconds -> sample; loops (time modulo duration) or ping-pongs when asked.
     // Derives t from the elapsed time, never accumulates, so 10^7 frames stay on the path.
+    // once: clamped to [0, duration]; loop: the seam (whole periods) shows t = 0; ping_pong:
+    // forward over [0, d], back over (d, 2d]. Negative times wrap (once: clamp). -inf and NaN are
+    // taken as 0 s, +inf as one duration (the end for once and ping_pong, the seam for loop).
     enum class Playback { once, loop, ping_pong };
     MotionSample at_time(double seconds, Playback mode) const;
 

@@ -9,6 +9,11 @@ namespace mp {
 
 inline constexpr int scene_format_version = 1;
 
+// Limits validate() enforces (besides max_control_points and max_coordinate of curve_spec.hpp).
+inline constexpr double max_duration = 1e6;    // seconds
+inline constexpr double min_resolution = 1e-4; // table method u step
+inline constexpr double max_resolution = 1.0;
+
 struct MotionSpec {
     TimingFunction timing;
     double duration = 3.0; // seconds of playback, > 0
@@ -26,6 +31,13 @@ struct Scene {
 // max_coordinate, point count <= max_control_points, tangent count for hermite, alpha in [0, 1],
 // duration in (0, 1e6], resolution in [1e-4, 1], timing validate(). Error fields are JSON paths
 // ("/curve/points/3/0", "/motion/k1").
+// Degenerate curves (0 or 1 points, a Bezier with fewer than 4) pass: the editor builds them point
+// by point and Motion handles them. Error fields are as above; the file name is left empty.
 Status validate(const Scene& scene);
+
+// What a scene file must have on top of validate(): a curve with at least one segment, i.e. at
+// least 2 points (bezier: 4). Field "/curve/points". The reader applies it unless told otherwise
+// (scene_json.hpp, SceneReadOptions).
+Status check_curve_complete(const CurveSpec& curve);
 
 } // namespace mp

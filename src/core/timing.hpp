@@ -1,6 +1,8 @@
 // Timing functions (section 1.1 and 1.2): normalized time t in [0, 1] -> normalized distance
 // s in [0, 1], with velocity v = ds/dt and acceleration a = dv/dt. Area under v is 1 for every
-// profile. t outside [0, 1] is clamped (s = 0 or 1, v and a of the nearest end).
+// profile. t outside [0, 1] is clamped (s = 0 or 1, v and a of the nearest end); NaN counts as 0.
+// s(0) = 0 and s(1) = 1 exactly. Accuracy: a few ulps of the closed forms. Cost: at most one
+// sin/cos pair and a few divisions, no allocation (bench/timing_bench.cpp measures it).
 #pragma once
 
 #include "expected.hpp"
@@ -25,8 +27,18 @@ struct TimingSample {
     double a = 0.0; // d2s/dt2 (one-sided at the corners of the trapezoid)
 };
 
+// t clamped to [0, 1]; NaN gives 0 (a comparison with NaN is false, so std::clamp would keep it).
+inline double clamp_unit(double t) {
+    if (!(t > 0.0)) return 0.0;
+    return t < 1.0 ? t : 1.0;
+}
+
 // ---------------------------------------------------------------------------------------------
-// Sine (eq. 2-3)
+// Linear: s = t, v = 1, a = 0.
+TimingSample linear_ease(double t);
+
+// ---------------------------------------------------------------------------------------------
+// Sine (eq. 2-3): s = (1 - cos(pi t)) / 2, v = (pi / 2) sin(pi t), a = (pi^2 / 2) cos(pi t).
 TimingSample sine_ease(double t);
 
 // ---------------------------------------------------------------------------------------------
@@ -47,6 +59,7 @@ TimingSample evaluate(const SineConstantProfile& p, double t); // precondition: 
 // Constraint eq. 14: v (1 + t2 - t1) / 2 = 1, with 0 <= t1 <= t2 <= 1 and so 1 <= v <= 2.
 enum class TrapezoidParameter { t1, t2, v };
 std::string_view to_string(TrapezoidParameter p); // "t1", "t2", "v"
+std::optional<TrapezoidParameter> trapezoid_parameter_from_string(std::string_view name);
 
 struct TrapezoidProfile {
     double t1 = 0.2;
@@ -63,6 +76,12 @@ Expected<TrapezoidProfile> solve_trapezoid(double t1, double t2, double v,
                                            TrapezoidParameter unknown);
 // Checks all three for eq. 14 (within 1e-9) and the ranges.
 Status validate(const TrapezoidProfile& p);
+// The same, and when eq. 14 fails the message gives the value of `derived` (eq. 15, 16 or 17)
+// that would satisfy it with the other two as they are.
+Status validate(const TrapezoidProfile& p, TrapezoidParameter derived);
+// Sections [0, t1), [t1, t2), [t2, 1]; a is the right-hand value at the corners (the left-hand one
+// at t = 1). s is divided by the eq. 13 area, so s(1) = 1 even when the three values satisfy
+// eq. 14 only to the 1e-9 that validate() allows. t1 = 0 or t2 = 1 drop that section.
 TimingSample evaluate(const TrapezoidProfile& p, double t); // precondition: validate() ok
 
 // ---------------------------------------------------------------------------------------------
@@ -76,6 +95,9 @@ struct TimingFunction {
 
     bool operator==(const TimingFunction&) const = default;
 };
+// Checks the sine-constant and the trapezoid parameters whatever `kind` is: the document keeps
+// both, so switching the profile never reveals an invalid set. Error fields are "k1", "k2", "t1",
+// "t2" or "v".
 Status validate(const TimingFunction& f);
 TimingSample evaluate(const TimingFunction& f, double t); // precondition: validate() ok
 

@@ -1,1 +1,422 @@
-// Placeholder until the renderer lands.
+#include "canvas_renderer.hpp"
+
+#include "painter.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace mp {
+
+// ---- Helpers ------------------------------------------------------------------------------------
+
+GridSpacing grid_spacing(double pixels_per_unit, double min_step_px) {
+    if (!(pixels_per_unit > 0.0) || !(min_step_px > 0.0) || !std::isfinite(pixels_per_unit) ||
+        !std::isfinite(min_step_px))
+        return {};
+    const double wanted = min_step_px / pixels_per_unit; // smallest step in scene units
+    const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+    // log10 rounding can leave `decade` a hair above or below the true power of ten; the
+    // relative slack makes 1, 2, 5 x decade still count as >= wanted when equal up to rounding.
+    constexpr double slack = 1e-9;
+    for (const double mantissa : {1.0, 2.0, 5.0, 10.0}) {
+        const double step = mantissa * decade;
+        if (step >= wanted * (1.0 - slack))
+            return {step, mantissa == 5.0 ? 2.0 * step : 5.0 * step};
+    }
+    return {10.0 * decade, 50.0 * decade};
+}
+
+PointRole point_role(const CurveSpec& spec, int i) {
+    if (spec.kind != CurveKind::bezier || i < 0 || i >= static_cast<int>(spec.points.size()))
+        return PointRole::point;
+    const int segments = segment_count(spec);
+    if (segments == 0 || i > 3 * segments) return PointRole::pending;
+    return i % 3 == 0 ? PointRole::anchor : PointRole::handle;
+}
+
+SceneBounds scene_bounds(const Scene& scene, const Curve& curve, double tangent_scale) {
+    SceneBounds b;
+    b.lo = glm::dvec2(INFINITY);
+    b.hi = glm::dvec2(-INFINITY);
+    auto grow = [&b](glm::dvec2 p) {
+        b.lo = glm::min(b.lo, p);
+        b.hi = glm::max(b.hi, p);
+    };
+    const CurveSpec& spec = scene.curve;
+    for (glm::dvec2 p : spec.points)
+        grow(p);
+    if (spec.kind == CurveKind::hermite && spec.tangents.size() == spec.points.size())
+        for (std::size_t i = 0; i < spec.points.size(); ++i)
+            grow(spec.points[i] + spec.tangents[i] * tangent_scale);
+    constexpr int samples_per_segment = 16;
+    for (const CubicSegment& s : curve.segments())
+        for (int k = 1; k < samples_per_segment; ++k)
+            grow(s.position(static_cast<double>(k) / samples_per_segment));
+    if (spec.points.empty()) return SceneBounds{};
+    return b;
+}
+
+namespace {
+
+// ---- Curve tessellation -------------------------------------------------------------------------
+
+constexpr double pixels_per_vertex = 2.0; // the header's "about one vertex per 2 px"
+constexpr double max_chunk_px = 4096.0;   // longer visible pieces are split (and culled) first
+constexpr int max_split_depth = 24;
+
+// Polylines in canvas pixels: points of all strips back to back, strip i is
+// [starts[i], starts[i + 1]) (the last ends at points.size()).
+struct Strips {
+    std::vector<glm::vec2> points;
+    std::vector<std::size_t> starts;
+
+    void clear() {
+        points.clear();
+        starts.clear();
+    }
+    void break_strip() {
+        if (starts.empty() || starts.back() != points.size()) starts.push_back(points.size());
+    }
+    void add(glm::vec2 p) {
+        if (starts.empty()) starts.push_back(points.size());
+        // The first point of a chunk repeats the last of the previous one; keep one.
+        if (points.size() > starts.back() && points.back() == p) return;
+        points.push_back(p);
+    }
+    template <class F>
+    void for_each(F&& f) const {
+        for (std::size_t i = 0; i < starts.size(); ++i) {
+            const std::size_t end = i + 1 < starts.size() ? starts[i + 1] : points.size();
+            if (end - starts[i] >= 2)
+                f(std::span<const glm::vec2>(points.data() + starts[i], end - starts[i]));
+        }
+    }
+};
+
+class Tessellator {
+public:
+    Tessellator(const ViewTransform& view, double pad_px, Strips& out)
+        : m_view(view), m_pad(pad_px), m_out(out) {}
+
+    // Appends segment `s` over local u in [u0, u1].
+    void add(const CubicSegment& s, double u0, double u1, int depth = 0) {
+        if (!(u1 > u0)) return;
+        const double h = u1 - u0;
+        const glm::dvec2 q0 = s.position(u0), q3 = s.position(u1);
+        // The cubic restricted to [u0, u1] as a Bezier: its control polygon bounds the piece
+        // (convex hull) and its length bounds the piece's length in pixels.
+        const std::array<glm::dvec2, 4> hull = {
+            m_view.to_pixels(q0), m_view.to_pixels(q0 + s.derivative(u0) * (h / 3.0)),
+            m_view.to_pixels(q3 - s.derivative(u1) * (h / 3.0)), m_view.to_pixels(q3)};
+        glm::dvec2 lo = hull[0], hi = hull[0];
+        for (const glm::dvec2& p : hull) {
+            lo = glm::min(lo, p);
+            hi = glm::max(hi, p);
+        }
+        const glm::dvec2 size = m_view.canvas_size;
+        if (hi.x < -m_pad || hi.y < -m_pad || lo.x > size.x + m_pad || lo.y > size.y + m_pad) {
+            m_out.break_strip();
+            return;
+        }
+        const double length = glm::distance(hull[0], hull[1]) + glm::distance(hull[1], hull[2]) +
+                              glm::distance(hull[2], hull[3]);
+        if (length > max_chunk_px && depth < max_split_depth) {
+            const double mid = u0 + 0.5 * h;
+            add(s, u0, mid, depth + 1);
+            add(s, mid, u1, depth + 1);
+            return;
+        }
+        // Straight segments (linear kind: a = b = 0 exactly) need no inner vertices.
+        const bool straight = s.a == glm::dvec2(0.0) && s.b == glm::dvec2(0.0);
+        const int pieces =
+            straight ? 1
+                     : static_cast<int>(std::clamp(std::ceil(length / pixels_per_vertex), 1.0,
+                                                   max_chunk_px / pixels_per_vertex));
+        for (int i = 0; i <= pieces; ++i) {
+            const double u = i == pieces ? u1 : u0 + h * i / pieces;
+            m_out.add(glm::vec2(m_view.to_pixels(s.position(u))));
+        }
+    }
+
+private:
+    const ViewTransform& m_view;
+    double m_pad;
+    Strips& m_out;
+};
+
+// The curve from its first point up to `end` (inclusive), or the whole curve without `end`.
+void tessellate(const Curve& curve, const ViewTransform& view, double pad_px,
+                std::optional<CurveParam> end, Strips& out) {
+    out.clear();
+    Tessellator t(view, pad_px, out);
+    const int n = curve.segment_count();
+    const int last = end ? std::clamp(end->segment, 0, n - 1) : n - 1;
+    for (int i = 0; i <= last; ++i) {
+        const double u1 = end && i == last ? std::clamp(end->u, 0.0, 1.0) : 1.0;
+        t.add(curve.segment(i), 0.0, u1);
+    }
+}
+
+glm::vec4 with_alpha(glm::vec4 c, float a) {
+    return {c.r, c.g, c.b, c.a * a};
+}
+
+bool on_canvas(glm::dvec2 p, const ViewTransform& view, double pad) {
+    return p.x >= -pad && p.y >= -pad && p.x <= view.canvas_size.x + pad &&
+           p.y <= view.canvas_size.y + pad;
+}
+
+} // namespace
+
+// ---- CanvasRenderer -----------------------------------------------------------------------------
+
+struct CanvasRenderer::Gl {
+    std::unique_ptr<Painter> painter;
+    Strips strips;                         // scratch, reused frame to frame
+    std::vector<glm::vec2> scratch_points; // control polygon, grid and arrow endpoints
+};
+
+std::unique_ptr<CanvasRenderer> CanvasRenderer::create(std::string* error) {
+    auto gl = std::make_unique<Gl>();
+    gl->painter = Painter::create(error);
+    if (!gl->painter) return nullptr;
+    std::unique_ptr<CanvasRenderer> r(new CanvasRenderer());
+    r->m_gl = std::move(gl);
+    return r;
+}
+
+CanvasRenderer::~CanvasRenderer() = default;
+
+namespace {
+
+void draw_grid(Painter& painter, std::vector<glm::vec2>& scratch, const ViewTransform& view,
+               const CanvasStyle& style) {
+    const GridSpacing grid = grid_spacing(view.pixels_per_unit, style.grid_min_step_px);
+    const glm::dvec2 top_left = view.to_scene({0.0, 0.0});
+    const glm::dvec2 bottom_right = view.to_scene(view.canvas_size);
+    const double major_every = std::round(grid.major / grid.minor); // 5 or 2
+    const glm::vec2 size(view.canvas_size);
+    // Three passes (minor, major, axis) so each colour is one batch and brighter lines lie on top.
+    for (int pass = 0; pass < 3; ++pass) {
+        scratch.clear();
+        for (int axis = 0; axis < 2; ++axis) {
+            const double lo = axis == 0 ? top_left.x : bottom_right.y;
+            const double hi = axis == 0 ? bottom_right.x : top_left.y;
+            const double k0 = std::ceil(lo / grid.minor), k1 = std::floor(hi / grid.minor);
+            // grid_min_step_px bounds the count on screen; the guard only matters for broken input.
+            if (!(k1 - k0 < 100000.0)) continue;
+            for (double k = k0; k <= k1; k += 1.0) {
+                const bool is_axis = k == 0.0;
+                const bool is_major = !is_axis && std::fmod(std::fabs(k), major_every) == 0.0;
+                const int kind = is_axis ? 2 : is_major ? 1 : 0;
+                if (kind != pass) continue;
+                const double scene = k * grid.minor;
+                if (axis == 0) {
+                    // Snapped to a pixel centre so a one-pixel line stays crisp.
+                    const float x =
+                        static_cast<float>(std::floor(view.to_pixels({scene, 0.0}).x) + 0.5);
+                    scratch.push_back({x, 0.0f});
+                    scratch.push_back({x, size.y});
+                } else {
+                    const float y =
+                        static_cast<float>(std::floor(view.to_pixels({0.0, scene}).y) + 0.5);
+                    scratch.push_back({0.0f, y});
+                    scratch.push_back({size.x, y});
+                }
+            }
+        }
+        const glm::vec4 color = pass == 0   ? style.grid
+                                : pass == 1 ? style.grid_major
+                                            : style.grid_axis;
+        painter.segments(scratch, 1.0f, color);
+    }
+}
+
+void draw_control_polygon(Painter& painter, std::vector<glm::vec2>& scratch, const CurveSpec& spec,
+                          const ViewTransform& view, const CanvasStyle& style) {
+    const int n = static_cast<int>(spec.points.size());
+    if (style.show_control_polygon && spec.kind != CurveKind::linear && n >= 2) {
+        scratch.clear();
+        for (glm::dvec2 p : spec.points)
+            scratch.push_back(glm::vec2(view.to_pixels(p)));
+        painter.polyline(scratch, style.control_polygon_width_px, style.control_polygon);
+    }
+    if (spec.kind == CurveKind::bezier) {
+        // Each handle is tied to its anchor (P0-P1 and P2-P3 of every segment), as in a pen tool.
+        scratch.clear();
+        const int segments = segment_count(spec);
+        for (int k = 0; k < segments; ++k) {
+            const int i = 3 * k;
+            for (const auto& [a, h] : {std::pair{i, i + 1}, std::pair{i + 3, i + 2}}) {
+                scratch.push_back(
+                    glm::vec2(view.to_pixels(spec.points[static_cast<std::size_t>(a)])));
+                scratch.push_back(
+                    glm::vec2(view.to_pixels(spec.points[static_cast<std::size_t>(h)])));
+            }
+        }
+        painter.segments(scratch, style.control_polygon_width_px,
+                         with_alpha(style.handle_point, 0.7f));
+    }
+}
+
+void draw_tangents(Painter& painter, std::vector<glm::vec2>& scratch, const CanvasFrame& frame,
+                   const ViewTransform& view, const CanvasStyle& style) {
+    const CurveSpec& spec = frame.scene->curve;
+    constexpr float shaft_width = 1.75f;
+    constexpr double head_length = 9.0, head_half_width = 4.5; // pixels
+    const double handle_radius = style.point_radius_px;
+    const double pad = head_length + handle_radius + 2.0;
+    scratch.clear();
+    std::vector<std::pair<glm::dvec2, int>> handles;
+    for (std::size_t i = 0; i < spec.points.size(); ++i) {
+        const glm::dvec2 p = view.to_pixels(spec.points[i]);
+        const glm::dvec2 q =
+            view.to_pixels(spec.points[i] + spec.tangents[i] * double(style.tangent_scale));
+        if (!on_canvas(p, view, pad) && !on_canvas(q, view, pad) &&
+            !on_canvas(0.5 * (p + q), view, pad))
+            continue;
+        handles.emplace_back(q, static_cast<int>(i));
+        const double length = glm::distance(p, q);
+        if (length <= handle_radius + 1.0) continue; // the handle ring alone shows a tiny tangent
+        const glm::dvec2 dir = (q - p) / length;
+        const glm::dvec2 across{-dir.y, dir.x};
+        const glm::dvec2 tip = q - dir * handle_radius; // the arrow ends at the handle's ring
+        scratch.push_back(glm::vec2(p));
+        scratch.push_back(glm::vec2(tip));
+        const double head = std::min(head_length, 0.5 * (length - handle_radius));
+        for (const double side : {-1.0, 1.0}) {
+            scratch.push_back(glm::vec2(tip));
+            scratch.push_back(glm::vec2(tip - dir * head +
+                                        across * (side * head_half_width * head / head_length)));
+        }
+    }
+    painter.segments(scratch, shaft_width, style.tangent);
+    for (const auto& [q, i] : handles) {
+        const bool selected = i == frame.selected_tangent;
+        const bool hovered = i == frame.hovered_tangent;
+        if (hovered)
+            painter.disc({glm::vec2(q),
+                          float(handle_radius) + 4.0f,
+                          1.5f,
+                          0.0f,
+                          with_alpha(style.selected_point, 0.8f),
+                          {}});
+        painter.disc({glm::vec2(q),
+                      float(handle_radius),
+                      selected ? 0.0f : 2.0f,
+                      0.0f,
+                      selected ? style.selected_point : style.tangent,
+                      {}});
+    }
+}
+
+void draw_points(Painter& painter, const CanvasFrame& frame, const ViewTransform& view,
+                 const CanvasStyle& style) {
+    const CurveSpec& spec = frame.scene->curve;
+    const float r = style.point_radius_px;
+    const glm::vec4 outline = style.background;
+    for (std::size_t k = 0; k < spec.points.size(); ++k) {
+        const int i = static_cast<int>(k);
+        const glm::dvec2 p = view.to_pixels(spec.points[k]);
+        if (!on_canvas(p, view, r + 6.0)) continue;
+        const glm::vec2 c(p);
+        const bool selected = i == frame.selected_point;
+        if (i == frame.hovered_point)
+            painter.disc({c, r + 4.0f, 1.5f, 0.0f, with_alpha(style.selected_point, 0.8f), {}});
+        switch (point_role(spec, i)) {
+        case PointRole::point:
+        case PointRole::anchor:
+            painter.disc({c, selected ? r + 1.0f : r, 0.0f, 1.5f,
+                          selected ? style.selected_point : style.point, outline});
+            break;
+        case PointRole::handle:
+            painter.disc({c, selected ? 0.8f * r + 1.0f : 0.8f * r, 0.0f, 1.25f,
+                          selected ? style.selected_point : style.handle_point, outline});
+            break;
+        case PointRole::pending:
+            // Hollow: placed, but not yet part of a segment the ball moves along.
+            painter.disc({c,
+                          r,
+                          selected ? 0.0f : 1.75f,
+                          0.0f,
+                          selected ? style.selected_point : style.pending_point,
+                          {}});
+            break;
+        }
+    }
+}
+
+} // namespace
+
+void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
+                          const CanvasStyle& style, glm::ivec2 viewport_origin) {
+    Painter& painter = *m_gl->painter;
+    const glm::ivec2 size(glm::round(view.canvas_size));
+    if (!frame.scene || size.x <= 0 || size.y <= 0) {
+        painter.flush(viewport_origin, size, &style.background);
+        return;
+    }
+    const CurveSpec& spec = frame.scene->curve;
+    const bool hermite_ok =
+        spec.kind != CurveKind::hermite || spec.tangents.size() == spec.points.size();
+
+    std::optional<Curve> own_curve;
+    const Curve* curve = nullptr;
+    if (frame.motion) {
+        curve = &frame.motion->curve();
+    } else if (hermite_ok) {
+        own_curve.emplace(spec);
+        curve = &*own_curve;
+    }
+
+    if (style.show_grid) draw_grid(painter, m_gl->scratch_points, view, style);
+    draw_control_polygon(painter, m_gl->scratch_points, spec, view, style);
+
+    const double pad = std::max(style.curve_width_px, style.trace_width_px) + 2.0;
+    if (curve && hermite_ok) {
+        tessellate(*curve, view, pad, std::nullopt, m_gl->strips);
+        m_gl->strips.for_each([&](std::span<const glm::vec2> strip) {
+            painter.polyline(strip, style.curve_width_px, style.curve);
+        });
+    }
+
+    std::optional<MotionSample> ball;
+    if (frame.motion) ball = frame.motion->at(std::clamp(frame.t, 0.0, 1.0));
+
+    if (ball && style.show_trace && hermite_ok && frame.t > 0.0 && curve->segment_count() > 0) {
+        tessellate(*curve, view, pad, ball->param, m_gl->strips);
+        m_gl->strips.for_each([&](std::span<const glm::vec2> strip) {
+            painter.polyline(strip, style.trace_width_px, style.trace);
+        });
+        for (int k = 0; style.trace_tick_count > 0 && k <= style.trace_tick_count; ++k) {
+            const double tk = static_cast<double>(k) / style.trace_tick_count;
+            if (tk > frame.t) break;
+            const glm::dvec2 p = view.to_pixels(frame.motion->at(tk).position);
+            if (on_canvas(p, view, 4.0))
+                painter.disc(
+                    {glm::vec2(p), style.trace_tick_radius_px, 0.0f, 0.0f, style.trace_tick, {}});
+        }
+    }
+
+    if (spec.kind == CurveKind::hermite && hermite_ok && style.show_tangents)
+        draw_tangents(painter, m_gl->scratch_points, frame, view, style);
+    draw_points(painter, frame, view, style);
+
+    if (ball && frame.show_ball) {
+        const glm::dvec2 p = view.to_pixels(ball->position);
+        if (on_canvas(p, view, style.ball_radius_px + 2.0))
+            painter.disc({glm::vec2(p), style.ball_radius_px, 0.0f, 1.5f, style.ball,
+                          with_alpha(style.background, 0.9f)});
+    }
+
+    painter.flush(viewport_origin, size, &style.background);
+}
+
+} // namespace mp

@@ -1,7 +1,9 @@
 // Draws a scene and its playback state into the current GL 3.3 core context: grid, control
 // polygon, the curve, control points, tangent handles, the trace and the ball.
-// GL state it changes (program, VAO, buffers, blend, viewport, scissor) is restored afterwards so
-// ImGui's renderer can run after it in the same frame.
+// GL state it changes (program, VAO, array buffer, blend enable/function/equation, viewport,
+// scissor enable/box, depth/stencil/cull enables, polygon mode, clear colour) is restored
+// afterwards so ImGui's renderer can run after it in the same frame. All drawing goes through
+// Painter (painter.hpp) and the shaders of shaders/, the same in the editor and headless.
 #pragma once
 
 #include "view_transform.hpp"
@@ -19,19 +21,31 @@ namespace mp {
 struct CanvasStyle {
     glm::vec4 background{0.13f, 0.14f, 0.16f, 1.0f};
     glm::vec4 grid{0.20f, 0.21f, 0.24f, 1.0f};
+    glm::vec4 grid_major{0.25f, 0.26f, 0.30f, 1.0f}; // every grid_spacing().major units
+    glm::vec4 grid_axis{0.34f, 0.35f, 0.40f, 1.0f};  // the scene's x = 0 and y = 0 lines
     glm::vec4 control_polygon{0.45f, 0.47f, 0.52f, 1.0f};
     glm::vec4 curve{0.30f, 0.75f, 0.95f, 1.0f};
-    glm::vec4 point{0.95f, 0.95f, 0.95f, 1.0f};        // interpolated points / Bezier anchors
-    glm::vec4 handle_point{0.95f, 0.70f, 0.25f, 1.0f}; // Bezier handles
+    glm::vec4 point{0.95f, 0.95f, 0.95f, 1.0f};         // interpolated points / Bezier anchors
+    glm::vec4 handle_point{0.95f, 0.70f, 0.25f, 1.0f};  // Bezier handles
     glm::vec4 pending_point{0.60f, 0.60f, 0.60f, 1.0f}; // Bezier points after the last segment
     glm::vec4 selected_point{1.00f, 0.35f, 0.35f, 1.0f};
-    glm::vec4 tangent{0.55f, 0.90f, 0.45f, 1.0f};       // Hermite tangent arrows and handles
+    glm::vec4 tangent{0.55f, 0.90f, 0.45f, 1.0f}; // Hermite tangent arrows and handles
     glm::vec4 trace{0.95f, 0.55f, 0.20f, 1.0f};
+    glm::vec4 trace_tick{1.00f, 0.90f, 0.75f, 1.0f}; // equal-time dots on the trace
     glm::vec4 ball{0.98f, 0.25f, 0.45f, 1.0f};
     float ball_radius_px = 9.0f;
     float point_radius_px = 5.0f;
     float curve_width_px = 2.5f;
-    float tangent_scale = 1.0f / 3.0f; // a Hermite tangent T is drawn as the arrow P -> P + T * scale
+    // A Hermite tangent T is drawn as the arrow P -> P + T * scale (1/3: the arrow tip is the
+    // equivalent Bezier handle, P1 = P0 + T0 / 3).
+    float tangent_scale = 1.0f / 3.0f;
+    float control_polygon_width_px = 1.25f;
+    float trace_width_px = 4.0f; // drawn over the curve, so wider than curve_width_px
+    // Dots on the trace at t = k / trace_tick_count (k = 0..count, those <= t): equal time steps,
+    // so their spacing shows the ease in and out. 0 draws none.
+    int trace_tick_count = 20;
+    float trace_tick_radius_px = 2.5f;
+    double grid_min_step_px = 24.0; // the minor grid step is the smallest 1-2-5 step >= this
     bool show_grid = true;
     bool show_control_polygon = true;
     bool show_trace = true;
@@ -46,12 +60,42 @@ struct CanvasFrame {
     bool show_ball = true;
     int selected_point = -1;
     int hovered_point = -1;
+    int selected_tangent = -1; // Hermite: index of the point whose tangent handle is selected
+    int hovered_tangent = -1;
 };
+
+// ---- Helpers shared with the editor and the tests ---------------------------------------------
+
+// Grid steps in scene units for a zoom: `minor` is the smallest of 1, 2, 5 x 10^k with
+// minor * pixels_per_unit >= min_step_px; `major` is 5 minor, or 2 minor when minor's mantissa is
+// 5, so majors always fall on 5 x 10^k or 10^k. Non-positive or non-finite arguments give the
+// defaults {1, 5}.
+struct GridSpacing {
+    double minor = 1.0;
+    double major = 5.0;
+};
+GridSpacing grid_spacing(double pixels_per_unit, double min_step_px = 24.0);
+
+// How a control point is drawn. Linear, Catmull-Rom and Hermite points are all `point`; Bezier
+// points are anchors (on the curve, index 3k), handles (3k + 1, 3k + 2) or pending (after the
+// last complete segment, or every point while there are fewer than 4). i out of range: point.
+enum class PointRole { point, anchor, handle, pending };
+PointRole point_role(const CurveSpec& spec, int i);
+
+// The box the CLI frames: control points, Hermite tangent arrow tips (P + T tangent_scale) and
+// the curve itself (16 samples per segment; Catmull-Rom and Hermite can leave the points' box).
+// No points: lo > hi (an empty box, which ViewTransform::fit maps to the default view).
+// Cost: O(points + 16 segments).
+struct SceneBounds {
+    glm::dvec2 lo{0.0}, hi{-1.0};
+};
+SceneBounds scene_bounds(const Scene& scene, const Curve& curve, double tangent_scale = 1.0 / 3.0);
 
 class CanvasRenderer {
 public:
     // Precondition: load_gl() succeeded for the current context. Compiles the shaders; on failure
     // returns nullptr and sets `error` to the compile/link log with the shader's name.
+    // The renderer's GL objects belong to that context: draw and destroy it while it is current.
     static std::unique_ptr<CanvasRenderer> create(std::string* error = nullptr);
     ~CanvasRenderer();
     CanvasRenderer(const CanvasRenderer&) = delete;
@@ -59,7 +103,11 @@ public:
 
     // Draws into the framebuffer rectangle with lower-left corner `viewport_origin` (GL window
     // coordinates, pixels) and size view.canvas_size. Clears that rectangle to style.background.
-    // Curve tessellation follows pixels (about one vertex per 2 px), not a constant.
+    // Curve tessellation follows pixels (about one vertex per 2 px), not a constant; segments and
+    // points outside the canvas are culled, so cost follows what is visible. When frame.motion is
+    // given its curve is drawn (it must be built from frame.scene); otherwise the curve is built
+    // from frame.scene.curve for this call. A Hermite spec whose tangent count differs from its
+    // point count draws points only (no curve, no tangents) instead of breaking a precondition.
     void draw(const CanvasFrame& frame, const ViewTransform& view, const CanvasStyle& style,
               glm::ivec2 viewport_origin = {0, 0});
 

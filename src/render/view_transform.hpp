@@ -7,9 +7,14 @@
 
 namespace mp {
 
+// Zoom limits: zoomed_at() and fit() clamp pixels_per_unit into this range, so the mapping stays
+// invertible and finite for every coordinate a scene may hold (|x| <= max_coordinate = 1e12).
+inline constexpr double min_pixels_per_unit = 1e-9;
+inline constexpr double max_pixels_per_unit = 1e9;
+
 struct ViewTransform {
-    glm::dvec2 center{0.0};         // scene point shown at the canvas centre
-    double pixels_per_unit = 1.0;   // zoom, > 0
+    glm::dvec2 center{0.0};           // scene point shown at the canvas centre
+    double pixels_per_unit = 1.0;     // zoom, > 0
     glm::dvec2 canvas_size{800, 600}; // in pixels (framebuffer pixels when rendering)
 
     glm::dvec2 to_pixels(glm::dvec2 scene) const;
@@ -20,7 +25,9 @@ struct ViewTransform {
     // Pans by a pixel delta (the scene moves with the mouse).
     ViewTransform panned(glm::dvec2 pixel_delta) const;
     // Fits the box [lo, hi] into the canvas with `margin_pixels` on each side; a degenerate box
-    // (one point or none) is centred at the default zoom.
+    // (one point or none) is centred at the default zoom. A box with zero extent along one axis
+    // is fitted along the other. An empty (lo > hi) or non-finite box gives the default view
+    // (centre 0, zoom 1). A margin is capped at a quarter of the canvas on small canvases.
     static ViewTransform fit(glm::dvec2 lo, glm::dvec2 hi, glm::dvec2 canvas_size,
                              double margin_pixels = 40.0);
 };

@@ -1,0 +1,36 @@
+// PNG files for the render command (and the editor's screenshot export): stb_image_write with
+// settings picked for speed, written atomically so a reader never sees half a file.
+#pragma once
+
+#include <core/expected.hpp>
+
+#include <cstdint>
+#include <filesystem>
+#include <span>
+#include <vector>
+
+namespace mp::cli {
+
+// An RGBA8 image, top row first (OffscreenContext::read_rgba's layout).
+struct RgbaView {
+    int width = 0;
+    int height = 0;
+    std::span<const std::uint8_t> pixels; // width * height * 4 bytes
+};
+
+// Encodes as an 8-bit RGB PNG: alpha is dropped (frames are opaque; a third less data to
+// compress), filter "none" on every row and stb's fastest compression. Precondition:
+// pixels.size() == width * height * 4, width and height >= 1 (asserted). Empty on failure
+// (out of memory). Cost at 800 x 600: about 10-15 ms on one llvmpipe-era core.
+std::vector<std::uint8_t> encode_png(RgbaView image);
+
+// Writes encode_png(image) to a temporary file in the directory of `path` and renames it over
+// `path`, so `path` is either the complete new file or untouched. Errors name the path and the
+// system's reason. No fsync: frames are cheap to redo and many, durability is not worth the cost.
+Status write_png_atomically(const std::filesystem::path& path, RgbaView image);
+
+// Writes `bytes` atomically as above (the frame writer encodes on its own threads).
+Status write_bytes_atomically(const std::filesystem::path& path,
+                              std::span<const std::uint8_t> bytes);
+
+} // namespace mp::cli

@@ -1,0 +1,588 @@
+// Arc length s <-> curve parameter (section 1.3, step 2: "determine u such that L_arc(u) = s(t)").
+// docs/arc-length.md explains the method, its accuracy and its cost.
+#include "arc_length.hpp"
+
+#include "gauss_legendre.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <complex>
+#include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace mp {
+
+std::string_view to_string(ArcLengthMethod m) {
+    switch (m) {
+    case ArcLengthMethod::exact:
+        return "exact";
+    case ArcLengthMethod::table:
+        return "table";
+    }
+    return "unknown";
+}
+
+std::optional<ArcLengthMethod> arc_length_method_from_string(std::string_view name) {
+    if (name == "exact") return ArcLengthMethod::exact;
+    if (name == "table") return ArcLengthMethod::table;
+    return std::nullopt;
+}
+
+namespace {
+
+using Knot = detail::ArcLengthKnot;
+using Derivative = detail::ArcLengthDerivative;
+using Complex = std::complex<double>;
+
+// ---------------------------------------------------------------------------------------------
+// Quadrature
+
+constexpr auto gl8 = gauss_legendre::half_rule<double, 8>();
+constexpr auto gl2 = gauss_legendre::half_rule<double, 2>();
+
+// An interval is accepted when every singularity of the speed lies outside the Bernstein ellipse
+// E_rho of the interval with rho >= min_rho: the 8-point rule's error then falls like
+// rho^-16 <= 5e-16 and, measured against a long double reference, stays at the rounding level
+// (about 3e-16 of the segment length; docs/arc-length.md).
+constexpr double min_rho = 9.0;
+// A root of P'(u) closer than this to the real axis is treated as a real root: a cusp, where the
+// speed has a kink. The interval is split there; the speed is analytic on both sides, and the
+// difference between |u - x| and |u - x - i eps| integrates to about eps^2 (1e-18).
+constexpr double real_root_tolerance = 1e-9;
+// Intervals are never split below this width in u (a guard; the ellipse test stops far earlier
+// except for a near-cusp at about real_root_tolerance from the real axis).
+constexpr double min_interval_width = 0x1p-48;
+
+// |P'(u)|.
+struct Speed {
+    glm::dvec2 da, db, dc;
+    explicit Speed(const Derivative& d) : da(d.da), db(d.db), dc(d.dc) {}
+    double operator()(double u) const {
+        const glm::dvec2 d = (da * u + db) * u + dc;
+        return std::sqrt(d.x * d.x + d.y * d.y);
+    }
+};
+
+// Gauss-Legendre on [lo, hi] (either order).
+// Gauss-Legendre on [lo, hi] (either order). Most of a lookup's time is spent here, so on x86-64
+// the symmetric node pairs go through SSE2 two at a time (std::sqrt cannot be vectorized by the
+// compiler: it may set errno). Both paths compute the same sums in the same order.
+template <std::size_t Half>
+double integrate(const Speed& f, const gauss_legendre::HalfRule<double, Half>& rule, double lo,
+                 double hi) {
+    const double mid = 0.5 * (lo + hi);
+    const double half = 0.5 * (hi - lo);
+#if defined(__SSE2__)
+    const __m128d ax = _mm_set1_pd(f.da.x), ay = _mm_set1_pd(f.da.y);
+    const __m128d bx = _mm_set1_pd(f.db.x), by = _mm_set1_pd(f.db.y);
+    const __m128d cx = _mm_set1_pd(f.dc.x), cy = _mm_set1_pd(f.dc.y);
+    const __m128d m = _mm_set1_pd(mid);
+    __m128d sum = _mm_setzero_pd();
+    for (std::size_t j = 0; j < Half; ++j) {
+        const double offset = half * rule.x[j];
+        const __m128d u = _mm_add_pd(m, _mm_set_pd(offset, -offset));
+        const __m128d x = _mm_add_pd(_mm_mul_pd(_mm_add_pd(_mm_mul_pd(ax, u), bx), u), cx);
+        const __m128d y = _mm_add_pd(_mm_mul_pd(_mm_add_pd(_mm_mul_pd(ay, u), by), u), cy);
+        const __m128d speed = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(x, x), _mm_mul_pd(y, y)));
+        sum = _mm_add_pd(sum, _mm_mul_pd(_mm_set1_pd(rule.w[j]), speed));
+    }
+    const double total = _mm_cvtsd_f64(sum) + _mm_cvtsd_f64(_mm_unpackhi_pd(sum, sum));
+    return total * half;
+#else
+    double sum_lo = 0.0;
+    double sum_hi = 0.0;
+    for (std::size_t j = 0; j < Half; ++j) {
+        const double offset = half * rule.x[j];
+        sum_lo += rule.w[j] * f(mid - offset);
+        sum_hi += rule.w[j] * f(mid + offset);
+    }
+    return (sum_lo + sum_hi) * half;
+#endif
+}
+
+// The last element e of the sorted run [first, first + count) with key(e) <= x, given
+// key(*first) <= x and count >= 1. Branch-free (the select compiles to a conditional move):
+// random lookups would otherwise pay a mispredicted branch per halving.
+template <class T, class Key>
+const T* last_not_above(const T* first, std::size_t count, double x, Key key) {
+    while (count > 1) {
+        const std::size_t half = count / 2;
+        first = key(first[half]) <= x ? first + half : first;
+        count -= half;
+    }
+    return first;
+}
+
+// Neumaier's compensated sum: `sum + carry` is the running total to about one rounding, however
+// many terms (Kahan's version loses that when a term is larger than the sum).
+struct CompensatedSum {
+    double sum = 0.0;
+    double carry = 0.0;
+    void add(double x) {
+        const double t = sum + x;
+        carry += std::abs(sum) >= std::abs(x) ? (sum - t) + x : (x - t) + sum;
+        sum = t;
+    }
+    double value() const { return sum + carry; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Where the speed is not analytic.
+//
+// P'(u) as a complex quadratic z(u) = A u^2 + B u + C (x + i y) has roots r1, r2, and for real u
+//   |P'(u)| = |A| |u - r1| |u - r2|,
+// so the speed's only singularities are r1, r2 and their conjugates (branch points of
+// |u - r| = sqrt((u - r)(u - conj r))). A real root is a kink of the speed (a cusp of the curve),
+// and only one where it lies inside the segment. When r2 = conj(r1) (collinear control points)
+// |u - r1| |u - r2| = (u - r1)(u - conj r1) is a polynomial and there is no singularity at all.
+struct Singularities {
+    std::array<double, 2> kinks{}; // real roots inside (0, 1), ascending
+    int kink_count = 0;
+    std::array<Complex, 2> poles{}; // complex roots that limit the rule's convergence
+    int pole_count = 0;
+};
+
+Singularities find_singularities(const Derivative& d) {
+    const Complex a(d.da.x, d.da.y);
+    const Complex b(d.db.x, d.db.y);
+    const Complex c(d.dc.x, d.dc.y);
+    std::array<Complex, 2> roots{};
+    int count = 0;
+    if (a != 0.0) {
+        // The stable form: q = -(b + sign sqrt(b^2 - 4ac)) / 2 with the sign that avoids
+        // cancellation, r1 = q / a, r2 = c / q.
+        Complex disc = std::sqrt(b * b - 4.0 * a * c);
+        if (std::real(std::conj(b) * disc) < 0.0) disc = -disc;
+        const Complex q = -0.5 * (b + disc);
+        roots[0] = q / a;
+        roots[1] = q != 0.0 ? c / q : Complex(0.0);
+        count = 2;
+    } else if (b != 0.0) {
+        roots[0] = -c / b;
+        count = 1;
+    }
+    Singularities out;
+    if (count == 2) {
+        const Complex r1 = roots[0];
+        const Complex r2 = roots[1];
+        const double size = std::max({1.0, std::abs(r1), std::abs(r2)});
+        if (std::abs(r1.imag()) > real_root_tolerance * size &&
+            std::abs(r2 - std::conj(r1)) <= real_root_tolerance * size) {
+            return out; // a conjugate pair: the speed is a polynomial
+        }
+    }
+    for (int k = 0; k < count; ++k) {
+        const Complex r = roots[static_cast<std::size_t>(k)];
+        if (!std::isfinite(r.real()) || !std::isfinite(r.imag())) continue;
+        if (std::abs(r.imag()) <= real_root_tolerance * std::max(1.0, std::abs(r.real()))) {
+            if (r.real() > 0.0 && r.real() < 1.0) {
+                out.kinks[static_cast<std::size_t>(out.kink_count++)] = r.real();
+            }
+        } else {
+            out.poles[static_cast<std::size_t>(out.pole_count++)] = r;
+        }
+    }
+    if (out.kink_count == 2) {
+        if (out.kinks[0] > out.kinks[1]) std::swap(out.kinks[0], out.kinks[1]);
+        if (out.kinks[0] == out.kinks[1]) out.kink_count = 1;
+    }
+    return out;
+}
+
+// Whether z lies outside the Bernstein ellipse E_rho of [lo, hi] (foci lo and hi, semi-axes
+// (rho + 1/rho) h / 2 and (rho - 1/rho) h / 2 for the half-width h).
+bool outside_ellipse(Complex z, double lo, double hi) {
+    constexpr double semi_major = 0.5 * (min_rho + 1.0 / min_rho);
+    constexpr double semi_minor = 0.5 * (min_rho - 1.0 / min_rho);
+    const double half = 0.5 * (hi - lo);
+    const double x = (z.real() - 0.5 * (lo + hi)) / (semi_major * half);
+    const double y = z.imag() / (semi_minor * half);
+    return x * x + y * y >= 1.0;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Building
+
+void set_interval_widths(std::vector<Knot>& knots, std::size_t first) {
+    for (std::size_t k = first; k + 1 < knots.size(); ++k) {
+        const double ds = knots[k + 1].s - knots[k].s;
+        knots[k].inv_ds = ds > 0.0 ? 1.0 / ds : 0.0;
+    }
+}
+
+// 1 / speed, capped so that a vanishing speed gives a huge but finite slope (0 * cap stays 0).
+double inverse_speed(double speed) {
+    return speed > 1e-300 ? 1.0 / speed : 1e300;
+}
+
+// du/ds = 1 / f and d2u/ds2 = -f_u / f^3 at a knot, with f_u = (P' . P'') / f.
+void set_guess_slopes(const Derivative& d, Knot& knot) {
+    const double u = knot.u;
+    const glm::dvec2 v = (d.da * u + d.db) * u + d.dc;
+    const glm::dvec2 w = 2.0 * d.da * u + d.db;
+    const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+    knot.inv_speed = inverse_speed(speed);
+    const double inv2 = knot.inv_speed * knot.inv_speed;
+    knot.bend = speed > 1e-300 ? -(v.x * w.x + v.y * w.y) * inv2 * inv2 : 0.0;
+}
+
+// Appends knots u = 0 .. 1 of one segment for the exact method; returns the segment's length.
+double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
+    const std::size_t first = knots.size();
+    const Speed f(d);
+    knots.push_back({0.0, 0.0});
+    if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
+        // A straight segment at constant speed: one interval, its length and inverse are exact.
+        const double length = std::hypot(d.dc.x, d.dc.y);
+        knots.push_back({1.0, length, 0.0, inverse_speed(length)});
+        knots[first].inv_ds = length > 0.0 ? 1.0 / length : 0.0;
+        knots[first].inv_speed = inverse_speed(length);
+        return length;
+    }
+    const Singularities sing = find_singularities(d);
+    std::array<double, 4> breaks{};
+    int break_count = 0;
+    breaks[static_cast<std::size_t>(break_count++)] = 0.0;
+    for (int k = 0; k < sing.kink_count; ++k) {
+        breaks[static_cast<std::size_t>(break_count++)] = sing.kinks[static_cast<std::size_t>(k)];
+    }
+    breaks[static_cast<std::size_t>(break_count++)] = 1.0;
+
+    CompensatedSum s;
+    // Depth-first bisection, left half first, so accepted intervals come out in order. The stack
+    // holds at most one pending right half per level.
+    std::array<std::pair<double, double>, 64> stack{};
+    for (int piece = 0; piece + 1 < break_count; ++piece) {
+        std::size_t top = 0;
+        stack[top++] = {breaks[static_cast<std::size_t>(piece)],
+                        breaks[static_cast<std::size_t>(piece) + 1]};
+        while (top > 0) {
+            const auto [lo, hi] = stack[--top];
+            bool accept = true;
+            for (int j = 0; j < sing.pole_count; ++j) {
+                accept = accept && outside_ellipse(sing.poles[static_cast<std::size_t>(j)], lo, hi);
+            }
+            accept = accept || hi - lo <= min_interval_width || top + 2 > stack.size();
+            if (accept) {
+                s.add(integrate(f, gl8, lo, hi));
+                knots.push_back({hi, s.value()});
+            } else {
+                const double mid = 0.5 * (lo + hi);
+                stack[top++] = {mid, hi};
+                stack[top++] = {lo, mid};
+            }
+        }
+    }
+    knots.back().u = 1.0;
+    for (std::size_t k = first; k < knots.size(); ++k)
+        set_guess_slopes(d, knots[k]);
+    set_interval_widths(knots, first);
+    return knots.back().s;
+}
+
+// The paper's table (section 1.3): samples at u = j * resolution (the last one at u = 1), the
+// distance at each by summed chords. Returns the segment's (chord) length.
+double append_table_knots(const CubicSegment& seg, double resolution, std::vector<Knot>& knots) {
+    const std::size_t first = knots.size();
+    // 1 / resolution rounded up; the guard absorbs 1 / 0.05 = 20.000000000000004 style noise.
+    const int steps = std::max(1, static_cast<int>(std::ceil(1.0 / resolution - 1e-9)));
+    CompensatedSum s;
+    glm::dvec2 prev = seg.position(0.0);
+    knots.push_back({0.0, 0.0});
+    for (int j = 1; j <= steps; ++j) {
+        const double u = j == steps ? 1.0 : j * resolution;
+        const glm::dvec2 p = seg.position(u);
+        const glm::dvec2 chord = p - prev;
+        const double square = chord.x * chord.x + chord.y * chord.y;
+        // hypot only where the square underflows (chords below 1e-145): it is much slower.
+        s.add(square > 1e-290 ? std::sqrt(square) : std::hypot(chord.x, chord.y));
+        prev = p;
+        knots.push_back({u, s.value()});
+    }
+    set_interval_widths(knots, first);
+    return knots.back().s;
+}
+
+Derivative derivative_of(const CubicSegment& seg) {
+    Derivative d{3.0 * seg.a, 2.0 * seg.b, seg.c};
+    const double largest = std::max({std::abs(d.da.x), std::abs(d.da.y), std::abs(d.db.x),
+                                     std::abs(d.db.y), std::abs(d.dc.x), std::abs(d.dc.y)});
+    if (largest > 0.0 && std::isfinite(largest)) {
+        const int exponent = std::clamp(std::ilogb(largest), -1000, 1000);
+        d.scale = std::ldexp(1.0, -exponent);
+        d.unscale = std::ldexp(1.0, exponent);
+        d.da *= d.scale;
+        d.db *= d.scale;
+        d.dc *= d.scale;
+    }
+    return d;
+}
+
+double append_knots(const CubicSegment& seg, const ArcLengthOptions& options,
+                    std::vector<Knot>& knots) {
+    if (options.method == ArcLengthMethod::table) {
+        return append_table_knots(seg, options.resolution, knots);
+    }
+    const Derivative d = derivative_of(seg);
+    return append_exact_knots(d, knots) * d.unscale;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// ArcLengthTable
+
+ArcLengthTable::ArcLengthTable(const Curve& curve, ArcLengthOptions options) : m_options(options) {
+    assert((options.method == ArcLengthMethod::exact ||
+            (options.resolution > 0.0 && options.resolution <= 1.0)) &&
+           "table resolution in (0, 1]");
+    const auto n = static_cast<std::size_t>(curve.segment_count());
+    m_derivatives.resize(n);
+    m_segment_start.assign(n, 0.0);
+    m_segment_length.assign(n, 0.0);
+    m_prefix.assign(n, {});
+    m_runs.assign(n, {});
+    m_knots.reserve(n * (options.method == ArcLengthMethod::exact ? 12 : 22));
+    for (std::size_t i = 0; i < n; ++i) {
+        const CubicSegment& seg = curve.segment(static_cast<int>(i));
+        m_derivatives[i] = derivative_of(seg);
+        const std::size_t before = m_knots.size();
+        m_segment_length[i] = append_knots(seg, m_options, m_knots);
+        m_runs[i] = {static_cast<int>(before), static_cast<int>(m_knots.size() - before)};
+    }
+    m_live_knots = m_knots.size();
+    update_prefix_sums(0);
+}
+
+void ArcLengthTable::update_prefix_sums(int from) {
+    const int n = segment_count();
+    CompensatedSum s;
+    if (from > 0 && from < n) {
+        const PrefixState& state = m_prefix[static_cast<std::size_t>(from)];
+        s.sum = state.sum;
+        s.carry = state.carry;
+    }
+    for (int i = std::max(from, 0); i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        m_prefix[k] = {s.sum, s.carry};
+        m_segment_start[k] = s.value();
+        s.add(m_segment_length[k]);
+    }
+    m_total = n > 0 ? s.value() : 0.0;
+}
+
+void ArcLengthTable::rebuild_range(const Curve& curve, int first, int last) {
+    std::vector<Knot> fresh;
+    for (int i = first; i <= last; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        const CubicSegment& seg = curve.segment(i);
+        m_derivatives[k] = derivative_of(seg);
+        fresh.clear();
+        m_segment_length[k] = append_knots(seg, m_options, fresh);
+        KnotRun& run = m_runs[k];
+        const int count = static_cast<int>(fresh.size());
+        m_live_knots += fresh.size();
+        m_live_knots -= static_cast<std::size_t>(run.count);
+        if (count > run.count) {
+            // Does not fit: move the run to the end, leaving a hole where it was.
+            run.first = static_cast<int>(m_knots.size());
+            m_knots.insert(m_knots.end(), fresh.begin(), fresh.end());
+        } else {
+            std::copy(fresh.begin(), fresh.end(),
+                      m_knots.begin() + static_cast<std::ptrdiff_t>(run.first));
+        }
+        run.count = count;
+    }
+    // Holes never take more than the live knots: compacting costs O(total) but happens at most
+    // once per that many moved knots.
+    if (m_knots.size() > 2 * m_live_knots + 64) compact_knots();
+}
+
+void ArcLengthTable::compact_knots() {
+    std::vector<Knot> packed;
+    packed.reserve(m_live_knots);
+    for (KnotRun& run : m_runs) {
+        const auto begin = m_knots.begin() + static_cast<std::ptrdiff_t>(run.first);
+        run.first = static_cast<int>(packed.size());
+        packed.insert(packed.end(), begin, begin + run.count);
+    }
+    m_knots = std::move(packed);
+}
+
+void ArcLengthTable::update_segments(const Curve& curve, SegmentRange range) {
+    assert(curve.segment_count() == segment_count() && "update keeps the segment count");
+    const int first = std::max(range.first, 0);
+    const int last = std::min(range.last, segment_count() - 1);
+    if (first > last) return;
+    rebuild_range(curve, first, last);
+    update_prefix_sums(first);
+}
+
+double ArcLengthTable::segment_start(int i) const {
+    assert(i >= 0 && i < segment_count() && "segment index in range");
+    return m_segment_start[static_cast<std::size_t>(i)];
+}
+
+const ArcLengthTable::Knot* ArcLengthTable::find_interval(int i, double r) const {
+    const KnotRun run = m_runs[static_cast<std::size_t>(i)];
+    const Knot* first = m_knots.data() + run.first;
+    // Every interval but the last starts at or before r (first->s = 0 <= r).
+    return last_not_above(first, static_cast<std::size_t>(run.count - 1), r,
+                          [](const Knot& k) { return k.s; });
+}
+
+double ArcLengthTable::solve_exact(int i, double r) const {
+    const Knot& k = *find_interval(i, r);
+    const Knot& next = *(&k + 1);
+    const Derivative& d = m_derivatives[static_cast<std::size_t>(i)];
+    const Speed f(d);
+    const double width = next.u - k.u;
+    const double ds = next.s - k.s;
+    if (!(ds > 0.0)) return k.u;
+    // Solve L(k.u .. u) = target for u in [k.u, next.u].
+    const double target = std::clamp(r - k.s, 0.0, ds);
+    // A straight segment runs at constant speed: the linear inverse is exact.
+    if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
+        return std::min(k.u + (target * k.inv_ds) * width, next.u);
+    }
+    // Distances below this are far under one rounding of r.
+    const double tolerance = 0x1p-56 * next.s;
+
+    // First guess: the quintic Hermite interpolant of u(s) on the interval, in sigma in [0, 1]
+    // (the fraction of ds), from u' = ds / f and u'' = ds^2 (-f_u / f^3) at both ends. Where the
+    // speed (nearly) vanishes the slope is limited to 3 widths and the curvature dropped: the
+    // guess is then poor but finite, and the safeguarded loop below takes over.
+    const double sigma = target * k.inv_ds;
+    double m0 = ds * k.inv_speed;
+    double m1 = ds * next.inv_speed;
+    double c0 = ds * ds * k.bend;
+    double c1 = ds * ds * next.bend;
+    if (!(m0 <= 3.0 * width && m1 <= 3.0 * width)) {
+        m0 = std::min(m0, 3.0 * width);
+        m1 = std::min(m1, 3.0 * width);
+        c0 = 0.0;
+        c1 = 0.0;
+    }
+    const double h = width;
+    const double g3 = 10.0 * h - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;
+    const double g4 = -15.0 * h + 8.0 * m0 + 7.0 * m1 + 1.5 * c0 - c1;
+    const double g5 = 6.0 * h - 3.0 * m0 - 3.0 * m1 - 0.5 * c0 + 0.5 * c1;
+    const double guess =
+        k.u + sigma * (m0 + sigma * (0.5 * c0 + sigma * (g3 + sigma * (g4 + sigma * g5))));
+    double u = std::clamp(guess, k.u, next.u);
+    // residual = L(k.u .. u) - target, increasing in u.
+    double residual = integrate(f, gl8, k.u, u) - target;
+
+    // One step of the inverted Taylor series of L around u, third order: with t = -residual / f,
+    // p = f_u / f and q = f_uu / f (derivatives of the speed f), the root is
+    //   u + t - (p / 2) t^2 + (p^2 / 2 - q / 6) t^3 + O(t^4).
+    // The guess is good to about 1e-6 of the interval, so the rest is far below rounding; the
+    // estimate below checks that and sends anything else to the safeguarded loop.
+    {
+        const glm::dvec2 v = (d.da * u + d.db) * u + d.dc; // dP/du
+        const glm::dvec2 w = 2.0 * d.da * u + d.db;        // d2P/du2
+        const glm::dvec2 j = 2.0 * d.da;                   // d3P/du3
+        const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+        if (speed > 0.0) {
+            const double inv = 1.0 / speed;
+            const double p = (v.x * w.x + v.y * w.y) * inv * inv;
+            const double q = (w.x * w.x + w.y * w.y + v.x * j.x + v.y * j.y) * inv * inv - p * p;
+            const double t = -residual * inv;
+            const double step = t * (1.0 - (0.5 * p) * t + (0.5 * p * p - q / 6.0) * t * t);
+            // The next term is about (g t)^3 t with g = |p| + sqrt|q| (the speed's relative rate
+            // of change); a factor 2 on g covers the series' coefficients.
+            const double gt = 2.0 * (std::abs(p) + std::sqrt(std::abs(q))) * std::abs(t);
+            if (gt * gt * gt * std::abs(t) * speed <= tolerance) {
+                return std::clamp(u + step, k.u, next.u);
+            }
+        }
+    }
+
+    // Safeguarded Newton: the general path (degenerate intervals, poor guesses). L is increasing,
+    // so the sign of the residual says which side of u the root lies and keeps [lo, hi] valid.
+    double lo = k.u;
+    double hi = next.u;
+    for (int iteration = 0; iteration < 100; ++iteration) {
+        if (residual > 0.0) {
+            hi = u;
+        } else if (residual < 0.0) {
+            lo = u;
+        } else {
+            return u;
+        }
+        const glm::dvec2 v = (d.da * u + d.db) * u + d.dc;
+        const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+        if (speed > 0.0) {
+            const double step = residual / speed;
+            // After a Newton step the residual is about |f_u| step^2 / 2.
+            const glm::dvec2 w = 2.0 * d.da * u + d.db;
+            const double slope = std::abs(v.x * w.x + v.y * w.y) / speed;
+            if (0.5 * slope * step * step <= tolerance) {
+                return std::clamp(u - step, k.u, next.u);
+            }
+            const double next_u = u - step;
+            if (next_u > lo && next_u < hi) {
+                // A short step only needs the length of [u, next_u]: 2 points are exact to
+                // rounding there.
+                residual = std::abs(step) <= 1e-3 * width ? residual + integrate(f, gl2, u, next_u)
+                                                          : integrate(f, gl8, k.u, next_u) - target;
+                u = next_u;
+                continue;
+            }
+        }
+        // Newton left the bracket (or the speed vanished): bisect.
+        const double mid = 0.5 * (lo + hi);
+        if (mid <= lo || mid >= hi) return mid;
+        residual = integrate(f, gl8, k.u, mid) - target;
+        u = mid;
+    }
+    return u;
+}
+
+CurveParam ArcLengthTable::param_at_distance(double s) const {
+    const int n = segment_count();
+    // NaN fails the comparison and maps to the start, like s <= 0.
+    if (n == 0 || !(s > 0.0) || !(m_total > 0.0)) return {0, 0.0};
+    if (s >= m_total) return {n - 1, 1.0};
+    // The last segment starting at or before s; zero-length segments before it are skipped.
+    const double* start = last_not_above(m_segment_start.data(), m_segment_start.size(), s,
+                                         [](double v) { return v; });
+    const int i = static_cast<int>(start - m_segment_start.data());
+    const double r = s - m_segment_start[static_cast<std::size_t>(i)];
+    if (m_options.method == ArcLengthMethod::exact) {
+        return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale)};
+    }
+    // The paper's lookup: bracket, then linear interpolation between the two samples.
+    const Knot& k = *find_interval(i, r);
+    const double sigma = std::clamp((r - k.s) * k.inv_ds, 0.0, 1.0);
+    return {i, k.u + sigma * ((&k + 1)->u - k.u)};
+}
+
+double ArcLengthTable::distance_at_param(CurveParam p) const {
+    const int n = segment_count();
+    if (n == 0) return 0.0;
+    assert(p.segment >= 0 && p.segment < n && "segment index in range");
+    const auto si = static_cast<std::size_t>(p.segment);
+    if (!(p.u > 0.0)) return m_segment_start[si];
+    if (p.u >= 1.0) return p.segment + 1 < n ? m_segment_start[si + 1] : m_total;
+    const KnotRun run = m_runs[si];
+    const Knot* first = m_knots.data() + run.first;
+    const Knot* last = first + run.count - 1;
+    const Knot* k = std::upper_bound(first + 1, last, p.u,
+                                     [](double v, const Knot& knot) { return v < knot.u; }) -
+                    1;
+    const Knot& next = *(k + 1);
+    if (m_options.method == ArcLengthMethod::exact) {
+        const Derivative& d = m_derivatives[si];
+        return m_segment_start[si] + (k->s + integrate(Speed(d), gl8, k->u, p.u)) * d.unscale;
+    }
+    const double within = (next.s - k->s) * ((p.u - k->u) / (next.u - k->u));
+    return m_segment_start[si] + (k->s + within);
+}
+
+} // namespace mp

@@ -1,0 +1,601 @@
+// Scene files: JSON (docs/scene-format.md) <-> Scene. nlohmann-json stays inside this file; its
+// exceptions are caught here and become Errors naming the file, the field path and the problem.
+#include "scene_json.hpp"
+
+#include "format_number.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <optional>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace mp {
+
+namespace {
+
+using Json = nlohmann::json;
+
+// ---------------------------------------------------------------------------------------------
+// Finding where a number overflowed. nlohmann refuses 1e999 (it would be infinite) with an
+// exception that carries no position, so on that error the text is parsed a second time with this
+// SAX handler, which only tracks the JSON pointer of the value being read.
+
+class PathTracker : public nlohmann::json_sax<Json> {
+public:
+    std::string error_path;
+    std::string error_token;
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override {
+        m_stack.push_back({false, 0, {}});
+        return true;
+    }
+    bool key(string_t& k) override {
+        m_stack.back().key = k;
+        return true;
+    }
+    bool end_object() override {
+        m_stack.pop_back();
+        return value();
+    }
+    bool start_array(std::size_t) override {
+        m_stack.push_back({true, 0, {}});
+        return true;
+    }
+    bool end_array() override {
+        m_stack.pop_back();
+        return value();
+    }
+    bool parse_error(std::size_t, const std::string& last_token,
+                     const nlohmann::detail::exception&) override {
+        error_token = last_token;
+        for (const Frame& f : m_stack) {
+            error_path += '/';
+            error_path += f.array ? std::to_string(f.index) : escape(f.key);
+        }
+        return false;
+    }
+
+private:
+    struct Frame {
+        bool array;
+        std::size_t index;
+        std::string key;
+    };
+    std::vector<Frame> m_stack;
+
+    // A value in an array moves the index on to the next element.
+    bool value() {
+        if (!m_stack.empty() && m_stack.back().array) ++m_stack.back().index;
+        return true;
+    }
+    static std::string escape(const std::string& key) { // JSON pointer: ~ -> ~0, / -> ~1
+        std::string out;
+        for (char c : key) {
+            if (c == '~')
+                out += "~0";
+            else if (c == '/')
+                out += "~1";
+            else
+                out += c;
+        }
+        return out;
+    }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+std::string num(double x) {
+    return format_number(x);
+}
+
+// "the string \"abc\"", "an object", ...: what was found instead, for "must be a number, got ...".
+// Containers are named, never dumped: dump() recurses, and a hostile file nests a million deep.
+std::string describe(const Json& j) {
+    switch (j.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    default: break;
+    }
+    std::string text = j.dump();
+    if (text.size() > 40) text = text.substr(0, 37) + "...";
+    return j.is_string() ? "the string " + text : text;
+}
+
+Error at(std::string field, std::string message) {
+    return Error{"", std::move(field), std::move(message)};
+}
+
+std::string join_keys(std::initializer_list<std::string_view> keys) {
+    std::string out;
+    for (std::string_view k : keys) {
+        if (!out.empty()) out += ", ";
+        out += k;
+    }
+    return out;
+}
+
+// Objects: the value must be an object and hold only the listed keys.
+Status check_object(const Json& j, const std::string& path,
+                    std::initializer_list<std::string_view> keys) {
+    if (!j.is_object())
+        return at(path.empty() ? "" : path, "must be an object, got " + describe(j));
+    for (const auto& [key, value] : j.items()) {
+        if (std::find(keys.begin(), keys.end(), key) == keys.end())
+            return at(path + "/" + key, "unknown field (expected one of " + join_keys(keys) + ")");
+    }
+    return Status::ok();
+}
+
+const Json* member(const Json& object, const char* key) {
+    const auto it = object.find(key);
+    return it == object.end() ? nullptr : &*it;
+}
+
+Expected<double> read_number(const Json& j, const std::string& path) {
+    if (!j.is_number()) return at(path, "must be a number, got " + describe(j));
+    const double x = j.get<double>();
+    if (!std::isfinite(x)) return at(path, "must be a finite number, got " + num(x));
+    return x;
+}
+
+Expected<std::string> read_string(const Json& j, const std::string& path) {
+    if (!j.is_string()) return at(path, "must be a string, got " + describe(j));
+    return j.get<std::string>();
+}
+
+Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string& path,
+                                               const char* what) {
+    if (!j.is_array())
+        return at(path, "must be an array of [x, y] " + std::string(what) + ", got " + describe(j));
+    if (j.size() > max_control_points)
+        return at(path, "has " + std::to_string(j.size()) + " " + what +
+                            ", more than the limit of " + std::to_string(max_control_points));
+    std::vector<glm::dvec2> out;
+    out.reserve(j.size());
+    for (std::size_t i = 0; i < j.size(); ++i) {
+        const Json& e = j[i];
+        const std::string element = path + "/" + std::to_string(i);
+        if (!e.is_array() || e.size() != 2)
+            return at(element, "must be an array [x, y] of two numbers, got " + describe(e) +
+                                   (e.is_array() ? " of " + std::to_string(e.size()) : ""));
+        glm::dvec2 v;
+        for (int axis = 0; axis < 2; ++axis) {
+            Expected<double> x = read_number(e[axis], element + "/" + std::to_string(axis));
+            if (!x) return x.error();
+            v[axis] = *x;
+        }
+        out.push_back(v);
+    }
+    return out;
+}
+
+Status read_curve(const Json& j, CurveSpec& curve) {
+    if (Status s = check_object(j, "/curve", {"kind", "points", "tangents", "alpha"}); !s) return s;
+    const Json* kind = member(j, "kind");
+    if (!kind) return at("/curve/kind", "missing (linear, catmull-rom, bezier or hermite)");
+    Expected<std::string> kind_name = read_string(*kind, "/curve/kind");
+    if (!kind_name) return kind_name.error();
+    const std::optional<CurveKind> k = curve_kind_from_string(*kind_name);
+    if (!k)
+        return at("/curve/kind", "unknown kind \"" + *kind_name +
+                                     "\" (expected linear, catmull-rom, bezier or hermite)");
+    curve.kind = *k;
+
+    const Json* points = member(j, "points");
+    if (!points) return at("/curve/points", "missing (an array of [x, y] points)");
+    Expected<std::vector<glm::dvec2>> p = read_vectors(*points, "/curve/points", "points");
+    if (!p) return p.error();
+    curve.points = std::move(p).value();
+
+    if (const Json* tangents = member(j, "tangents")) {
+        Expected<std::vector<glm::dvec2>> t =
+            read_vectors(*tangents, "/curve/tangents", "tangents");
+        if (!t) return t.error();
+        curve.tangents = std::move(t).value();
+    } else if (curve.kind == CurveKind::hermite) {
+        return at("/curve/tangents",
+                  "missing; a hermite curve needs one tangent [dx/du, dy/du] per point");
+    }
+
+    if (const Json* alpha = member(j, "alpha")) {
+        Expected<double> a = read_number(*alpha, "/curve/alpha");
+        if (!a) return a.error();
+        curve.alpha = *a;
+    }
+    return Status::ok();
+}
+
+Status read_trapezoid(const Json& j, bool active, TimingFunction& timing) {
+    constexpr std::array<const char*, 3> names{"t1", "t2", "v"};
+    std::array<std::optional<double>, 3> given;
+    int count = 0;
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (const Json* m = member(j, names[i])) {
+            Expected<double> x = read_number(*m, std::string("/motion/") + names[i]);
+            if (!x) return x.error();
+            given[i] = *x;
+            ++count;
+        }
+    }
+    std::optional<TrapezoidParameter> derived_field;
+    if (const Json* d = member(j, "derived")) {
+        Expected<std::string> name = read_string(*d, "/motion/derived");
+        if (!name) return name.error();
+        derived_field = trapezoid_parameter_from_string(*name);
+        if (!derived_field)
+            return at("/motion/derived",
+                      "unknown parameter \"" + *name + "\" (expected t1, t2 or v)");
+    }
+
+    auto prefixed = [](Error e) {
+        e.field = "/motion/" + e.field;
+        return e;
+    };
+    const TrapezoidProfile defaults;
+    if (count == 3) {
+        timing.trapezoid = {*given[0], *given[1], *given[2]};
+        timing.derived = derived_field.value_or(TrapezoidParameter::v);
+        // validate(Scene) checks eq. 14 with the derived parameter named in its message.
+        return Status::ok();
+    }
+    if (count == 2) {
+        const std::size_t missing = !given[0] ? 0 : !given[1] ? 1 : 2;
+        const auto unknown = static_cast<TrapezoidParameter>(missing);
+        if (derived_field && *derived_field != unknown)
+            return at("/motion/derived",
+                      "is \"" + std::string(to_string(*derived_field)) + "\" but " +
+                          names[missing] +
+                          " is the parameter missing; give all three or leave out the derived one");
+        Expected<TrapezoidProfile> solved = solve_trapezoid(
+            given[0].value_or(0.0), given[1].value_or(0.0), given[2].value_or(0.0), unknown);
+        if (!solved) return prefixed(solved.error());
+        timing.trapezoid = *solved;
+        timing.derived = unknown;
+        return Status::ok();
+    }
+    if (count == 0 && !active) {
+        timing.trapezoid = defaults;
+        timing.derived = derived_field.value_or(TrapezoidParameter::v);
+        return Status::ok();
+    }
+    const std::size_t first_missing = !given[0] ? 0 : 1;
+    return at(std::string("/motion/") + names[first_missing],
+              std::string("missing; a trapezoid needs at least two of t1, t2 and v (the third is "
+                          "derived by eq. 15-17)") +
+                  (active ? "" : ", or none of them when another profile is used"));
+}
+
+Status read_motion(const Json& j, MotionSpec& motion) {
+    if (Status s = check_object(
+            j, "/motion",
+            {"profile", "k1", "k2", "t1", "t2", "v", "derived", "duration", "arc_length"});
+        !s)
+        return s;
+    const Json* profile = member(j, "profile");
+    if (!profile)
+        return at("/motion/profile", "missing (linear, sine, sine-constant or trapezoid)");
+    Expected<std::string> profile_name = read_string(*profile, "/motion/profile");
+    if (!profile_name) return profile_name.error();
+    const std::optional<ProfileKind> kind = profile_kind_from_string(*profile_name);
+    if (!kind)
+        return at("/motion/profile", "unknown profile \"" + *profile_name +
+                                         "\" (expected linear, sine, sine-constant or trapezoid)");
+    TimingFunction& timing = motion.timing;
+    timing.kind = *kind;
+
+    const bool sine_constant = *kind == ProfileKind::sine_constant;
+    for (const char* name : {"k1", "k2"}) {
+        const std::string path = std::string("/motion/") + name;
+        double& target = name[1] == '1' ? timing.sine_constant.k1 : timing.sine_constant.k2;
+        if (const Json* m = member(j, name)) {
+            Expected<double> x = read_number(*m, path);
+            if (!x) return x.error();
+            target = *x;
+        } else if (sine_constant) {
+            return at(path, "missing; the sine-constant profile needs k1 and k2 "
+                            "(0 <= k1 <= k2 <= 1)");
+        }
+    }
+    if (Status s = read_trapezoid(j, *kind == ProfileKind::trapezoid, timing); !s) return s;
+
+    if (const Json* duration = member(j, "duration")) {
+        Expected<double> d = read_number(*duration, "/motion/duration");
+        if (!d) return d.error();
+        motion.duration = *d;
+    }
+    if (const Json* arc = member(j, "arc_length")) {
+        if (Status s = check_object(*arc, "/motion/arc_length", {"method", "resolution"}); !s)
+            return s;
+        if (const Json* m = member(*arc, "method")) {
+            Expected<std::string> name = read_string(*m, "/motion/arc_length/method");
+            if (!name) return name.error();
+            const std::optional<ArcLengthMethod> method = arc_length_method_from_string(*name);
+            if (!method)
+                return at("/motion/arc_length/method",
+                          "unknown method \"" + *name + "\" (expected exact or table)");
+            motion.arc_length.method = *method;
+        }
+        if (const Json* r = member(*arc, "resolution")) {
+            Expected<double> x = read_number(*r, "/motion/arc_length/resolution");
+            if (!x) return x.error();
+            motion.arc_length.resolution = *x;
+        }
+    }
+    return Status::ok();
+}
+
+Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
+    if (!j.is_object()) return at("", "a scene must be a JSON object, got " + describe(j));
+    // The version first: a newer file may have fields this reader does not know.
+    const Json* version = member(j, "version");
+    if (!version) return at("/version", "missing (this build reads version 1)");
+    Expected<double> v = read_number(*version, "/version");
+    if (!v) return v.error();
+    if (*v != scene_format_version)
+        return at("/version", "unsupported version " + num(*v) + " (this build reads version " +
+                                  std::to_string(scene_format_version) + ")");
+    if (Status s = check_object(j, "", {"version", "curve", "motion"}); !s) return s;
+
+    const Json* curve = member(j, "curve");
+    if (!curve) return at("/curve", "missing (an object with kind and points)");
+    if (Status s = read_curve(*curve, scene.curve); !s) return s;
+    const Json* motion = member(j, "motion");
+    if (!motion) return at("/motion", "missing (an object with at least a profile)");
+    if (Status s = read_motion(*motion, scene.motion); !s) return s;
+
+    if (Status s = validate(scene); !s) return s;
+    if (options.require_complete_curve)
+        if (Status s = check_curve_complete(scene.curve); !s) return s;
+    return Status::ok();
+}
+
+// "[json.exception.parse_error.101] parse error at line 1, column 9: ..." -> "parse error at ...".
+std::string strip_exception_id(const char* what) {
+    std::string text = what;
+    if (!text.empty() && text.front() == '[') {
+        const std::size_t close = text.find("] ");
+        if (close != std::string::npos) text.erase(0, close + 2);
+    }
+    return text;
+}
+
+Error overflow_error(std::string_view text) {
+    PathTracker tracker;
+    Json::sax_parse(text, &tracker);
+    return at(tracker.error_path, "the number " + tracker.error_token +
+                                      " is too large for a double (it would be infinite; JSON "
+                                      "has no infinity or NaN)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// Writing: a fixed, readable layout (one point per line); numbers by nlohmann, which prints the
+// shortest text that reads back as the same double.
+
+std::string number_text(double x) {
+    return Json(x).dump();
+}
+std::string string_text(std::string_view s) {
+    return Json(std::string(s)).dump();
+}
+
+void write_vectors(std::string& out, const char* name, const std::vector<glm::dvec2>& values) {
+    out += "    \"";
+    out += name;
+    out += "\": [";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        out += i == 0 ? "\n      [" : ",\n      [";
+        out += number_text(values[i].x) + ", " + number_text(values[i].y) + "]";
+    }
+    out += values.empty() ? "]" : "\n    ]";
+}
+
+Error io_error(const std::filesystem::path& path, const std::string& what, int error_number) {
+    return Error{path.string(), "", what + ": " + std::strerror(error_number)};
+}
+
+std::atomic<unsigned> temp_counter{0};
+
+// The temporary name for saving `filename`: hidden, beside it, unique to this process and call.
+std::string temp_prefix(const std::filesystem::path& filename) {
+    return "." + filename.string() + ".tmp-";
+}
+
+// Removes the temporaries that writers killed mid-save left beside `path` (a kill cannot be
+// cleaned up after by the process itself). Only those whose process is gone: another live
+// process may be saving right now. A reused PID merely postpones the cleanup to a later save.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path) {
+    const std::string prefix = temp_prefix(path.filename());
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        const std::string name = entry.path().filename().string();
+        if (name.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string rest = name.substr(prefix.size()); // "<pid>-<counter>"
+        long pid = 0;
+        const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
+        if (error != std::errc() || end == rest.data() || *end != '-' || pid <= 0) continue;
+        if (pid == ::getpid()) continue;
+        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
+            std::error_code ignored;
+            std::filesystem::remove(entry.path(), ignored);
+        }
+    }
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name) {
+    return parse_scene(json_text, file_name, SceneReadOptions{});
+}
+
+Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
+                            SceneReadOptions options) {
+    auto with_file = [&](Error e) {
+        e.file = std::string(file_name);
+        return e;
+    };
+    if (json_text.size() > max_scene_file_bytes)
+        return with_file(at("", "is " + std::to_string(json_text.size()) +
+                                    " bytes, more than the limit of " +
+                                    std::to_string(max_scene_file_bytes)));
+    if (json_text.find_first_not_of(" \t\r\n") == std::string_view::npos)
+        return with_file(at("", "is empty (expected a JSON scene object)"));
+    try {
+        const Json j = Json::parse(json_text);
+        Scene scene;
+        if (Status s = read_document(j, scene, options); !s) return with_file(s.error());
+        return scene;
+    } catch (const Json::parse_error& e) {
+        return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
+    } catch (const Json::out_of_range& e) {
+        if (e.id == 406) return with_file(overflow_error(json_text));
+        return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
+    } catch (const std::exception& e) {
+        return with_file(at("", std::string("cannot be read: ") + e.what()));
+    }
+}
+
+Expected<Scene> read_scene_file(const std::filesystem::path& path) {
+    return read_scene_file(path, SceneReadOptions{});
+}
+
+Expected<Scene> read_scene_file(const std::filesystem::path& path, SceneReadOptions options) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+        return Error{path.string(), "", "is a directory, not a scene file"};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return io_error(path, "cannot open", errno);
+    std::string text;
+    char buffer[1 << 16];
+    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
+        text.append(buffer, static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_scene_file_bytes)
+            return Error{path.string(), "",
+                         "is larger than the limit of " + std::to_string(max_scene_file_bytes) +
+                             " bytes"};
+    }
+    if (in.bad()) return io_error(path, "cannot read", errno);
+    return parse_scene(text, path.string(), options);
+}
+
+std::string scene_to_json(const Scene& scene) {
+    const CurveSpec& curve = scene.curve;
+    const MotionSpec& motion = scene.motion;
+    const TimingFunction& timing = motion.timing;
+    std::string out;
+    out += "{\n  \"version\": " + std::to_string(scene_format_version) + ",\n";
+    out += "  \"curve\": {\n";
+    out += "    \"kind\": " + string_text(to_string(curve.kind)) + ",\n";
+    write_vectors(out, "points", curve.points);
+    out += ",\n";
+    if (!curve.tangents.empty() || curve.kind == CurveKind::hermite) {
+        write_vectors(out, "tangents", curve.tangents);
+        out += ",\n";
+    }
+    out += "    \"alpha\": " + number_text(curve.alpha) + "\n  },\n";
+    out += "  \"motion\": {\n";
+    out += "    \"profile\": " + string_text(to_string(timing.kind)) + ",\n";
+    out += "    \"k1\": " + number_text(timing.sine_constant.k1) + ",\n";
+    out += "    \"k2\": " + number_text(timing.sine_constant.k2) + ",\n";
+    out += "    \"t1\": " + number_text(timing.trapezoid.t1) + ",\n";
+    out += "    \"t2\": " + number_text(timing.trapezoid.t2) + ",\n";
+    out += "    \"v\": " + number_text(timing.trapezoid.v) + ",\n";
+    out += "    \"derived\": " + string_text(to_string(timing.derived)) + ",\n";
+    out += "    \"duration\": " + number_text(motion.duration) + ",\n";
+    out += "    \"arc_length\": { \"method\": " + string_text(to_string(motion.arc_length.method)) +
+           ", \"resolution\": " + number_text(motion.arc_length.resolution) + " }\n";
+    out += "  }\n}\n";
+    return out;
+}
+
+Status write_scene_file(const std::filesystem::path& path, const Scene& scene) {
+    return write_file_atomically(path, scene_to_json(scene));
+}
+
+Status write_file_atomically(const std::filesystem::path& requested, std::string_view contents) {
+    namespace fs = std::filesystem;
+    // Saving through a symbolic link replaces the file it points to, not the link.
+    std::error_code ec;
+    fs::path path = requested;
+    if (fs::is_symlink(requested, ec)) {
+        const fs::path target = fs::canonical(requested, ec);
+        if (!ec) path = target;
+    }
+    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+    // A hidden temporary beside the target: rename() is atomic only within one file system.
+    const fs::path temp =
+        dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
+               std::to_string(temp_counter.fetch_add(1)));
+
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0) return io_error(requested, "cannot create " + temp.string(), errno);
+    auto fail = [&](const std::string& what) {
+        const int saved = errno;
+        ::close(fd);
+        ::unlink(temp.c_str());
+        return io_error(requested, what, saved);
+    };
+    // Keep the permissions of the file being replaced.
+    struct stat existing {};
+    if (::stat(path.c_str(), &existing) == 0) ::fchmod(fd, existing.st_mode & 07777);
+
+    const char* data = contents.data();
+    std::size_t left = contents.size();
+    while (left > 0) {
+        const ssize_t written = ::write(fd, data, left);
+        if (written < 0) {
+            if (errno == EINTR) continue;
+            return fail("cannot write " + temp.string());
+        }
+        data += written;
+        left -= static_cast<std::size_t>(written);
+    }
+    if (::fsync(fd) != 0) return fail("cannot flush " + temp.string());
+    if (::close(fd) != 0) {
+        const int saved = errno;
+        ::unlink(temp.c_str());
+        return io_error(requested, "cannot close " + temp.string(), saved);
+    }
+    if (::rename(temp.c_str(), path.c_str()) != 0) {
+        const int saved = errno;
+        ::unlink(temp.c_str());
+        return io_error(requested, "cannot replace the file", saved);
+    }
+    // The rename itself is durable only once the directory is flushed.
+    const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (dir_fd >= 0) {
+        const int result = ::fsync(dir_fd);
+        const int saved = errno;
+        ::close(dir_fd);
+        // Some file systems cannot fsync a directory (EINVAL); the data is safe regardless.
+        if (result != 0 && saved != EINVAL)
+            return io_error(requested, "cannot flush the directory", saved);
+    }
+    remove_stale_temporaries(dir, path);
+    return Status::ok();
+}
+
+} // namespace mp

@@ -1,0 +1,72 @@
+// The profile names of the scene file and the dispatch over the four profiles. The profiles
+// themselves live one per file: timing_sine.cpp, timing_sine_constant.cpp, timing_trapezoid.cpp.
+#include "timing.hpp"
+
+#include <array>
+#include <utility>
+
+namespace mp {
+
+namespace {
+
+constexpr std::array<std::pair<ProfileKind, std::string_view>, 4> profile_names{{
+    {ProfileKind::linear, "linear"},
+    {ProfileKind::sine, "sine"},
+    {ProfileKind::sine_constant, "sine-constant"},
+    {ProfileKind::trapezoid, "trapezoid"},
+}};
+
+constexpr std::array<std::pair<TrapezoidParameter, std::string_view>, 3> parameter_names{{
+    {TrapezoidParameter::t1, "t1"},
+    {TrapezoidParameter::t2, "t2"},
+    {TrapezoidParameter::v, "v"},
+}};
+
+} // namespace
+
+std::string_view to_string(ProfileKind kind) {
+    for (const auto& [k, name] : profile_names)
+        if (k == kind) return name;
+    return "?";
+}
+
+std::optional<ProfileKind> profile_kind_from_string(std::string_view name) {
+    for (const auto& [k, n] : profile_names)
+        if (n == name) return k;
+    return std::nullopt;
+}
+
+std::string_view to_string(TrapezoidParameter p) {
+    for (const auto& [k, name] : parameter_names)
+        if (k == p) return name;
+    return "?";
+}
+
+std::optional<TrapezoidParameter> trapezoid_parameter_from_string(std::string_view name) {
+    for (const auto& [k, n] : parameter_names)
+        if (n == name) return k;
+    return std::nullopt;
+}
+
+Status validate(const TimingFunction& f) {
+    // Both parameter sets are checked whatever the active profile is: the document keeps them
+    // all, and switching the profile in the editor must never reveal an invalid one.
+    if (Status s = validate(f.sine_constant); !s) return s;
+    return validate(f.trapezoid, f.derived);
+}
+
+TimingSample evaluate(const TimingFunction& f, double t) {
+    switch (f.kind) {
+    case ProfileKind::linear:
+        return linear_ease(t);
+    case ProfileKind::sine:
+        return sine_ease(t);
+    case ProfileKind::sine_constant:
+        return evaluate(f.sine_constant, t);
+    case ProfileKind::trapezoid:
+        return evaluate(f.trapezoid, t);
+    }
+    return linear_ease(t);
+}
+
+} // namespace mp

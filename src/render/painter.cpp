@@ -1,0 +1,308 @@
+#include "painter.hpp"
+
+#include "shader_program.hpp"
+
+#include <glad/gl.h>
+#include <glm/common.hpp>
+#include <render/shaders_embedded.hpp>
+
+#include <algorithm>
+#include <cstdint>
+
+namespace mp {
+
+namespace {
+
+// Floats per instance of each layout (see the attribute set-up in flush()).
+constexpr std::size_t floats_per_point = 2;            // strips: consecutive points share a buffer
+constexpr std::size_t floats_per_pair = 4;             // p0, p1
+constexpr std::size_t floats_per_disc = 2 + 3 + 4 + 4; // centre, shape, fill, outline
+constexpr std::size_t floats_per_rect = 4 + 4;         // rect, colour
+
+constexpr float min_width = 0.5f;
+
+// Everything flush() changes, read before and written back after, so a caller (ImGui's
+// renderer in the editor) finds the context as it left it.
+struct SavedState {
+    GLint program = 0, vao = 0, array_buffer = 0;
+    GLboolean blend = GL_FALSE, scissor = GL_FALSE, depth = GL_FALSE, stencil = GL_FALSE,
+              cull = GL_FALSE;
+    GLint blend_src_rgb = 0, blend_dst_rgb = 0, blend_src_alpha = 0, blend_dst_alpha = 0;
+    GLint blend_equation_rgb = 0, blend_equation_alpha = 0;
+    GLint viewport[4] = {}, scissor_box[4] = {};
+    GLint polygon_mode[2] = {GL_FILL, GL_FILL};
+    GLfloat clear_color[4] = {};
+
+    void save() {
+        glGetIntegerv(GL_CURRENT_PROGRAM, &program);
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+        glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &array_buffer);
+        blend = glIsEnabled(GL_BLEND);
+        scissor = glIsEnabled(GL_SCISSOR_TEST);
+        depth = glIsEnabled(GL_DEPTH_TEST);
+        stencil = glIsEnabled(GL_STENCIL_TEST);
+        cull = glIsEnabled(GL_CULL_FACE);
+        glGetIntegerv(GL_BLEND_SRC_RGB, &blend_src_rgb);
+        glGetIntegerv(GL_BLEND_DST_RGB, &blend_dst_rgb);
+        glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend_src_alpha);
+        glGetIntegerv(GL_BLEND_DST_ALPHA, &blend_dst_alpha);
+        glGetIntegerv(GL_BLEND_EQUATION_RGB, &blend_equation_rgb);
+        glGetIntegerv(GL_BLEND_EQUATION_ALPHA, &blend_equation_alpha);
+        glGetIntegerv(GL_VIEWPORT, viewport);
+        glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
+        glGetIntegerv(GL_POLYGON_MODE, polygon_mode);
+        glGetFloatv(GL_COLOR_CLEAR_VALUE, clear_color);
+    }
+
+    static void set_enabled(GLenum cap, GLboolean on) {
+        if (on)
+            glEnable(cap);
+        else
+            glDisable(cap);
+    }
+
+    void restore() const {
+        glUseProgram(static_cast<GLuint>(program));
+        glBindVertexArray(static_cast<GLuint>(vao));
+        glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(array_buffer));
+        set_enabled(GL_BLEND, blend);
+        set_enabled(GL_SCISSOR_TEST, scissor);
+        set_enabled(GL_DEPTH_TEST, depth);
+        set_enabled(GL_STENCIL_TEST, stencil);
+        set_enabled(GL_CULL_FACE, cull);
+        glBlendFuncSeparate(static_cast<GLenum>(blend_src_rgb), static_cast<GLenum>(blend_dst_rgb),
+                            static_cast<GLenum>(blend_src_alpha),
+                            static_cast<GLenum>(blend_dst_alpha));
+        glBlendEquationSeparate(static_cast<GLenum>(blend_equation_rgb),
+                                static_cast<GLenum>(blend_equation_alpha));
+        glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
+        glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
+        glPolygonMode(GL_FRONT_AND_BACK, static_cast<GLenum>(polygon_mode[0]));
+        glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
+    }
+};
+
+void push(std::vector<float>& data, glm::vec2 v) {
+    data.push_back(v.x);
+    data.push_back(v.y);
+}
+
+void push(std::vector<float>& data, glm::vec4 v) {
+    data.insert(data.end(), {v.r, v.g, v.b, v.a});
+}
+
+const void* byte_offset(std::size_t first_float, std::size_t extra_floats = 0) {
+    // GL takes buffer offsets as pointers (the "pointer" of glVertexAttribPointer).
+    return reinterpret_cast<const void*>(
+        static_cast<std::uintptr_t>((first_float + extra_floats) * sizeof(float)));
+}
+
+void attribute(GLuint location, int components, std::size_t stride_floats, std::size_t first_float,
+               std::size_t offset_floats) {
+    glEnableVertexAttribArray(location);
+    glVertexAttribPointer(location, components, GL_FLOAT, GL_FALSE,
+                          static_cast<GLsizei>(stride_floats * sizeof(float)),
+                          byte_offset(first_float, offset_floats));
+    glVertexAttribDivisor(location, 1);
+}
+
+} // namespace
+
+struct Painter::Gl {
+    ShaderProgram line, disc, rect;
+    GLint line_canvas_size = -1, line_half_width = -1, line_color = -1;
+    GLint disc_canvas_size = -1, rect_canvas_size = -1;
+    GLuint vao = 0, vbo = 0;
+    std::size_t capacity_bytes = 0;
+
+    ~Gl() {
+        if (vbo != 0) glDeleteBuffers(1, &vbo);
+        if (vao != 0) glDeleteVertexArrays(1, &vao);
+    }
+};
+
+std::unique_ptr<Painter> Painter::create(std::string* error) {
+    auto gl = std::make_unique<Gl>();
+    gl->line = ShaderProgram::create("line", shaders::line_vert, shaders::line_frag, error);
+    if (!gl->line.valid()) return nullptr;
+    gl->disc = ShaderProgram::create("disc", shaders::disc_vert, shaders::disc_frag, error);
+    if (!gl->disc.valid()) return nullptr;
+    gl->rect = ShaderProgram::create("rect", shaders::rect_vert, shaders::rect_frag, error);
+    if (!gl->rect.valid()) return nullptr;
+    gl->line_canvas_size = gl->line.uniform("u_canvas_size");
+    gl->line_half_width = gl->line.uniform("u_half_width");
+    gl->line_color = gl->line.uniform("u_color");
+    gl->disc_canvas_size = gl->disc.uniform("u_canvas_size");
+    gl->rect_canvas_size = gl->rect.uniform("u_canvas_size");
+
+    // Creating the VAO and buffer binds them; put back what the caller had bound.
+    GLint previous_vao = 0, previous_buffer = 0;
+    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &previous_vao);
+    glGetIntegerv(GL_ARRAY_BUFFER_BINDING, &previous_buffer);
+    glGenVertexArrays(1, &gl->vao);
+    glGenBuffers(1, &gl->vbo);
+    glBindVertexArray(gl->vao);
+    glBindBuffer(GL_ARRAY_BUFFER, gl->vbo);
+    glBindVertexArray(static_cast<GLuint>(previous_vao));
+    glBindBuffer(GL_ARRAY_BUFFER, static_cast<GLuint>(previous_buffer));
+
+    std::unique_ptr<Painter> painter(new Painter());
+    painter->m_gl = std::move(gl);
+    return painter;
+}
+
+Painter::~Painter() = default;
+
+void Painter::clear() {
+    m_data.clear();
+    m_commands.clear();
+}
+
+Painter::Command& Painter::command_for(Kind kind, float width, glm::vec4 color) {
+    // Consecutive primitives of one kind (and, for segments, one width and colour) become one
+    // instanced draw. Strips never merge: each is its own run of shared points.
+    if (!m_commands.empty() && kind != Kind::strip) {
+        Command& last = m_commands.back();
+        const bool same_style = kind != Kind::pairs || (last.width == width && last.color == color);
+        if (last.kind == kind && same_style) return last;
+    }
+    m_commands.push_back(Command{kind, m_data.size(), 0, width, color});
+    return m_commands.back();
+}
+
+void Painter::polyline(std::span<const glm::vec2> points, float width, glm::vec4 color) {
+    if (points.size() < 2) return;
+    Command& c = command_for(Kind::strip, std::max(width, min_width), color);
+    for (glm::vec2 p : points)
+        push(m_data, p);
+    c.instances = static_cast<int>(points.size() - 1);
+}
+
+void Painter::segments(std::span<const glm::vec2> endpoints, float width, glm::vec4 color) {
+    const std::size_t pairs = endpoints.size() / 2;
+    if (pairs == 0) return;
+    Command& c = command_for(Kind::pairs, std::max(width, min_width), color);
+    for (std::size_t i = 0; i < 2 * pairs; ++i)
+        push(m_data, endpoints[i]);
+    c.instances += static_cast<int>(pairs);
+}
+
+void Painter::segment(glm::vec2 p0, glm::vec2 p1, float width, glm::vec4 color) {
+    const glm::vec2 endpoints[2] = {p0, p1};
+    segments(endpoints, width, color);
+}
+
+void Painter::disc(const Disc& d) {
+    if (!(d.radius > 0.0f)) return;
+    Command& c = command_for(Kind::discs, 0.0f, glm::vec4(0.0f));
+    push(m_data, d.center);
+    m_data.insert(m_data.end(),
+                  {d.radius, std::max(d.ring_width, 0.0f), std::max(d.outline_width, 0.0f)});
+    push(m_data, d.fill);
+    push(m_data, d.outline);
+    ++c.instances;
+}
+
+void Painter::rect(glm::vec2 lo, glm::vec2 hi, glm::vec4 color) {
+    Command& c = command_for(Kind::rects, 0.0f, glm::vec4(0.0f));
+    push(m_data, glm::min(lo, hi));
+    push(m_data, glm::max(lo, hi));
+    push(m_data, color);
+    ++c.instances;
+}
+
+std::size_t Painter::pending_instances() const {
+    std::size_t n = 0;
+    for (const Command& c : m_commands)
+        n += static_cast<std::size_t>(c.instances);
+    return n;
+}
+
+void Painter::flush(glm::ivec2 viewport_origin, glm::ivec2 size, const glm::vec4* background) {
+    if (size.x <= 0 || size.y <= 0) {
+        clear();
+        return;
+    }
+    Gl& gl = *m_gl;
+    SavedState saved;
+    saved.save();
+
+    glViewport(viewport_origin.x, viewport_origin.y, size.x, size.y);
+    glScissor(viewport_origin.x, viewport_origin.y, size.x, size.y);
+    glEnable(GL_SCISSOR_TEST);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glDisable(GL_CULL_FACE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+    if (background) {
+        glClearColor(background->r, background->g, background->b, background->a);
+        glClear(GL_COLOR_BUFFER_BIT);
+    }
+
+    if (!m_commands.empty()) {
+        glEnable(GL_BLEND);
+        glBlendEquationSeparate(GL_FUNC_ADD, GL_FUNC_ADD);
+        // Straight-alpha "over" for colour; alpha accumulates coverage so an opaque background
+        // stays opaque (PNG frames have alpha 255 everywhere).
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+
+        glBindVertexArray(gl.vao);
+        glBindBuffer(GL_ARRAY_BUFFER, gl.vbo);
+        const std::size_t bytes = m_data.size() * sizeof(float);
+        if (bytes > gl.capacity_bytes)
+            gl.capacity_bytes = std::max(bytes, gl.capacity_bytes + gl.capacity_bytes / 2);
+        // Fresh storage every flush (orphaning): the driver need not wait for the last draws.
+        glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(gl.capacity_bytes), nullptr,
+                     GL_STREAM_DRAW);
+        glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(bytes), m_data.data());
+
+        const glm::vec2 canvas(size);
+        GLuint current = 0;
+        auto use = [&current](const ShaderProgram& p) {
+            if (current == p.id()) return false;
+            glUseProgram(p.id());
+            current = p.id();
+            return true;
+        };
+        for (const Command& c : m_commands) {
+            if (c.instances <= 0) continue;
+            switch (c.kind) {
+            case Kind::strip:
+            case Kind::pairs: {
+                if (use(gl.line)) glUniform2f(gl.line_canvas_size, canvas.x, canvas.y);
+                glUniform1f(gl.line_half_width, 0.5f * c.width);
+                glUniform4f(gl.line_color, c.color.r, c.color.g, c.color.b, c.color.a);
+                // A strip reads p0 and p1 from the same run of points, one point apart; pairs
+                // are two points per instance.
+                const std::size_t stride =
+                    c.kind == Kind::strip ? floats_per_point : floats_per_pair;
+                attribute(0, 2, stride, c.first_float, 0);
+                attribute(1, 2, stride, c.first_float, 2);
+                glDisableVertexAttribArray(2);
+                glDisableVertexAttribArray(3);
+                break;
+            }
+            case Kind::discs:
+                if (use(gl.disc)) glUniform2f(gl.disc_canvas_size, canvas.x, canvas.y);
+                attribute(0, 2, floats_per_disc, c.first_float, 0);
+                attribute(1, 3, floats_per_disc, c.first_float, 2);
+                attribute(2, 4, floats_per_disc, c.first_float, 5);
+                attribute(3, 4, floats_per_disc, c.first_float, 9);
+                break;
+            case Kind::rects:
+                if (use(gl.rect)) glUniform2f(gl.rect_canvas_size, canvas.x, canvas.y);
+                attribute(0, 4, floats_per_rect, c.first_float, 0);
+                attribute(1, 4, floats_per_rect, c.first_float, 4);
+                glDisableVertexAttribArray(2);
+                glDisableVertexAttribArray(3);
+                break;
+            }
+            glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, c.instances);
+        }
+    }
+
+    saved.restore();
+    clear();
+}
+
+} // namespace mp

@@ -1,0 +1,234 @@
+#include "panels.hpp"
+
+#include "theme.hpp"
+#include "widgets.hpp"
+
+#include <imgui.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace mp {
+
+namespace {
+
+const char* kind_label(CurveKind k) {
+    switch (k) {
+    case CurveKind::linear: return "Linear";
+    case CurveKind::catmull_rom: return "Catmull-Rom";
+    case CurveKind::bezier: return "Bezier";
+    case CurveKind::hermite: return "Hermite";
+    }
+    return "";
+}
+
+const char* kind_tooltip(CurveKind k) {
+    switch (k) {
+    case CurveKind::linear:
+        return "Straight lines through every point (the paper's linear interpolation, fig. 1a). "
+               "The ball turns sharply at each point. Shortcut: 1";
+    case CurveKind::catmull_rom:
+        return "A smooth curve through every point (fig. 1b). Alpha picks the knot spacing. "
+               "Shortcut: 2";
+    case CurveKind::bezier:
+        return "Composite cubic Bezier (matrix M_B): anchors are passed through, handles pull the "
+               "curve. Every 3 points after the first complete a segment. Click-drag places a "
+               "smooth anchor. Shortcut: 3";
+    case CurveKind::hermite:
+        return "Composite cubic Hermite (matrix M_H): the curve passes through every point with "
+               "the tangent you draw by dragging out from the point. Shortcut: 4";
+    }
+    return "";
+}
+
+// A selectable that looks like a toggle button.
+bool kind_button(CurveKind k, bool active, float width) {
+    if (active) {
+        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(theme::accent.x, theme::accent.y,
+                                                      theme::accent.z, 0.65f));
+        ImGui::PushStyleColor(ImGuiCol_ButtonHovered, theme::accent);
+    }
+    const bool pressed = ImGui::Button(kind_label(k), ImVec2(width, 0));
+    if (active) ImGui::PopStyleColor(2);
+    tooltip(kind_tooltip(k));
+    return pressed;
+}
+
+bool finite_coordinate(double v) { return std::isfinite(v) && std::abs(v) <= max_edit_coordinate; }
+
+} // namespace
+
+StatusMessage switch_curve_kind(Document& doc, CurveKind kind) {
+    if (doc.scene().curve.kind == kind)
+        return info_message(std::string("Curve kind is already ") + kind_label(kind));
+    bool made_tangents = false;
+    doc.apply(std::string("Curve kind: ") + kind_label(kind), [&](Scene& s) {
+        s.curve.kind = kind;
+        if (kind == CurveKind::hermite && s.curve.tangents.size() != s.curve.points.size()) {
+            s.curve.tangents = default_hermite_tangents(s.curve.points);
+            made_tangents = true;
+        }
+    });
+    std::string text = std::string("Curve kind: ") + kind_label(kind) + " (points kept";
+    if (made_tangents) text += "; default tangents from neighbouring points";
+    if (kind == CurveKind::bezier) {
+        const int pending = pending_point_count(doc.scene().curve);
+        if (pending > 0) text += "; " + std::to_string(pending) + " pending";
+    }
+    text += ")";
+    return info_message(text);
+}
+
+void draw_curve_panel(PanelContext& ctx) {
+    const CurveSpec& c = ctx.doc.scene().curve;
+    const float w = ImGui::GetContentRegionAvail().x;
+    const float half = (w - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+
+    int column = 0;
+    for (CurveKind k : {CurveKind::linear, CurveKind::catmull_rom, CurveKind::bezier,
+                        CurveKind::hermite}) {
+        if (column == 1) ImGui::SameLine();
+        if (kind_button(k, c.kind == k, half)) {
+            ctx.say(switch_curve_kind(ctx.doc, k));
+            ctx.committed = true;
+        }
+        column = 1 - column;
+    }
+
+    const CurveSpec& cur = ctx.doc.scene().curve;
+    if (cur.kind == CurveKind::catmull_rom) {
+        double alpha = cur.alpha;
+        const double lo = 0.0, hi = 1.0;
+        ImGui::SetNextItemWidth(w - ImGui::CalcTextSize("alpha").x - ImGui::GetStyle().ItemInnerSpacing.x);
+        const bool changed = ImGui::SliderScalar("alpha", ImGuiDataType_Double, &alpha, &lo, &hi, "%.2f");
+        track_widget_edit(ctx.doc, "Catmull-Rom alpha");
+        if (changed) {
+            if (!std::isfinite(alpha)) {
+                ctx.say(error_message("alpha must be a number between 0 and 1"));
+            } else {
+                const double a = std::clamp(alpha, 0.0, 1.0);
+                if (a != alpha)
+                    ctx.say(warning_message("alpha must be between 0 (uniform) and 1 (chordal) — "
+                                            "clamped"));
+                ctx.doc.begin_edit("Catmull-Rom alpha");
+                ctx.doc.modify().curve.alpha = a;
+                if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
+            }
+        }
+        finish_widget_edit(ctx.doc, &ctx.committed);
+        tooltip("Knot spacing exponent: 0 uniform, 0.5 centripetal (no cusps or self-loops inside "
+                "a segment), 1 chordal. Ctrl+click to type a value.");
+        const float third = (w - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+        const struct {
+            const char* label;
+            double value;
+            const char* tip;
+        } presets[] = {{"Uniform", 0.0, "alpha = 0"},
+                       {"Centripetal", 0.5, "alpha = 0.5 (default)"},
+                       {"Chordal", 1.0, "alpha = 1"}};
+        for (int i = 0; i < 3; ++i) {
+            if (i > 0) ImGui::SameLine();
+            if (ImGui::Button(presets[i].label, ImVec2(third, 0)) &&
+                ctx.doc.scene().curve.alpha != presets[i].value) {
+                ctx.doc.apply("Catmull-Rom alpha",
+                              [&](Scene& s) { s.curve.alpha = presets[i].value; });
+                ctx.committed = true;
+                ctx.say(info_message(std::string("Catmull-Rom: ") + presets[i].label + " (" +
+                                     presets[i].tip + ")"));
+            }
+            tooltip(presets[i].tip);
+        }
+    } else if (cur.kind == CurveKind::hermite) {
+        if (ImGui::Button("Reset tangents", ImVec2(w, 0)) && !cur.points.empty()) {
+            ctx.doc.apply("Reset tangents", [](Scene& s) {
+                s.curve.tangents = default_hermite_tangents(s.curve.points);
+            });
+            ctx.committed = true;
+            ctx.say(info_message("Tangents reset to finite differences of the neighbours"));
+        }
+        tooltip("Replace every tangent by the Catmull-Rom-like default (P[i+1] - P[i-1]) / 2.");
+    } else if (cur.kind == CurveKind::bezier) {
+        const int pending = pending_point_count(cur);
+        ImGui::TextColored(theme::dim_text, "%d segment%s, %d pending point%s",
+                           segment_count(cur), segment_count(cur) == 1 ? "" : "s", pending,
+                           pending == 1 ? "" : "s");
+        tooltip("A segment needs 3 points after the previous anchor: out handle, in handle, "
+                "anchor. Pending points are drawn grey until their segment is complete.");
+    }
+
+    ImGui::Text("%zu points, %d segments", cur.points.size(), segment_count(cur));
+    tooltip("Control points of the curve and the segments they make.");
+    ImGui::SameLine(w - ImGui::CalcTextSize("Clear").x - ImGui::GetStyle().FramePadding.x);
+    ImGui::BeginDisabled(cur.points.empty());
+    if (ImGui::SmallButton("Clear")) {
+        ctx.doc.apply("Clear points", [](Scene& s) {
+            s.curve.points.clear();
+            s.curve.tangents.clear();
+        });
+        ctx.tools.select(-1);
+        ctx.committed = true;
+        ctx.say(info_message("Cleared all points (Ctrl+Z brings them back)"));
+    }
+    ImGui::EndDisabled();
+    tooltip("Remove every point (undoable).");
+    if (!ctx.continuity.empty()) {
+        ImGui::TextColored(theme::dim_text, "Joints: %.*s", static_cast<int>(ctx.continuity.size()),
+                           ctx.continuity.data());
+        tooltip("Continuity at each joint between segments, measured from the derivatives "
+                "(section 1, fig. 3): C0 positions meet, G1 directions agree, C1 first "
+                "derivatives agree, C2 second derivatives too.");
+    }
+
+    // The selected point, for exact values.
+    const int sel = ctx.tools.selected_point();
+    if (sel < 0 || sel >= static_cast<int>(cur.points.size())) return;
+    ImGui::Spacing();
+    const char* role = "";
+    if (cur.kind == CurveKind::bezier) {
+        if (sel > 3 * segment_count(cur) && segment_count(cur) > 0) role = " (pending)";
+        else if (bezier_role(sel) == BezierRole::anchor) role = " (anchor)";
+        else role = " (handle)";
+    }
+    ImGui::Text("Point %d%s", sel, role);
+    // Typed values apply on Enter, as one undo step each.
+    constexpr ImGuiInputTextFlags enter = ImGuiInputTextFlags_EnterReturnsTrue;
+    glm::dvec2 p = cur.points[static_cast<std::size_t>(sel)];
+    ImGui::SetNextItemWidth(w);
+    if (ImGui::InputScalarN("##pos", ImGuiDataType_Double, &p.x, 2, nullptr, nullptr, "%.3f",
+                            enter)) {
+        if (finite_coordinate(p.x) && finite_coordinate(p.y)) {
+            ctx.doc.apply("Edit point " + std::to_string(sel), [&](Scene& s) {
+                s.curve.points[static_cast<std::size_t>(sel)] = p;
+            });
+            ctx.committed = true;
+            ctx.say(info_message("Point " + std::to_string(sel) + " set"));
+        } else {
+            ctx.say(error_message("A coordinate must be a finite number within ±1e9 — refused"));
+        }
+    }
+    tooltip("Position of the selected point (x, y in scene units, y up). Type a value and press "
+            "Enter.");
+
+    if (cur.kind == CurveKind::hermite && cur.tangents.size() == cur.points.size()) {
+        ImGui::Text("Tangent dP/du");
+        glm::dvec2 t = cur.tangents[static_cast<std::size_t>(sel)];
+        ImGui::SetNextItemWidth(w);
+        if (ImGui::InputScalarN("##tan", ImGuiDataType_Double, &t.x, 2, nullptr, nullptr, "%.3f",
+                                enter)) {
+            if (finite_coordinate(t.x) && finite_coordinate(t.y)) {
+                ctx.doc.apply("Edit tangent " + std::to_string(sel), [&](Scene& s) {
+                    s.curve.tangents[static_cast<std::size_t>(sel)] = t;
+                });
+                ctx.committed = true;
+                ctx.say(info_message("Tangent of point " + std::to_string(sel) + " set"));
+            } else {
+                ctx.say(error_message("A tangent must be finite and within ±1e9 — refused"));
+            }
+        }
+        tooltip("The Hermite tangent at this point (the t vector of M_H), in scene units per "
+                "segment. The arrow on the canvas shows a third of it. Enter applies.");
+    }
+}
+
+} // namespace mp

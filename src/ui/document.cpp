@@ -1,0 +1,176 @@
+#include "document.hpp"
+
+#include "core/scene_json.hpp"
+
+#include <utility>
+
+namespace mp {
+
+Document::Document(Scene scene, std::filesystem::path path)
+    : m_scene(std::move(scene)), m_path(std::move(path)) {}
+
+std::string Document::display_name() const {
+    if (m_path.empty()) return "untitled";
+    return m_path.filename().string();
+}
+
+// -------------------------------------------------------------------------------------------------
+// Edits
+
+bool Document::apply(std::string_view label, const std::function<void(Scene&)>& edit) {
+    const bool outer = !m_editing;
+    if (outer) begin_edit(label);
+    edit(modify());
+    return outer ? end_edit() : true;
+}
+
+void Document::begin_edit(std::string_view label) {
+    if (m_editing) return;
+    m_editing = true;
+    m_edit_snapshot = Step{m_scene, std::string(label), m_revision};
+}
+
+void Document::cancel_edit() {
+    if (!m_editing) return;
+    m_editing = false;
+    if (m_revision == m_edit_snapshot.revision) return;
+    m_scene = std::move(m_edit_snapshot.scene);
+    m_revision = m_edit_snapshot.revision;
+    m_change.any = true;
+    m_change.structural = true;
+    m_change.motion = true;
+    m_change.moved_point = -1;
+}
+
+bool Document::end_edit() {
+    if (!m_editing) return false;
+    m_editing = false;
+    // modify() bumps the revision even when the caller then writes the same values; the content
+    // comparison keeps no-op gestures (a click that selects) out of the history.
+    if (m_revision == m_edit_snapshot.revision) return false;
+    if (m_scene == m_edit_snapshot.scene) {
+        m_revision = m_edit_snapshot.revision;
+        return false;
+    }
+    push_undo(std::move(m_edit_snapshot));
+    m_redo.clear();
+    return true;
+}
+
+Scene& Document::modify_point(int point_index) {
+    bump(point_index, false, false);
+    return m_scene;
+}
+
+Scene& Document::modify() {
+    bump(-1, true, true);
+    return m_scene;
+}
+
+Scene& Document::modify_motion() {
+    bump(-1, false, true);
+    return m_scene;
+}
+
+void Document::bump(int moved_point, bool structural, bool motion) {
+    m_revision = m_next_revision++;
+    if (structural) {
+        m_change.structural = true;
+        m_change.moved_point = -1;
+    } else if (moved_point >= 0 && !m_change.structural) {
+        // Two different points moved since the last rebuild: no longer a local change.
+        if (m_change.moved_point >= 0 && m_change.moved_point != moved_point) {
+            m_change.structural = true;
+            m_change.moved_point = -1;
+        } else {
+            m_change.moved_point = moved_point;
+        }
+    }
+    m_change.motion = m_change.motion || motion;
+    m_change.any = true;
+}
+
+DocumentChange Document::take_change() {
+    DocumentChange c = m_change;
+    m_change = {};
+    return c;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Undo / redo
+
+std::size_t Document::point_load(const Scene& s) {
+    return s.curve.points.size() + s.curve.tangents.size() + 1;
+}
+
+void Document::push_undo(Step step) {
+    m_undo_points += point_load(step.scene);
+    m_undo.push_back(std::move(step));
+    while (m_undo.size() > max_undo_steps ||
+           (m_undo.size() > 1 && m_undo_points > max_undo_points)) {
+        m_undo_points -= point_load(m_undo.front().scene);
+        m_undo.pop_front();
+    }
+}
+
+std::string_view Document::undo_label() const {
+    return m_undo.empty() ? std::string_view{} : std::string_view{m_undo.back().label};
+}
+
+std::string_view Document::redo_label() const {
+    return m_redo.empty() ? std::string_view{} : std::string_view{m_redo.back().label};
+}
+
+bool Document::undo() {
+    if (m_editing || m_undo.empty()) return false;
+    Step step = std::move(m_undo.back());
+    m_undo.pop_back();
+    m_undo_points -= point_load(step.scene);
+    m_redo.push_back(Step{std::move(m_scene), step.label, m_revision});
+    m_scene = std::move(step.scene);
+    m_revision = step.revision;
+    m_change = {true, -1, true, true};
+    return true;
+}
+
+bool Document::redo() {
+    if (m_editing || m_redo.empty()) return false;
+    Step step = std::move(m_redo.back());
+    m_redo.pop_back();
+    push_undo(Step{std::move(m_scene), step.label, m_revision});
+    m_scene = std::move(step.scene);
+    m_revision = step.revision;
+    m_change = {true, -1, true, true};
+    return true;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Files
+
+void Document::reset(Scene scene, std::filesystem::path path) {
+    m_editing = false;
+    m_scene = std::move(scene);
+    m_path = std::move(path);
+    m_undo.clear();
+    m_redo.clear();
+    m_undo_points = 0;
+    m_revision = m_next_revision++;
+    m_saved_revision = m_revision;
+    m_change = {true, -1, true, true};
+}
+
+void Document::mark_dirty() {
+    // A revision no scene content has had yet: never equal to the saved one.
+    if (m_revision == m_saved_revision) m_saved_revision = 0;
+}
+
+Status Document::save(const std::filesystem::path& path) {
+    const std::filesystem::path target = path.empty() ? m_path : path;
+    if (target.empty()) return Error{"", "", "no file name: use File > Save As"};
+    if (Status s = write_scene_file(target, m_scene); !s) return s;
+    m_path = target;
+    m_saved_revision = m_revision;
+    return Status::ok();
+}
+
+} // namespace mp

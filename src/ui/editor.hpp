@@ -1,0 +1,165 @@
+// The editor: menu bar, button panel, drawing board, velocity/distance plots and status bar (the
+// paper's section 4 layout), over one Document. It builds its UI with ImGui each frame and draws
+// the canvas with mp::CanvasRenderer; the window, the GL context and the ImGui backends belong to
+// the caller (src/app), so tests drive it headlessly with synthetic ImGui input.
+//
+// Per frame:   ImGui::NewFrame(); editor.frame(now); ImGui::Render();
+//              editor.draw_canvas(renderer, framebuffer_size);  then ImGui's draw data.
+#pragma once
+
+#include "autosave.hpp"
+#include "canvas_tools.hpp"
+#include "document.hpp"
+#include "file_dialog.hpp"
+#include "menu_bar.hpp"
+#include "playback.hpp"
+#include "status_bar.hpp"
+#include "velocity_plot.hpp"
+
+#include "core/motion.hpp"
+#include "render/canvas_renderer.hpp"
+#include "render/view_transform.hpp"
+
+#include <glm/vec2.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mp {
+
+struct EditorOptions {
+    // The scene to open at start; empty starts with an empty scene. A missing file starts an empty
+    // scene that saves to this path when `scene_given` (it was named on the command line); a bad
+    // file starts an empty, untitled scene. Either way the status bar says why.
+    std::filesystem::path scene_path;
+    bool scene_given = false;
+    // Where the recovery copy and the recent-files list live; empty disables both.
+    std::filesystem::path state_dir;
+    double autosave_interval = Autosave::default_interval;
+    // Logical-pixel scale of the UI on HiDPI screens where window coordinates are pixels (X11).
+    float ui_scale = 1.0f;
+};
+
+class Editor {
+public:
+    explicit Editor(EditorOptions options);
+
+    // Builds this frame's UI and handles its input. `now`: seconds on a monotonic clock.
+    // Never throws; every problem becomes a status-bar message.
+    void frame(double now);
+    // Draws the drawing board into the current GL context (after ImGui::Render(), before ImGui's
+    // draw data, which paints the panels around and the overlays on top of it).
+    void draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size);
+
+    // Opens `path` at once (no unsaved-changes question: the caller has asked). A bad file leaves
+    // the current scene as it was and says why in the status bar.
+    void open_file(const std::filesystem::path& path);
+
+    // Window close and File > Quit: asks first when there are unsaved changes.
+    void request_quit();
+    bool should_quit() const { return m_quit; }
+
+    // File > Export screenshot: the path to write the next rendered frame to (taken once).
+    std::optional<std::filesystem::path> take_screenshot_request();
+    // Lets the caller report an outcome (the screenshot's) in the status bar.
+    void report(StatusMessage message);
+
+    // --- State, for tests and the app's frame-time mode ------------------------------------------
+    Document& document() { return m_doc; }
+    const Document& document() const { return m_doc; }
+    const StatusBar& status() const { return m_status; }
+    const CanvasTools& tools() const { return m_tools; }
+    Playback& playback() { return m_playback; }
+    const ViewTransform& view() const { return m_view; }
+    const CanvasStyle& style() const { return m_style; }
+    // The motion built from the current scene; null when the scene is invalid.
+    const Motion* motion() const { return m_motion ? &*m_motion : nullptr; }
+    const MotionPlotData& plot_data() const { return m_plot; }
+    const std::vector<glm::dvec2>& live_velocity() const { return m_live_v; }
+    // The ball's normalized time this frame.
+    double ball_t() const { return m_sample.t; }
+    glm::dvec2 ball_position() const { return m_sample.position; }
+    // Canvas and plot rectangles in logical window pixels (after the first frame).
+    glm::dvec2 canvas_origin() const { return m_canvas_min; }
+    glm::dvec2 canvas_size() const { return m_canvas_size; }
+    glm::dvec2 plot_origin() const { return m_plot_min; }
+    glm::dvec2 plot_size() const { return m_plot_size; }
+    // Where a scene point is in logical window pixels.
+    glm::dvec2 scene_to_window(glm::dvec2 scene) const;
+    // True while a modal (file dialog, confirmation, recovery offer, help) is open.
+    bool modal_open() const;
+    bool recovery_offered() const { return m_recovery.has_value(); }
+
+private:
+    enum class Pending { none, new_scene, open, quit };
+
+    void start_up();
+    void run_action(EditorAction action);
+    void confirm_then(Pending pending);
+    void continue_pending();
+    void do_new();
+    void do_save(const std::filesystem::path& path);
+    void do_export_csv(const std::filesystem::path& path);
+    void on_file_chosen(const std::filesystem::path& path);
+    void on_edit_committed();
+    void fit_view();
+    void rebuild_if_needed();
+    void update_sample();
+
+    void layout(float menu_height);
+    void draw_left_panel();
+    void draw_canvas_window();
+    void draw_right_panel();
+    void draw_modals();
+    void say(StatusMessage m) { m_status.set(std::move(m), m_now); }
+    double pixel_scale() const { return m_fb_scale * m_options.ui_scale; }
+
+    EditorOptions m_options;
+    Document m_doc;
+    CanvasTools m_tools;
+    Playback m_playback;
+    StatusBar m_status;
+    Autosave m_autosave;
+    RecentFiles m_recent;
+    FileDialog m_file_dialog;
+    CanvasStyle m_style;
+    ViewTransform m_view;
+
+    // Derived from the document (rebuilt when its revision changes).
+    std::optional<Motion> m_motion;
+    std::uint64_t m_built_revision = 0;
+    MotionPlotData m_plot;
+    std::string m_continuity;
+
+    // Playback this frame, and the speed measured from the positions actually shown.
+    double m_motion_time = 0.0;
+    MotionSample m_sample;
+    bool m_has_sample = false;
+    std::vector<glm::dvec2> m_live_v;
+    bool m_prev_valid = false;
+    double m_prev_time = 0.0;
+    MotionSample m_prev_sample;
+
+    // Layout (logical pixels).
+    glm::dvec2 m_canvas_min{0.0}, m_canvas_size{0.0};
+    glm::dvec2 m_plot_min{0.0}, m_plot_size{0.0};
+    float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
+    double m_fb_scale = 1.0;
+
+    double m_now = 0.0;
+    bool m_started = false;
+    bool m_fit_pending = true;
+    bool m_quit = false;
+    Pending m_pending = Pending::none;
+    bool m_open_confirm = false;
+    bool m_open_shortcuts = false;
+    bool m_open_about = false;
+    std::optional<Autosave::Recovery> m_recovery;
+    bool m_open_recovery = false;
+    std::optional<std::filesystem::path> m_screenshot_path;
+    int m_screenshot_delay = 0;
+};
+
+} // namespace mp

@@ -1,0 +1,55 @@
+#include "playback.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mp {
+
+double Playback::time(double now) const {
+    if (!m_playing) return m_anchor_time;
+    return m_anchor_time + std::max(0.0, now - m_anchor_wall) * m_speed;
+}
+
+void Playback::play(double now) {
+    if (m_playing) return;
+    if (m_at_end) m_anchor_time = 0.0; // play after the end of a `once` run starts over
+    m_at_end = false;
+    m_anchor_wall = now;
+    m_playing = true;
+}
+
+void Playback::pause(double now) {
+    if (!m_playing) return;
+    m_anchor_time = time(now);
+    m_playing = false;
+}
+
+void Playback::toggle(double now) {
+    if (m_playing) pause(now);
+    else play(now);
+}
+
+void Playback::rewind(double now) {
+    m_anchor_time = 0.0;
+    m_anchor_wall = now;
+    m_at_end = false;
+}
+
+double Playback::set_speed(double speed, double now) {
+    if (!std::isfinite(speed)) return m_speed;
+    m_anchor_time = time(now);
+    m_anchor_wall = now;
+    m_speed = std::clamp(speed, min_speed, max_speed);
+    return m_speed;
+}
+
+void Playback::update(double now, double duration) {
+    if (m_mode != Motion::Playback::once || !m_playing) return;
+    if (time(now) >= duration) {
+        m_playing = false;
+        m_anchor_time = duration;
+        m_at_end = true;
+    }
+}
+
+} // namespace mp

@@ -1,0 +1,48 @@
+// Playback of the motion: play, pause, rewind, loop / ping-pong / once, speed.
+//
+// Motion time is derived from the wall clock, never accumulated per frame:
+//   time = anchor_time + (now - anchor_wall) * speed   while playing,
+// re-anchored whenever play state or speed changes. So a long session stays exact, and
+// Motion::at_time() maps it onto the path (modulo the duration for loop and ping-pong).
+#pragma once
+
+#include "core/motion.hpp"
+
+namespace mp {
+
+class Playback {
+public:
+    static constexpr double min_speed = 0.05;
+    static constexpr double max_speed = 8.0;
+
+    // `now`: seconds on a monotonic clock (glfwGetTime in the editor, anything in tests).
+    void play(double now);
+    void pause(double now);
+    void toggle(double now);
+    // Back to t = 0; keeps playing if it was.
+    void rewind(double now);
+    // Speed is clamped to [min_speed, max_speed]; non-finite values are ignored. Returns the value
+    // kept.
+    double set_speed(double speed, double now);
+    void set_mode(Motion::Playback mode) { m_mode = mode; }
+
+    bool playing() const { return m_playing; }
+    double speed() const { return m_speed; }
+    Motion::Playback mode() const { return m_mode; }
+
+    // Motion time in seconds at `now` (>= 0; unbounded for loop and ping-pong).
+    double time(double now) const;
+    // Call once per frame: in `once` mode playback stops at the end of a motion of `duration`
+    // seconds (the ball rests on the last point; pressing play again starts over).
+    void update(double now, double duration);
+
+private:
+    bool m_playing = false;
+    double m_speed = 1.0;
+    Motion::Playback m_mode = Motion::Playback::loop;
+    double m_anchor_time = 0.0;
+    double m_anchor_wall = 0.0;
+    bool m_at_end = false;
+};
+
+} // namespace mp

@@ -1,0 +1,84 @@
+// Plot series: the profile curves at t = i / n, and the measured speed of the ball, which lies on
+// v(t) with the exact arc length and shows the error of a coarse table.
+#include "core/motion_plot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace mp {
+namespace {
+
+Scene straight(ProfileKind profile) {
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points = {{30.0, 20.0}, {630.0, 420.0}};
+    scene.motion.timing.kind = profile;
+    return scene;
+}
+
+TEST(MotionPlot, ProfileSeriesSampleTheProfile) {
+    TimingFunction sine;
+    sine.kind = ProfileKind::sine;
+    const auto v = profile_velocity_series(sine, 4);
+    const auto s = profile_distance_series(sine, 4);
+    ASSERT_EQ(v.size(), 5u);
+    ASSERT_EQ(s.size(), 5u);
+    for (int i = 0; i <= 4; ++i) {
+        const double t = i / 4.0;
+        EXPECT_EQ(v[i].x, t);
+        EXPECT_EQ(s[i].x, t);
+        EXPECT_NEAR(v[i].y, std::numbers::pi / 2 * std::sin(std::numbers::pi * t), 1e-15);
+        EXPECT_NEAR(s[i].y, (1.0 - std::cos(std::numbers::pi * t)) / 2.0, 1e-15);
+    }
+    EXPECT_EQ(s.back().y, 1.0);
+}
+
+TEST(MotionPlot, MeasuredSpeedOnAStraightLineIsTheDistanceQuotient) {
+    // A chord of a straight line is the arc: the measured speed is (s(t+dt) - s(t)) / dt exactly.
+    const Motion motion(straight(ProfileKind::sine));
+    const int n = 50;
+    const auto measured = measured_velocity_series(motion, n);
+    ASSERT_EQ(measured.size(), static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        const double t0 = static_cast<double>(i) / n, t1 = static_cast<double>(i + 1) / n;
+        EXPECT_NEAR(measured[i].x, 0.5 * (t0 + t1), 1e-15);
+        const double expected = (sine_ease(t1).s - sine_ease(t0).s) / (t1 - t0);
+        EXPECT_NEAR(measured[i].y, expected, 1e-11) << i;
+    }
+    // The midpoint rule's error is dt^2 / 24 * |v''| <= (pi^3 / 2) / 24 / n^2.
+    EXPECT_LT(max_velocity_deviation(motion, n), std::pow(std::numbers::pi, 3) / 48.0 / (n * n));
+}
+
+TEST(MotionPlot, LinearProfileMeasuresUnitSpeed) {
+    const Motion motion(straight(ProfileKind::linear));
+    for (const glm::dvec2& p : measured_velocity_series(motion, 20))
+        EXPECT_NEAR(p.y, 1.0, 1e-12);
+    EXPECT_LT(max_velocity_deviation(motion, 20), 1e-12);
+}
+
+TEST(MotionPlot, ACoarseTableShowsItsError) {
+    Scene scene;
+    scene.curve.kind = CurveKind::hermite;
+    scene.curve.points = {{100.0, 150.0}, {300.0, 450.0}, {500.0, 150.0}};
+    scene.curve.tangents = {{200.0, 700.0}, {600.0, 0.0}, {200.0, -700.0}};
+    scene.motion.timing.kind = ProfileKind::linear;
+    scene.motion.arc_length = {ArcLengthMethod::exact, 0.05};
+    const double exact = max_velocity_deviation(Motion(scene), 200);
+    scene.motion.arc_length = {ArcLengthMethod::table, 0.25};
+    const double table = max_velocity_deviation(Motion(scene), 200);
+    // Exact: only the chord's shortfall on the bends, O(dt^2); the table's speed jumps at knots.
+    EXPECT_LT(exact, 1e-3);
+    EXPECT_GT(table, 10.0 * exact);
+}
+
+TEST(MotionPlot, AZeroLengthPathMeasuresZeroSpeed) {
+    Scene scene = straight(ProfileKind::sine);
+    scene.curve.points = {{5.0, 5.0}, {5.0, 5.0}};
+    for (const glm::dvec2& p : measured_velocity_series(Motion(scene), 10))
+        EXPECT_EQ(p.y, 0.0);
+}
+
+} // namespace
+} // namespace mp

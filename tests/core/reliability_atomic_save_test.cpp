@@ -1,0 +1,150 @@
+// Nothing lost (issue 5): saves are atomic. A forked child saves a large scene over and over
+// (alternating two versions) while the parent SIGKILLs it at random moments; after every kill the
+// file must read back as exactly one of the two versions, never a torn or empty file. Temporary
+// files of killed writers must not pile up: after one uninterrupted save the directory holds the
+// scene alone.
+#include "core/scene_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// About 1 MB of JSON: long enough that a kill often lands inside write(2) or fsync(2).
+constexpr int scene_points = 20000;
+constexpr int kill_rounds = 60;
+
+mp::Scene large_scene(unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> coordinate(-5000.0, 5000.0);
+    mp::Scene scene;
+    scene.curve.kind = mp::CurveKind::hermite;
+    for (int i = 0; i < scene_points; ++i) {
+        scene.curve.points.emplace_back(coordinate(rng), coordinate(rng));
+        scene.curve.tangents.emplace_back(coordinate(rng), coordinate(rng));
+    }
+    scene.motion.timing.kind = mp::ProfileKind::sine_constant;
+    scene.motion.timing.sine_constant = {0.1 + 0.01 * (seed % 7), 0.9};
+    scene.motion.duration = 1.0 + seed;
+    return scene;
+}
+
+class TempDir {
+public:
+    TempDir() {
+        std::string pattern = (fs::temp_directory_path() / "motionpath-save-XXXXXX").string();
+        if (::mkdtemp(pattern.data())) m_path = pattern;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        if (!m_path.empty()) fs::remove_all(m_path, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const fs::path& path() const { return m_path; }
+
+private:
+    fs::path m_path;
+};
+
+std::vector<std::string> other_files(const fs::path& dir, const fs::path& keep) {
+    std::vector<std::string> out;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir))
+        if (e.path() != keep) out.push_back(e.path().filename().string());
+    return out;
+}
+
+std::string join(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names)
+        out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+TEST(ReliabilityAtomicSave, KilledWriterLeavesTheOldOrTheNewScene) {
+    TempDir dir;
+    ASSERT_FALSE(dir.path().empty()) << "mkdtemp failed";
+    const fs::path path = dir.path() / "scene.json";
+    const mp::Scene first = large_scene(1), second = large_scene(2);
+    ASSERT_NE(first, second);
+
+    // One timed save sets the range of the kill delays: zero to about three saves.
+    const auto started = std::chrono::steady_clock::now();
+    const mp::Status saved = mp::write_scene_file(path, first);
+    ASSERT_TRUE(saved.is_ok()) << saved.error().describe();
+    const auto save_time = std::chrono::duration_cast<std::chrono::microseconds>(
+        std::chrono::steady_clock::now() - started);
+    std::mt19937 rng(20240517);
+    std::uniform_int_distribution<long> delay_us(0, 3 * std::max<long>(save_time.count(), 1000));
+
+    int saw_first = 0, saw_second = 0;
+    for (int round = 0; round < kill_rounds; ++round) {
+        const pid_t child = ::fork();
+        ASSERT_GE(child, 0) << "fork failed";
+        if (child == 0) {
+            // The writer: never returns into the test framework.
+            for (unsigned i = static_cast<unsigned>(round);; ++i)
+                (void)mp::write_scene_file(path, i % 2 ? first : second);
+        }
+        std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+        ::kill(child, SIGKILL);
+        int status = 0;
+        ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
+            << "the writer ended on its own (status " << status << ") in round " << round;
+
+        const mp::Expected<mp::Scene> read = mp::read_scene_file(path);
+        ASSERT_TRUE(read.has_value()) << "round " << round << ": " << read.error().describe();
+        const bool is_first = *read == first, is_second = *read == second;
+        ASSERT_TRUE(is_first || is_second) << "round " << round << ": a mix of two saves";
+        saw_first += is_first;
+        saw_second += is_second;
+    }
+    // Both versions turned up, so the kills did land between and during saves.
+    EXPECT_GT(saw_first, 0);
+    EXPECT_GT(saw_second, 0);
+
+    const std::vector<std::string> stale = other_files(dir.path(), path);
+    const mp::Status clean = mp::write_scene_file(path, first);
+    ASSERT_TRUE(clean.is_ok()) << clean.error().describe();
+    const std::vector<std::string> left = other_files(dir.path(), path);
+    EXPECT_TRUE(left.empty()) << left.size()
+                              << " temporary files of killed writers are still there "
+                              << "after an uninterrupted save (" << stale.size()
+                              << " before it): " << join(left);
+}
+
+TEST(ReliabilityAtomicSave, FailedSaveLeavesNothingBehind) {
+    TempDir dir;
+    ASSERT_FALSE(dir.path().empty());
+    const mp::Scene scene = large_scene(3);
+    // The target is a directory: rename() fails after the temporary file was written.
+    const fs::path target = dir.path() / "taken";
+    fs::create_directory(target);
+    const mp::Status onto_directory = mp::write_scene_file(target, scene);
+    ASSERT_FALSE(onto_directory.is_ok());
+    EXPECT_EQ(onto_directory.error().file, target.string());
+    EXPECT_FALSE(onto_directory.error().message.empty());
+    EXPECT_EQ(other_files(dir.path(), target), std::vector<std::string>{});
+
+    // A directory that does not exist: nothing can be created at all.
+    const fs::path nowhere = dir.path() / "missing" / "scene.json";
+    const mp::Status no_dir = mp::write_scene_file(nowhere, scene);
+    ASSERT_FALSE(no_dir.is_ok());
+    EXPECT_EQ(no_dir.error().file, nowhere.string());
+}
+
+} // namespace

@@ -1,0 +1,130 @@
+// validate(Scene) and check_curve_complete(): every limit, with the JSON path of the field.
+#include "core/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace mp {
+namespace {
+
+Scene good_scene() {
+    Scene scene;
+    scene.curve.kind = CurveKind::hermite;
+    scene.curve.points = {{120.5, 80.25}, {300, 420}, {520, 160}};
+    scene.curve.tangents = {{200, 50}, {150, -100}, {90, 240}};
+    scene.motion.timing.kind = ProfileKind::trapezoid;
+    return scene;
+}
+
+// The field and a piece of the message of the first problem validate() finds.
+std::pair<std::string, std::string> problem(const Scene& scene) {
+    const Status s = validate(scene);
+    if (s) return {"", ""};
+    return {s.error().field, s.error().message};
+}
+
+TEST(Scene, DefaultsAndAGoodSceneValidate) {
+    EXPECT_TRUE(validate(Scene{}));
+    EXPECT_TRUE(validate(good_scene()));
+}
+
+TEST(Scene, CoordinatesMustBeFiniteAndWithinTheLimit) {
+    Scene scene = good_scene();
+    scene.curve.points[2].x = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(problem(scene).first, "/curve/points/2/0");
+    EXPECT_EQ(problem(scene).second, "must be a finite number, got nan");
+
+    scene = good_scene();
+    scene.curve.points[1].y = -2 * max_coordinate;
+    EXPECT_EQ(problem(scene).first, "/curve/points/1/1");
+    EXPECT_EQ(problem(scene).second,
+              "-2000000000000 is outside the coordinate limit of +-1000000000000");
+
+    scene = good_scene();
+    scene.curve.points[1].y = max_coordinate; // the limit itself is allowed
+    EXPECT_TRUE(validate(scene));
+
+    scene = good_scene();
+    scene.curve.tangents[0].x = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(problem(scene).first, "/curve/tangents/0/0");
+}
+
+TEST(Scene, PointCountIsLimited) {
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points.assign(max_control_points, glm::dvec2(1.0, 2.0));
+    EXPECT_TRUE(validate(scene));
+    scene.curve.points.emplace_back(3.0, 4.0);
+    EXPECT_EQ(problem(scene).first, "/curve/points");
+    EXPECT_EQ(problem(scene).second, "has 100001 entries, more than the limit of 100000");
+}
+
+TEST(Scene, HermiteNeedsOneTangentPerPoint) {
+    Scene scene = good_scene();
+    scene.curve.tangents.pop_back();
+    EXPECT_EQ(problem(scene).first, "/curve/tangents");
+    EXPECT_EQ(problem(scene).second,
+              "a hermite curve needs one tangent per point: 3 points but 2 tangents");
+    // Other kinds keep whatever tangents they have (the editor switches kinds back and forth).
+    scene.curve.kind = CurveKind::catmull_rom;
+    EXPECT_TRUE(validate(scene));
+}
+
+TEST(Scene, AlphaDurationAndResolutionRanges) {
+    Scene scene = good_scene();
+    scene.curve.alpha = -0.1;
+    EXPECT_EQ(problem(scene).first, "/curve/alpha");
+
+    scene = good_scene();
+    for (double d : {0.0, -1.0, 2e6, std::numeric_limits<double>::infinity()}) {
+        scene.motion.duration = d;
+        EXPECT_EQ(problem(scene).first, "/motion/duration") << d;
+    }
+    scene.motion.duration = max_duration;
+    EXPECT_TRUE(validate(scene));
+
+    scene = good_scene();
+    for (double r : {0.0, -0.05, 5e-5, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+        scene.motion.arc_length.resolution = r;
+        EXPECT_EQ(problem(scene).first, "/motion/arc_length/resolution") << r;
+    }
+    for (double r : {min_resolution, 0.05, max_resolution}) {
+        scene.motion.arc_length.resolution = r;
+        EXPECT_TRUE(validate(scene)) << r;
+    }
+}
+
+TEST(Scene, TimingErrorsGetTheMotionPrefix) {
+    Scene scene = good_scene();
+    scene.motion.timing.sine_constant = {0.7, 0.6};
+    EXPECT_EQ(problem(scene).first, "/motion/k1");
+    scene = good_scene();
+    scene.motion.timing.trapezoid = {0.2, 0.8, 1.5};
+    EXPECT_EQ(problem(scene).first, "/motion/v");
+    EXPECT_NE(problem(scene).second.find("eq. 14"), std::string::npos);
+}
+
+TEST(Scene, DegenerateCurvesValidateButAreNotComplete) {
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    EXPECT_TRUE(validate(scene));
+    EXPECT_FALSE(check_curve_complete(scene.curve));
+    scene.curve.points = {{1, 2}};
+    EXPECT_TRUE(validate(scene));
+    EXPECT_EQ(check_curve_complete(scene.curve).error().message,
+              "a linear curve needs at least 2 points, got 1");
+    scene.curve.points.push_back({3, 4});
+    EXPECT_TRUE(check_curve_complete(scene.curve));
+
+    scene.curve.kind = CurveKind::bezier;
+    scene.curve.points = {{1, 2}, {3, 4}, {5, 2}};
+    EXPECT_EQ(check_curve_complete(scene.curve).error().field, "/curve/points");
+    scene.curve.points.push_back({7, 3});
+    EXPECT_TRUE(check_curve_complete(scene.curve));
+}
+
+} // namespace
+} // namespace mp

@@ -1,0 +1,276 @@
+// The whole editor, driven headlessly: ImGui frames with synthetic mouse and keys, asserting the
+// document and what the status bar says.
+#include "ui/editor.hpp"
+
+#include "ui_test_support.hpp"
+
+#include "core/scene_json.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace mp {
+namespace {
+
+using test::ImGuiHarness;
+
+class EditorTest : public ::testing::Test {
+protected:
+    test::TempDir dir;
+    ImGuiHarness ui;
+
+    // Window pixel of a canvas point given in fractions of the canvas.
+    static glm::dvec2 canvas_at(const Editor& e, double fx, double fy) {
+        return e.canvas_origin() + e.canvas_size() * glm::dvec2(fx, fy);
+    }
+    static glm::dvec2 scene_at(const Editor& e, glm::dvec2 window_px) {
+        return e.view().to_scene(window_px - e.canvas_origin());
+    }
+};
+
+void expect_near(glm::dvec2 a, glm::dvec2 b, double tol) {
+    EXPECT_NEAR(a.x, b.x, tol);
+    EXPECT_NEAR(a.y, b.y, tol);
+}
+
+TEST_F(EditorTest, LaysOutPanelsAroundTheCanvas) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    EXPECT_GT(e.canvas_origin().x, 100.0) << "the button panel is on the left";
+    EXPECT_GT(e.canvas_origin().y, 10.0) << "below the menu bar";
+    EXPECT_GT(e.canvas_size().x, 400.0);
+    EXPECT_LT(e.canvas_origin().x + e.canvas_size().x, e.plot_origin().x + 1.0)
+        << "the plots are right of the canvas";
+    EXPECT_LT(e.canvas_origin().y + e.canvas_size().y, 900.0) << "above the status bar";
+    EXPECT_EQ(e.view().canvas_size, e.canvas_size()) << "framebuffer scale 1";
+}
+
+TEST_F(EditorTest, ClicksOnTheCanvasAddPointsWhereTheyLand) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    const glm::dvec2 a = canvas_at(e, 0.2, 0.7), b = canvas_at(e, 0.5, 0.3), c = canvas_at(e, 0.8, 0.6);
+    ui.click(e, a);
+    ui.click(e, b);
+    ui.click(e, c);
+    const auto& pts = e.document().scene().curve.points;
+    ASSERT_EQ(pts.size(), 3u);
+    expect_near(pts[0], scene_at(e, a), 0.05);
+    expect_near(pts[2], scene_at(e, c), 0.05);
+    EXPECT_NE(e.status().message().text.find("Added point 2"), std::string::npos)
+        << e.status().message().text;
+    ASSERT_NE(e.motion(), nullptr);
+    EXPECT_EQ(e.motion()->curve().segment_count(), 2);
+}
+
+TEST_F(EditorTest, DragMovesAPointAndCtrlZRestoresIt) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.7, 0.5));
+    const glm::dvec2 before = e.document().scene().curve.points[1];
+    const glm::dvec2 from = e.scene_to_window(before);
+    ui.drag(e, from, from + glm::dvec2(-60.0, 80.0));
+    const glm::dvec2 after = e.document().scene().curve.points[1];
+    expect_near(after, before + glm::dvec2(-60.0, -80.0) / e.view().pixels_per_unit, 0.05);
+    ui.tap(e, 'Z', /*ctrl=*/true);
+    EXPECT_EQ(e.document().scene().curve.points[1], before);
+    EXPECT_NE(e.status().message().text.find("Undid: Move point 1"), std::string::npos)
+        << e.status().message().text;
+    ui.tap(e, 'Z', true, /*shift=*/true);
+    EXPECT_EQ(e.document().scene().curve.points[1], after) << "Ctrl+Shift+Z redoes";
+}
+
+TEST_F(EditorTest, HermiteTangentIsDrawnByDraggingOutOfAPoint) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.tap(e, '4'); // Hermite
+    ASSERT_EQ(e.document().scene().curve.kind, CurveKind::hermite);
+    ui.click(e, canvas_at(e, 0.2, 0.6));
+    ui.click(e, canvas_at(e, 0.75, 0.4));
+    const glm::dvec2 p0 = e.document().scene().curve.points[0];
+    const glm::dvec2 from = e.scene_to_window(p0);
+    ui.drag(e, from, from + glm::dvec2(90.0, -60.0));
+    const CurveSpec& c = e.document().scene().curve;
+    ASSERT_EQ(c.tangents.size(), 2u);
+    // The arrow's tip is the pointer; the arrow is a third of the tangent.
+    const glm::dvec2 expected = 3.0 * glm::dvec2(90.0, 60.0) / e.view().pixels_per_unit;
+    expect_near(c.tangents[0], expected, 0.2);
+    EXPECT_EQ(c.points[0], p0);
+    EXPECT_NE(e.status().message().text.find("Set the tangent of point 0"), std::string::npos);
+}
+
+TEST_F(EditorTest, BezierClickDragMirrorsTheHandles) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.tap(e, '3');
+    ASSERT_EQ(e.document().scene().curve.kind, CurveKind::bezier);
+    ui.click(e, canvas_at(e, 0.15, 0.7));
+    ui.drag(e, canvas_at(e, 0.5, 0.4), canvas_at(e, 0.6, 0.3));
+    const auto& p = e.document().scene().curve.points;
+    ASSERT_EQ(p.size(), 5u);
+    EXPECT_EQ(p[2], 2.0 * p[3] - p[4]);
+    EXPECT_EQ(segment_count(e.document().scene().curve), 1);
+    EXPECT_NE(e.status().advice().find("2 more points complete the next segment"),
+              std::string::npos)
+        << e.status().advice();
+}
+
+TEST_F(EditorTest, SwitchingKindKeepsThePointsAndMakesHermiteTangents) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    for (double f : {0.2, 0.4, 0.6, 0.8}) ui.click(e, canvas_at(e, f, 0.3 + 0.4 * f));
+    const auto points = e.document().scene().curve.points;
+    ui.tap(e, '4');
+    EXPECT_EQ(e.document().scene().curve.points, points);
+    EXPECT_EQ(e.document().scene().curve.tangents, default_hermite_tangents(points));
+    ui.tap(e, '1');
+    ui.tap(e, '3');
+    EXPECT_EQ(e.document().scene().curve.points, points);
+    ui.tap(e, 'Z', true);
+    ui.tap(e, 'Z', true);
+    EXPECT_EQ(e.document().scene().curve.kind, CurveKind::hermite);
+}
+
+TEST_F(EditorTest, SpacePlaysAndTheBallMoves) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    ui.tap(e, test::key_space);
+    ASSERT_TRUE(e.playback().playing());
+    ui.advance(1.0);
+    ui.frames(e, 5);
+    EXPECT_GT(e.ball_t(), 0.1);
+    EXPECT_FALSE(e.live_velocity().empty()) << "speed measured from the displayed positions";
+    const auto& pts = e.document().scene().curve.points;
+    EXPECT_GT(e.ball_position().x, pts[0].x);
+    EXPECT_LT(e.ball_position().x, pts[1].x);
+    ui.tap(e, test::key_home);
+    EXPECT_LT(e.ball_t(), 0.05) << "Home rewinds";
+}
+
+TEST_F(EditorTest, EditingDuringPlaybackRestartsTheMotion) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    ui.tap(e, test::key_space);
+    ui.advance(1.5);
+    ui.frames(e, 2);
+    ASSERT_GT(e.ball_t(), 0.3);
+    ui.click(e, canvas_at(e, 0.8, 0.8)); // a third point
+    EXPECT_LT(e.ball_t(), 0.05);
+    EXPECT_TRUE(e.playback().playing());
+}
+
+TEST_F(EditorTest, MissingSceneOnTheCommandLineBecomesTheSaveTarget) {
+    const auto path = dir / "new.json";
+    Editor e(test::test_options(dir / "state", path));
+    ui.frames(e, 2);
+    EXPECT_TRUE(e.document().scene().curve.points.empty());
+    EXPECT_EQ(e.document().path(), path);
+    EXPECT_NE(e.status().message().text.find("does not exist yet"), std::string::npos);
+    ui.click(e, canvas_at(e, 0.3, 0.5));
+    ui.click(e, canvas_at(e, 0.6, 0.5));
+    ui.tap(e, 'S', true);
+    const Expected<Scene> saved = read_scene_file(path);
+    ASSERT_TRUE(saved) << saved.error().describe();
+    EXPECT_EQ(saved->curve.points.size(), 2u);
+    EXPECT_FALSE(e.document().dirty());
+}
+
+TEST_F(EditorTest, ABadSceneAtStartOpensEmptyAndSaysWhy) {
+    const auto path = dir / "bad.json";
+    test::write_text(path, "{\"version\": 1, \"curve\": ");
+    Editor e(test::test_options(dir / "state", path));
+    ui.frames(e, 2);
+    EXPECT_TRUE(e.document().scene().curve.points.empty());
+    EXPECT_TRUE(e.document().path().empty()) << "a bad file is never overwritten by Save";
+    EXPECT_EQ(e.status().message().severity, Severity::error);
+    EXPECT_NE(e.status().message().text.find("bad.json"), std::string::npos)
+        << e.status().message().text;
+}
+
+TEST_F(EditorTest, OpeningABadFileKeepsTheCurrentScene) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.3, 0.5));
+    const Scene before = e.document().scene();
+    const auto path = dir / "nan.json";
+    test::write_text(path, "{\"version\": 1, \"curve\": {\"kind\": \"linear\", \"points\": "
+                           "[[0, 0], [1e999, 2]]}}");
+    e.open_file(path);
+    ui.frames(e, 1);
+    EXPECT_EQ(e.document().scene(), before);
+    EXPECT_EQ(e.status().message().severity, Severity::error);
+    EXPECT_NE(e.status().message().text.find("nan.json"), std::string::npos);
+}
+
+TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
+    Editor clean(test::test_options(dir.path()));
+    ui.frames(clean, 2);
+    clean.request_quit();
+    EXPECT_TRUE(clean.should_quit());
+
+    Editor dirty(test::test_options(dir.path()));
+    ui.frames(dirty, 2);
+    ui.click(dirty, canvas_at(dirty, 0.3, 0.5));
+    dirty.request_quit();
+    ui.frames(dirty, 2);
+    EXPECT_FALSE(dirty.should_quit());
+    EXPECT_TRUE(dirty.modal_open());
+    EXPECT_TRUE(ImGui::IsPopupOpen("Unsaved changes"));
+}
+
+TEST_F(EditorTest, ARecoveryCopyIsOfferedOnStart) {
+    Scene s;
+    s.curve.points = {{1.0, 2.0}, {30.0, 4.0}, {50.0, -6.0}};
+    ASSERT_TRUE(write_scene_file(dir / "recovery.json", s));
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    EXPECT_TRUE(e.recovery_offered());
+    EXPECT_TRUE(ImGui::IsPopupOpen("Recover unsaved work?"));
+}
+
+TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
+    EditorOptions o = test::test_options(dir.path());
+    o.autosave_interval = 30.0;
+    Editor e(o);
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.3, 0.5));
+    EXPECT_FALSE(std::filesystem::exists(dir / "recovery.json"));
+    ui.advance(31.0);
+    ui.frames(e, 1);
+    const Expected<Scene> copy = read_scene_file(dir / "recovery.json", SceneReadOptions{false});
+    ASSERT_TRUE(copy) << copy.error().describe();
+    EXPECT_EQ(*copy, e.document().scene());
+}
+
+// Degenerate scenes: every number the plots show stays finite.
+TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    const glm::dvec2 p = canvas_at(e, 0.5, 0.5);
+    for (int k = 0; k < 3; ++k) {
+        ui.click(e, p); // a point, then clicks on it again (coincident points would follow)
+        ui.frames(e, 1);
+    }
+    ui.tap(e, test::key_space);
+    ui.advance(0.7);
+    ui.frames(e, 3);
+    auto finite = [](const std::vector<glm::dvec2>& s) {
+        for (const glm::dvec2& q : s)
+            if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
+        return true;
+    };
+    EXPECT_TRUE(finite(e.plot_data().profile_v));
+    EXPECT_TRUE(finite(e.plot_data().measured_v));
+    EXPECT_TRUE(finite(e.live_velocity()));
+    EXPECT_TRUE(std::isfinite(e.ball_position().x) && std::isfinite(e.ball_position().y));
+}
+
+} // namespace
+} // namespace mp
