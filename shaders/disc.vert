@@ -1,6 +1,7 @@
 #version 330 core
-// Round points (control points, handles, the ball): one instance per disc, a quad of four
-// vertices (triangle strip, told apart by gl_VertexID) around its centre; disc.frag shapes it.
+// Round points (control points, handles, the ball): one quad per disc, four vertices with the
+// same attributes told apart by the low two bits of gl_VertexID, around its centre; disc.frag
+// shapes it.
 layout(location = 0) in vec2 a_center; // canvas pixels, origin top-left, y down
 layout(location = 1) in vec3 a_shape;  // radius, ring width (0 = filled), outline width; pixels
 layout(location = 2) in vec4 a_fill;

@@ -1,8 +1,9 @@
 #version 330 core
-// Thick anti-aliased line segments without a geometry shader. Each instance is one segment
-// (a_p0 -> a_p1) in canvas pixels (origin top-left, y down). Four vertices, drawn as a triangle
-// strip and told apart by gl_VertexID, span the segment's capsule grown by half the width plus
-// one pixel of feather; line.frag cuts the capsule out with a smooth edge.
+// Thick anti-aliased line segments without a geometry shader. Each segment (a_p0 -> a_p1, in
+// canvas pixels, origin top-left, y down) is one quad of four vertices with the same attributes,
+// told apart by the low two bits of gl_VertexID (painter.cpp's index pattern). The quad spans the
+// segment's capsule grown by half the width plus one pixel of feather; line.frag cuts the capsule
+// out with a smooth edge.
 layout(location = 0) in vec2 a_p0;
 layout(location = 1) in vec2 a_p1;
 

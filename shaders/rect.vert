@@ -1,5 +1,6 @@
 #version 330 core
-// Axis-aligned rectangles (plot panels, glyph pixels): one instance each, four vertices.
+// Axis-aligned rectangles (plot panels, glyph pixels): one quad each, four vertices with the same
+// attributes told apart by the low two bits of gl_VertexID.
 layout(location = 0) in vec4 a_rect; // x0, y0, x1, y1 in canvas pixels, origin top-left, y down
 layout(location = 1) in vec4 a_color;
 

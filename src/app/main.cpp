@@ -168,14 +168,20 @@ int run_editor(const mp::app::AppOptions& opts) {
         ImGui::NewFrame();
         editor.frame(glfwGetTime());
         ImGui::Render();
-        timer.mark_ui_done();
+        timer.mark("editor UI + motion");
+        if (opts.report_frame_time && frame == opts.frames - 1)
+            std::printf("ImGui draw data: %d vertices, %d indices, %d lists\n",
+                        ImGui::GetDrawData()->TotalVtxCount, ImGui::GetDrawData()->TotalIdxCount,
+                        ImGui::GetDrawData()->CmdListsCount);
 
         glfwGetFramebufferSize(window, &fb_w, &fb_h);
         glViewport(0, 0, fb_w, fb_h);
         glClearColor(0.135f, 0.142f, 0.160f, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         editor.draw_canvas(*renderer, {fb_w, fb_h});
+        timer.mark("canvas renderer");
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+        timer.mark("ImGui draw");
         if (auto shot = editor.take_screenshot_request()) {
             mp::Status s = mp::app::write_framebuffer_png(*shot, fb_w, fb_h);
             editor.report(s ? mp::info_message("Screenshot saved to " + shot->string())
@@ -183,6 +189,7 @@ int run_editor(const mp::app::AppOptions& opts) {
         }
         glfwSwapBuffers(window);
         if (opts.report_frame_time) glFinish();
+        timer.mark("swap + finish");
         timer.end();
 
         const std::string t = window_title(editor.document());

@@ -285,27 +285,29 @@ double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
     return knots.back().s;
 }
 
+// The number of table intervals per segment: 1 / resolution rounded up; the guard absorbs
+// 1 / 0.05 = 20.000000000000004 style noise.
+int table_steps(double resolution) {
+    return std::max(1, static_cast<int>(std::ceil(1.0 / resolution - 1e-9)));
+}
+
 // The paper's table (section 1.3): samples at u = j * resolution (the last one at u = 1), the
 // distance at each by summed chords. Returns the segment's (chord) length.
-double append_table_knots(const CubicSegment& seg, double resolution, std::vector<Knot>& knots) {
-    const std::size_t first = knots.size();
-    // 1 / resolution rounded up; the guard absorbs 1 / 0.05 = 20.000000000000004 style noise.
-    const int steps = std::max(1, static_cast<int>(std::ceil(1.0 / resolution - 1e-9)));
+double append_table_samples(const CubicSegment& seg, double resolution, int steps,
+                            std::vector<double>& samples) {
     CompensatedSum s;
     glm::dvec2 prev = seg.position(0.0);
-    knots.push_back({0.0, 0.0});
+    samples.push_back(0.0);
     for (int j = 1; j <= steps; ++j) {
-        const double u = j == steps ? 1.0 : j * resolution;
-        const glm::dvec2 p = seg.position(u);
+        const glm::dvec2 p = seg.position(j == steps ? 1.0 : j * resolution);
         const glm::dvec2 chord = p - prev;
         const double square = chord.x * chord.x + chord.y * chord.y;
         // hypot only where the square underflows (chords below 1e-145): it is much slower.
         s.add(square > 1e-290 ? std::sqrt(square) : std::hypot(chord.x, chord.y));
         prev = p;
-        knots.push_back({u, s.value()});
+        samples.push_back(s.value());
     }
-    set_interval_widths(knots, first);
-    return knots.back().s;
+    return samples.back();
 }
 
 Derivative derivative_of(const CubicSegment& seg) {
@@ -323,15 +325,6 @@ Derivative derivative_of(const CubicSegment& seg) {
     return d;
 }
 
-double append_knots(const CubicSegment& seg, const ArcLengthOptions& options,
-                    std::vector<Knot>& knots) {
-    if (options.method == ArcLengthMethod::table) {
-        return append_table_knots(seg, options.resolution, knots);
-    }
-    const Derivative d = derivative_of(seg);
-    return append_exact_knots(d, knots) * d.unscale;
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -342,48 +335,80 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, ArcLengthOptions options) : m
             (options.resolution > 0.0 && options.resolution <= 1.0)) &&
            "table resolution in (0, 1]");
     const auto n = static_cast<std::size_t>(curve.segment_count());
-    m_derivatives.resize(n);
-    m_segment_start.assign(n, 0.0);
+    m_local_start.assign(n, 0.0);
+    const std::size_t blocks = (n + block_size - 1) / block_size;
+    m_block_start.assign(blocks, 0.0);
+    m_block_length.assign(blocks, 0.0);
     m_segment_length.assign(n, 0.0);
-    m_prefix.assign(n, {});
     m_runs.assign(n, {});
-    m_knots.reserve(n * (options.method == ArcLengthMethod::exact ? 12 : 22));
-    for (std::size_t i = 0; i < n; ++i) {
-        const CubicSegment& seg = curve.segment(static_cast<int>(i));
-        m_derivatives[i] = derivative_of(seg);
-        const std::size_t before = m_knots.size();
-        m_segment_length[i] = append_knots(seg, m_options, m_knots);
-        m_runs[i] = {static_cast<int>(before), static_cast<int>(m_knots.size() - before)};
+    if (options.method == ArcLengthMethod::table) {
+        m_table_steps = table_steps(options.resolution);
+        const auto per_segment = static_cast<std::size_t>(m_table_steps) + 1;
+        m_samples.reserve(n * per_segment);
+        for (std::size_t i = 0; i < n; ++i) {
+            m_runs[i] = {static_cast<int>(m_samples.size()), static_cast<int>(per_segment)};
+            m_segment_length[i] = append_table_samples(
+                curve.segment(static_cast<int>(i)), options.resolution, m_table_steps, m_samples);
+        }
+    } else {
+        m_derivatives.resize(n);
+        // About 6 knots per segment on clicked paths; more only near cusps.
+        m_knots.reserve(n * 8);
+        for (std::size_t i = 0; i < n; ++i) {
+            const Derivative d = derivative_of(curve.segment(static_cast<int>(i)));
+            m_derivatives[i] = d;
+            const std::size_t before = m_knots.size();
+            m_segment_length[i] = append_exact_knots(d, m_knots) * d.unscale;
+            m_runs[i] = {static_cast<int>(before), static_cast<int>(m_knots.size() - before)};
+        }
+        m_live_knots = m_knots.size();
     }
-    m_live_knots = m_knots.size();
-    update_prefix_sums(0);
+    update_prefix_sums(0, static_cast<int>(n) - 1);
 }
 
-void ArcLengthTable::update_prefix_sums(int from) {
+void ArcLengthTable::update_prefix_sums(int first, int last) {
     const int n = segment_count();
-    CompensatedSum s;
-    if (from > 0 && from < n) {
-        const PrefixState& state = m_prefix[static_cast<std::size_t>(from)];
-        s.sum = state.sum;
-        s.carry = state.carry;
+    if (n == 0) {
+        m_total = 0.0;
+        return;
     }
-    for (int i = std::max(from, 0); i < n; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        m_prefix[k] = {s.sum, s.carry};
-        m_segment_start[k] = s.value();
-        s.add(m_segment_length[k]);
+    for (int b = first / block_size; b <= last / block_size; ++b) {
+        CompensatedSum s;
+        for (int i = b * block_size; i < std::min(n, (b + 1) * block_size); ++i) {
+            m_local_start[static_cast<std::size_t>(i)] = s.value();
+            s.add(m_segment_length[static_cast<std::size_t>(i)]);
+        }
+        m_block_length[static_cast<std::size_t>(b)] = s.value();
     }
-    m_total = n > 0 ? s.value() : 0.0;
+    CompensatedSum total;
+    for (std::size_t b = 0; b < m_block_start.size(); ++b) {
+        m_block_start[b] = total.value();
+        total.add(m_block_length[b]);
+    }
+    m_total = total.value();
 }
 
 void ArcLengthTable::rebuild_range(const Curve& curve, int first, int last) {
+    if (m_options.method == ArcLengthMethod::table) {
+        // Every segment has the same number of samples: rewrite them in place.
+        std::vector<double> fresh;
+        for (int i = first; i <= last; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            fresh.clear();
+            m_segment_length[k] =
+                append_table_samples(curve.segment(i), m_options.resolution, m_table_steps, fresh);
+            std::copy(fresh.begin(), fresh.end(),
+                      m_samples.begin() + static_cast<std::ptrdiff_t>(m_runs[k].first));
+        }
+        return;
+    }
     std::vector<Knot> fresh;
     for (int i = first; i <= last; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        const CubicSegment& seg = curve.segment(i);
-        m_derivatives[k] = derivative_of(seg);
+        const Derivative d = derivative_of(curve.segment(i));
+        m_derivatives[k] = d;
         fresh.clear();
-        m_segment_length[k] = append_knots(seg, m_options, fresh);
+        m_segment_length[k] = append_exact_knots(d, fresh) * d.unscale;
         KnotRun& run = m_runs[k];
         const int count = static_cast<int>(fresh.size());
         m_live_knots += fresh.size();
@@ -420,12 +445,13 @@ void ArcLengthTable::update_segments(const Curve& curve, SegmentRange range) {
     const int last = std::min(range.last, segment_count() - 1);
     if (first > last) return;
     rebuild_range(curve, first, last);
-    update_prefix_sums(first);
+    update_prefix_sums(first, last);
 }
 
 double ArcLengthTable::segment_start(int i) const {
     assert(i >= 0 && i < segment_count() && "segment index in range");
-    return m_segment_start[static_cast<std::size_t>(i)];
+    const auto k = static_cast<std::size_t>(i);
+    return m_block_start[k / block_size] + m_local_start[k];
 }
 
 const ArcLengthTable::Knot* ArcLengthTable::find_interval(int i, double r) const {
@@ -550,17 +576,40 @@ CurveParam ArcLengthTable::param_at_distance(double s) const {
     if (n == 0 || !(s > 0.0) || !(m_total > 0.0)) return {0, 0.0};
     if (s >= m_total) return {n - 1, 1.0};
     // The last segment starting at or before s; zero-length segments before it are skipped.
-    const double* start = last_not_above(m_segment_start.data(), m_segment_start.size(), s,
-                                         [](double v) { return v; });
-    const int i = static_cast<int>(start - m_segment_start.data());
-    const double r = s - m_segment_start[static_cast<std::size_t>(i)];
+    const auto identity = [](double v) { return v; };
+    const double* block = last_not_above(m_block_start.data(), m_block_start.size(), s, identity);
+    const std::ptrdiff_t b = block - m_block_start.data();
+    const double rb = s - *block;
+    const double* local_first = m_local_start.data() + b * block_size;
+    const auto in_block = static_cast<std::size_t>(
+        std::min<std::ptrdiff_t>(block_size, segment_count() - b * block_size));
+    const double* local = last_not_above(local_first, in_block, rb, identity);
+    const int i = static_cast<int>(local - m_local_start.data());
+    const double r = rb - *local;
     if (m_options.method == ArcLengthMethod::exact) {
         return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale)};
     }
     // The paper's lookup: bracket, then linear interpolation between the two samples.
-    const Knot& k = *find_interval(i, r);
-    const double sigma = std::clamp((r - k.s) * k.inv_ds, 0.0, 1.0);
-    return {i, k.u + sigma * ((&k + 1)->u - k.u)};
+    const double* samples = m_samples.data() + m_runs[static_cast<std::size_t>(i)].first;
+    const double* below = last_not_above(samples, static_cast<std::size_t>(m_table_steps), r,
+                                         [](double v) { return v; });
+    const int j = static_cast<int>(below - samples);
+    const double ds = below[1] - below[0];
+    const double sigma = ds > 0.0 ? std::clamp((r - below[0]) / ds, 0.0, 1.0) : 0.0;
+    const double u0 = table_u(j);
+    return {i, u0 + sigma * (table_u(j + 1) - u0)};
+}
+
+double ArcLengthTable::table_u(int j) const {
+    return j >= m_table_steps ? 1.0 : j * m_options.resolution;
+}
+
+int ArcLengthTable::table_sample_below(double u) const {
+    int j = std::clamp(static_cast<int>(u / m_options.resolution), 0, m_table_steps - 1);
+    // u / resolution may round across an integer: step to the sample that really brackets u.
+    if (j > 0 && table_u(j) > u) --j;
+    if (j + 1 < m_table_steps && table_u(j + 1) <= u) ++j;
+    return j;
 }
 
 double ArcLengthTable::distance_at_param(CurveParam p) const {
@@ -568,21 +617,25 @@ double ArcLengthTable::distance_at_param(CurveParam p) const {
     if (n == 0) return 0.0;
     assert(p.segment >= 0 && p.segment < n && "segment index in range");
     const auto si = static_cast<std::size_t>(p.segment);
-    if (!(p.u > 0.0)) return m_segment_start[si];
-    if (p.u >= 1.0) return p.segment + 1 < n ? m_segment_start[si + 1] : m_total;
+    const double block = m_block_start[si / block_size];
+    const double local = m_local_start[si];
+    if (!(p.u > 0.0)) return block + local;
+    if (p.u >= 1.0) return p.segment + 1 < n ? segment_start(p.segment + 1) : m_total;
+    if (m_options.method == ArcLengthMethod::table) {
+        const double* samples = m_samples.data() + m_runs[si].first;
+        const int j = table_sample_below(p.u);
+        const double u0 = table_u(j);
+        const double within = (samples[j + 1] - samples[j]) * ((p.u - u0) / (table_u(j + 1) - u0));
+        return block + (local + (samples[j] + within));
+    }
     const KnotRun run = m_runs[si];
     const Knot* first = m_knots.data() + run.first;
     const Knot* last = first + run.count - 1;
     const Knot* k = std::upper_bound(first + 1, last, p.u,
                                      [](double v, const Knot& knot) { return v < knot.u; }) -
                     1;
-    const Knot& next = *(k + 1);
-    if (m_options.method == ArcLengthMethod::exact) {
-        const Derivative& d = m_derivatives[si];
-        return m_segment_start[si] + (k->s + integrate(Speed(d), gl8, k->u, p.u)) * d.unscale;
-    }
-    const double within = (next.s - k->s) * ((p.u - k->u) / (next.u - k->u));
-    return m_segment_start[si] + (k->s + within);
+    const Derivative& d = m_derivatives[si];
+    return block + (local + (k->s + integrate(Speed(d), gl8, k->u, p.u)) * d.unscale);
 }
 
 } // namespace mp

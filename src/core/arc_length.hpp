@@ -38,9 +38,9 @@ struct ArcLengthDerivative {
     double unscale = 1.0;
 };
 
-// One end of a knot interval. Each segment owns a run u_0 = 0 < u_1 < ... < u_m = 1 (both ends
-// stored). exact: interval ends chosen so that an 8-point Gauss-Legendre rule is exact to rounding
-// on every interval; table: the paper's regular u samples.
+// One end of a knot interval of the exact method. Each segment owns a run u_0 = 0 < u_1 < ... <
+// u_m = 1 (both ends stored), the interval ends chosen so that an 8-point Gauss-Legendre rule is
+// exact to rounding on every interval.
 struct ArcLengthKnot {
     double u = 0.0;      // local parameter of the knot
     double s = 0.0;      // distance from the segment start (compensated sum; exact: scaled)
@@ -80,26 +80,28 @@ private:
     using Knot = detail::ArcLengthKnot;
     using Derivative = detail::ArcLengthDerivative;
 
-    // Where a segment's knots live in m_knots: [first, first + count). Runs need not be
+    // Where a segment's knots (exact) or samples (table) live in m_knots / m_samples:
+    // [first, first + count). Runs need not be
     // contiguous or in order: an update that grows a segment's run moves it to the end of m_knots
     // instead of shifting every later segment (the hole is reclaimed by compact_knots()).
     struct KnotRun {
         int first = 0;
         int count = 0;
     };
-    // The running compensated sum at each segment start, kept so that an update resumes it
-    // exactly and gives bitwise the prefix sums of a full rebuild.
-    struct PrefixState {
-        double sum = 0.0;
-        double carry = 0.0;
-    };
-
     // Rebuilds the knots and lengths of segments first..last of `curve`.
     void rebuild_range(const Curve& curve, int first, int last);
     // Rewrites m_knots in segment order without holes.
     void compact_knots();
-    // Recomputes m_segment_start and m_total from segment `from` on.
-    void update_prefix_sums(int from);
+    // Table method: the sample index j in [0, steps) with u_j <= u < u_{j+1}, and u_j itself.
+    int table_sample_below(double u) const;
+    double table_u(int j) const;
+    // Distances at segment starts, in two levels so that an edit does not touch all n of them:
+    // block b of block_size segments starts at m_block_start[b], segment i at
+    // m_block_start[i / block_size] + m_local_start[i]. Both levels are compensated sums; the
+    // extra addition costs at most one rounding of L. Recomputes the local sums of the blocks
+    // holding segments first..last, then every block start (n / block_size additions).
+    static constexpr int block_size = 64;
+    void update_prefix_sums(int first, int last);
     // The knot interval of segment i holding distance r from the segment start (the last knot
     // with knot.s <= r, never the segment's final knot).
     const Knot* find_interval(int i, double r) const;
@@ -108,12 +110,17 @@ private:
 
     ArcLengthOptions m_options;
     std::vector<Derivative> m_derivatives; // size n
-    std::vector<double> m_segment_start;   // prefix sums (compensated), size n
+    std::vector<double> m_local_start;     // distance from the block's start, size n
+    std::vector<double> m_block_start;     // size ceil(n / block_size)
+    std::vector<double> m_block_length;    // size ceil(n / block_size)
     std::vector<double> m_segment_length;  // size n
-    std::vector<PrefixState> m_prefix;     // size n
     std::vector<KnotRun> m_runs;           // size n
-    std::vector<Knot> m_knots;
-    std::size_t m_live_knots = 0; // knots referenced by m_runs (the rest are holes)
+    std::vector<Knot> m_knots;             // exact method
+    std::size_t m_live_knots = 0;          // knots referenced by m_runs (the rest are holes)
+    // Table method: per segment the distances at u = j * resolution, j = 0 .. m_table_steps
+    // (the last at u = 1), m_table_steps + 1 per segment in segment order.
+    std::vector<double> m_samples;
+    int m_table_steps = 0;
     double m_total = 0.0;
 };
 

@@ -119,9 +119,10 @@ TimingSample evaluate(const TrapezoidProfile& p, double t) {
     // exactly 1 even for three values that satisfy eq. 14 only to validate()'s tolerance.
     const double inv_area = 1.0 / area(p);
     if (t < t1) {
-        // Section A (t < t1 implies t1 > 0): s = v t^2 / (2 t1), v(t) = v t / t1.
-        const double rate = v / t1 * inv_area;
-        return {0.5 * rate * t * t, rate * t, rate};
+        // Section A (t < t1 implies t1 > 0): s = v t^2 / (2 t1), v(t) = v t / t1. Through
+        // t / t1 < 1, so that a t1 as small as a denormal cannot overflow s or v (only a).
+        const double ratio = t / t1;
+        return {0.5 * v * ratio * t * inv_area, v * ratio * inv_area, v / t1 * inv_area};
     }
     if (t < t2 || t2 >= 1.0) {
         // Section B: s = v t1 / 2 + v (t - t1). With t2 = 1 it ends the motion; pin s(1) = 1.

@@ -67,8 +67,11 @@ namespace {
 
 // ---- Curve tessellation -------------------------------------------------------------------------
 
-constexpr double pixels_per_vertex = 2.0; // the header's "about one vertex per 2 px"
-constexpr double max_chunk_px = 4096.0;   // longer visible pieces are split (and culled) first
+// Largest distance, in pixels, between the drawn polyline and the true curve. A quarter pixel is
+// below what anti-aliased 2.5 px lines can show.
+constexpr double flatness_px = 0.25;
+constexpr double max_chunk_px = 4096.0; // longer visible pieces are split (and culled) first
+constexpr int max_pieces_per_chunk = 2048;
 constexpr int max_split_depth = 24;
 
 // Polylines in canvas pixels: points of all strips back to back, strip i is
@@ -133,12 +136,15 @@ public:
             add(s, mid, u1, depth + 1);
             return;
         }
-        // Straight segments (linear kind: a = b = 0 exactly) need no inner vertices.
-        const bool straight = s.a == glm::dvec2(0.0) && s.b == glm::dvec2(0.0);
-        const int pieces =
-            straight ? 1
-                     : static_cast<int>(std::clamp(std::ceil(length / pixels_per_vertex), 1.0,
-                                                   max_chunk_px / pixels_per_vertex));
+        // Chord error of n equal pieces of a cubic Bezier with control points b0..b3 (pixels):
+        //   max |Q - polyline| <= max|Q''| / (8 n^2),  max|Q''| <= 6 max(|b0 - 2 b1 + b2|,
+        //   |b1 - 2 b2 + b3|),
+        // so n = ceil(sqrt(0.75 M / flatness)) keeps it within flatness_px. The count follows the
+        // curvature on screen: a straight segment (M = 0) gets one piece, zooming in adds pieces.
+        const double m = std::max(glm::length(hull[0] - 2.0 * hull[1] + hull[2]),
+                                  glm::length(hull[1] - 2.0 * hull[2] + hull[3]));
+        const int pieces = static_cast<int>(std::clamp(std::ceil(std::sqrt(0.75 * m / flatness_px)),
+                                                       1.0, double(max_pieces_per_chunk)));
         for (int i = 0; i <= pieces; ++i) {
             const double u = i == pieces ? u1 : u0 + h * i / pieces;
             m_out.add(glm::vec2(m_view.to_pixels(s.position(u))));
@@ -151,16 +157,15 @@ private:
     Strips& m_out;
 };
 
-// The curve from its first point up to `end` (inclusive), or the whole curve without `end`.
-void tessellate(const Curve& curve, const ViewTransform& view, double pad_px,
-                std::optional<CurveParam> end, Strips& out) {
+// The curve between `from` and `to` (from <= to; both inside the curve's segments).
+void tessellate(const Curve& curve, const ViewTransform& view, double pad_px, CurveParam from,
+                CurveParam to, Strips& out) {
     out.clear();
     Tessellator t(view, pad_px, out);
-    const int n = curve.segment_count();
-    const int last = end ? std::clamp(end->segment, 0, n - 1) : n - 1;
-    for (int i = 0; i <= last; ++i) {
-        const double u1 = end && i == last ? std::clamp(end->u, 0.0, 1.0) : 1.0;
-        t.add(curve.segment(i), 0.0, u1);
+    for (int i = from.segment; i <= to.segment; ++i) {
+        const double u0 = i == from.segment ? from.u : 0.0;
+        const double u1 = i == to.segment ? to.u : 1.0;
+        t.add(curve.segment(i), u0, u1);
     }
 }
 
@@ -379,19 +384,24 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
     if (style.show_grid) draw_grid(painter, m_gl->scratch_points, view, style);
     draw_control_polygon(painter, m_gl->scratch_points, spec, view, style);
 
+    std::optional<MotionSample> ball;
+    if (frame.motion) ball = frame.motion->at(std::clamp(frame.t, 0.0, 1.0));
+
+    // The trace replaces the curve over [0, t] rather than covering it: each part is drawn once,
+    // which halves the fill work of a long trace on llvmpipe.
     const double pad = std::max(style.curve_width_px, style.trace_width_px) + 2.0;
-    if (curve && hermite_ok) {
-        tessellate(*curve, view, pad, std::nullopt, m_gl->strips);
+    const int segments = curve && hermite_ok ? curve->segment_count() : 0;
+    const bool trace = ball && style.show_trace && frame.t > 0.0 && segments > 0;
+    const CurveParam start{0, 0.0}, end{segments - 1, 1.0};
+    if (segments > 0) {
+        const CurveParam split = trace ? ball->param : start;
+        tessellate(*curve, view, pad, split, end, m_gl->strips);
         m_gl->strips.for_each([&](std::span<const glm::vec2> strip) {
             painter.polyline(strip, style.curve_width_px, style.curve);
         });
     }
-
-    std::optional<MotionSample> ball;
-    if (frame.motion) ball = frame.motion->at(std::clamp(frame.t, 0.0, 1.0));
-
-    if (ball && style.show_trace && hermite_ok && frame.t > 0.0 && curve->segment_count() > 0) {
-        tessellate(*curve, view, pad, ball->param, m_gl->strips);
+    if (trace) {
+        tessellate(*curve, view, pad, start, ball->param, m_gl->strips);
         m_gl->strips.for_each([&](std::span<const glm::vec2> strip) {
             painter.polyline(strip, style.trace_width_px, style.trace);
         });

@@ -103,8 +103,11 @@ public:
 
     // Draws into the framebuffer rectangle with lower-left corner `viewport_origin` (GL window
     // coordinates, pixels) and size view.canvas_size. Clears that rectangle to style.background.
-    // Curve tessellation follows pixels (about one vertex per 2 px), not a constant; segments and
-    // points outside the canvas are culled, so cost follows what is visible. When frame.motion is
+    // Curve tessellation follows pixels, not a constant: every piece stays within 0.25 px of the
+    // true curve on screen (a chord-error bound from the second derivative in pixels), so the
+    // vertex count follows on-screen curvature and zoom; segments and points outside the canvas
+    // are culled, so cost follows what is visible. Over [0, t] the trace is drawn instead of the
+    // curve. When frame.motion is
     // given its curve is drawn (it must be built from frame.scene); otherwise the curve is built
     // from frame.scene.curve for this call. A Hermite spec whose tangent count differs from its
     // point count draws points only (no curve, no tangents) instead of breaking a precondition.

@@ -3,6 +3,11 @@
 // in canvas pixels (origin top-left, y down, pixel centres at +0.5). Primitives are recorded on
 // the CPU in call order, then flush() uploads them in one buffer and draws them in that order
 // with the shaders of shaders/ (line, disc, rect). Used by CanvasRenderer and PlotRenderer.
+//
+// Every primitive is one quad: four vertices carrying the same attributes, the shaders telling
+// the corners apart by the low bits of gl_VertexID, drawn with a shared index pattern. Not
+// instancing: Mesa's draw module (llvmpipe) runs its whole vertex pipeline once per instance, which
+// made 10 000 instanced segments cost ~20 ms where the same quads as plain triangles cost ~2 ms.
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -55,16 +60,16 @@ public:
     // box), depth/stencil test and face culling enables, polygon mode, clear colour.
     void flush(glm::ivec2 viewport_origin, glm::ivec2 size, const glm::vec4* background = nullptr);
 
-    // Number of instances recorded and not yet flushed (tests and budgets).
-    std::size_t pending_instances() const;
+    // Number of quads recorded and not yet flushed (tests and budgets).
+    std::size_t pending_quads() const;
 
 private:
     Painter() = default;
-    enum class Kind { strip, pairs, discs, rects };
+    enum class Kind { lines, discs, rects };
     struct Command {
         Kind kind;
         std::size_t first_float; // offset into m_data, in floats
-        int instances;
+        int quads;
         float width;
         glm::vec4 color;
     };

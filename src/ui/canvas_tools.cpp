@@ -48,7 +48,13 @@ double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b, double* alo
     return glm::length(p - (a + f * ab));
 }
 
-bool tangents_in_step(const CurveSpec& c) { return c.tangents.size() == c.points.size(); }
+// Tangents are kept in step with the points when the curve is Hermite, or when it has some
+// (kept from an earlier Hermite life, so switching back finds them). A curve that never had
+// tangents gets none, so switching to Hermite later makes the finite-difference defaults.
+bool tangents_in_step(const CurveSpec& c) {
+    return c.tangents.size() == c.points.size() &&
+           (c.kind == CurveKind::hermite || !c.tangents.empty());
+}
 
 // The Bezier control points of a power-basis cubic: the segment lies in their convex hull, so
 // their bounding box rejects far segments without sampling.
@@ -442,7 +448,9 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
     m_index = index;
     m_selected = index;
     m_grab_offset = glm::dvec2(0.0);
-    m_moved = true;
+    // The pen waits for the drag threshold before it turns the click into a smooth anchor; the
+    // other kinds' new point simply follows the pointer.
+    m_moved = m_drag != Drag::bezier_pen;
     m_done_text = "Added point " + std::to_string(index) + " at " + fmt_point(at);
     result.message = info_message(m_done_text);
 }

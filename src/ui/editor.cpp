@@ -636,8 +636,10 @@ void Editor::draw_modals() {
         m_open_confirm = false;
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    m_confirm_visible = false;
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr,
                                ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+        m_confirm_visible = true;
         const char* before = m_pending == Pending::quit        ? "quitting"
                              : m_pending == Pending::new_scene ? "starting a new scene"
                                                                : "opening another scene";

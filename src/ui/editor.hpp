@@ -91,6 +91,8 @@ public:
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
     bool modal_open() const;
     bool recovery_offered() const { return m_recovery.has_value(); }
+    // True while the "save changes before ...?" question is on screen.
+    bool asking_to_save() const { return m_confirm_visible; }
 
 private:
     enum class Pending { none, new_scene, open, quit };
@@ -154,6 +156,7 @@ private:
     bool m_quit = false;
     Pending m_pending = Pending::none;
     bool m_open_confirm = false;
+    bool m_confirm_visible = false;
     bool m_open_shortcuts = false;
     bool m_open_about = false;
     std::optional<Autosave::Recovery> m_recovery;

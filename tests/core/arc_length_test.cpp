@@ -370,6 +370,46 @@ TEST(ArcLength, UpdateAfterMovingAPointEqualsAFullRebuild) {
     }
 }
 
+TEST(ArcLength, LongCurvesAcrossPrefixBlocks) {
+    // 200 segments: distances at segment starts are kept per block of 64; updates recompute one
+    // block and the block starts. Lookups across block boundaries stay monotone and exact, and an
+    // update still equals a full rebuild bitwise.
+    const CurveSpec spec = test::random_walk(CurveKind::catmull_rom, 200, 23);
+    Curve curve(spec);
+    ArcLengthTable table(curve, {});
+    EXPECT_LE(relative_length_error(curve, table), length_tolerance);
+    const InversionError e = inversion_error(curve, table, 1000, 8);
+    EXPECT_LE(e.max_error, smooth_tolerance) << "at s = " << e.at_s;
+    CurveParam previous{0, 0.0};
+    for (int i = 1; i < table.segment_count(); ++i) {
+        EXPECT_LT(table.segment_start(i - 1), table.segment_start(i));
+        double v = table.segment_start(i);
+        for (int j = 0; j < 8; ++j)
+            v = std::nextafter(v, 0.0);
+        for (int j = 0; j < 16; ++j, v = std::nextafter(v, table.total_length())) {
+            const CurveParam p = table.param_at_distance(v);
+            ASSERT_TRUE(not_after(previous, p)) << "s = " << v;
+            previous = p;
+        }
+    }
+    CurveSpec moved = spec;
+    for (int k : {3, 63, 64, 65, 130, 200}) {
+        moved.points[static_cast<std::size_t>(k)] += glm::dvec2(12.0, 9.5);
+        const SegmentRange range = segments_touched_by_point(moved, k);
+        curve.update_segments(moved, range);
+        table.update_segments(curve, range);
+        const ArcLengthTable full(Curve(moved), {});
+        ASSERT_EQ(table.total_length(), full.total_length()) << "point " << k;
+        for (int i = 0; i < full.segment_count(); ++i) {
+            ASSERT_EQ(table.segment_start(i), full.segment_start(i)) << "point " << k;
+        }
+        for (int j = 0; j <= 500; ++j) {
+            const double s = full.total_length() * j / 500.0;
+            ASSERT_EQ(table.param_at_distance(s).u, full.param_at_distance(s).u) << "point " << k;
+        }
+    }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The paper's table method
 

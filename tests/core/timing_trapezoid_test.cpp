@@ -179,6 +179,22 @@ TEST(TimingTrapezoid, NoDivisionByZeroWithoutAccelerationOrDeceleration) {
     }
 }
 
+TEST(TimingTrapezoid, DenormalPhaseLengthsKeepSAndVFinite) {
+    // t1 = 1e-310: v / t1 overflows, but s and v must not.
+    const TrapezoidProfile p = solve_trapezoid(1e-310, 0.5, 0.0, TrapezoidParameter::v).value();
+    for (double t : {0.0, 5e-311, 1e-310, 0.25, 1.0}) {
+        const TimingSample x = evaluate(p, t);
+        EXPECT_TRUE(std::isfinite(x.s) && x.s >= 0.0 && x.s <= 1.0) << t << ": " << x.s;
+        EXPECT_TRUE(std::isfinite(x.v) && x.v >= 0.0) << t << ": " << x.v;
+    }
+    const SineConstantProfile q{1e-310, 0.5};
+    for (double t : {0.0, 5e-311, 1e-310, 0.25, 1.0}) {
+        const TimingSample x = evaluate(q, t);
+        EXPECT_TRUE(std::isfinite(x.s) && x.s >= 0.0 && x.s <= 1.0) << t << ": " << x.s;
+        EXPECT_TRUE(std::isfinite(x.v) && x.v >= 0.0) << t << ": " << x.v;
+    }
+}
+
 TEST(TimingTrapezoid, OrderErrorNamesT1AndTheValidRange) {
     const Expected<TrapezoidProfile> r = solve_trapezoid(0.9, 0.8, 0.0, TrapezoidParameter::v);
     ASSERT_FALSE(r);

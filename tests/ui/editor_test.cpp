@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include <cmath>
@@ -22,9 +23,10 @@ protected:
     test::TempDir dir;
     ImGuiHarness ui;
 
-    // Window pixel of a canvas point given in fractions of the canvas.
+    // Window pixel of a canvas point given in fractions of the canvas (whole pixels: ImGui
+    // floors the mouse position).
     static glm::dvec2 canvas_at(const Editor& e, double fx, double fy) {
-        return e.canvas_origin() + e.canvas_size() * glm::dvec2(fx, fy);
+        return glm::floor(e.canvas_origin() + e.canvas_size() * glm::dvec2(fx, fy));
     }
     static glm::dvec2 scene_at(const Editor& e, glm::dvec2 window_px) {
         return e.view().to_scene(window_px - e.canvas_origin());
@@ -222,7 +224,7 @@ TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
     ui.frames(dirty, 2);
     EXPECT_FALSE(dirty.should_quit());
     EXPECT_TRUE(dirty.modal_open());
-    EXPECT_TRUE(ImGui::IsPopupOpen("Unsaved changes"));
+    EXPECT_TRUE(dirty.asking_to_save());
 }
 
 TEST_F(EditorTest, ARecoveryCopyIsOfferedOnStart) {
@@ -232,7 +234,8 @@ TEST_F(EditorTest, ARecoveryCopyIsOfferedOnStart) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
     EXPECT_TRUE(e.recovery_offered());
-    EXPECT_TRUE(ImGui::IsPopupOpen("Recover unsaved work?"));
+    EXPECT_TRUE(e.modal_open());
+    EXPECT_TRUE(e.document().scene().curve.points.empty()) << "nothing restored unasked";
 }
 
 TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
