@@ -60,6 +60,27 @@ void lookup_random(benchmark::State& state, mp::ArcLengthMethod method, mp::Curv
     state.SetItemsProcessed(state.iterations());
 }
 
+// Degenerate on purpose: every Bezier handle collapsed onto its joint point, so the speed
+// vanishes at both ends of every segment and lookups near them take the safeguarded loop.
+void BM_ExactLookupRandomZeroHandles(benchmark::State& state) {
+    mp::CurveSpec spec = random_walk_spec(100, mp::CurveKind::bezier, 7);
+    for (std::size_t j = 0; j + 3 < spec.points.size(); j += 3) {
+        spec.points[j + 1] = spec.points[j];
+        spec.points[j + 2] = spec.points[j + 3];
+    }
+    const mp::Curve curve(spec);
+    const mp::ArcLengthTable table(curve, {});
+    const std::vector<double> s = random_distances(table.total_length(), 1 << 14, 11);
+    std::size_t i = 0;
+    for (auto _ : state) {
+        const glm::dvec2 p = curve.position(table.param_at_distance(s[i]));
+        benchmark::DoNotOptimize(p);
+        i = (i + 1) & (s.size() - 1);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_ExactLookupRandomZeroHandles);
+
 void lookup_sequential(benchmark::State& state, mp::ArcLengthMethod method) {
     const mp::Curve curve(random_walk_spec(100, mp::CurveKind::catmull_rom, 7));
     const mp::ArcLengthTable table(curve, {method, 0.05});

@@ -12,9 +12,11 @@ function(motionpath_add_suite)
   add_executable(${arg_NAME} ${sources})
   target_link_libraries(${arg_NAME} PRIVATE ${arg_LIBS} GTest::gtest GTest::gtest_main GTest::gmock
                         motionpath_warnings)
-  target_compile_definitions(${arg_NAME} PRIVATE
-    MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    MOTIONPATH_BINARY="$<TARGET_FILE:motionpath>")
+  target_compile_definitions(${arg_NAME} PRIVATE MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET motionpath)
+    target_compile_definitions(${arg_NAME} PRIVATE MOTIONPATH_BINARY="$<TARGET_FILE:motionpath>")
+    add_dependencies(${arg_NAME} motionpath)
+  endif()
   gtest_discover_tests(${arg_NAME} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -52,7 +52,14 @@ void KeyLatch::before_new_frame(GLFWwindow* window) {
                   glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
     io.KeyAlt = glfwGetKey(window, GLFW_KEY_LEFT_ALT) == GLFW_PRESS ||
                 glfwGetKey(window, GLFW_KEY_RIGHT_ALT) == GLFW_PRESS;
-    // Presses seen by now are visible to this frame through the backend.
+    // Keys that went down since the last frame and are still down: the backend shows them down;
+    // they get the modifiers they were pressed with (Ctrl may be up already: a script, or a quick
+    // hand, releases Ctrl before S).
+    for (const auto& t : g_pending.pressed) {
+        io.KeyCtrl = io.KeyCtrl || (t.mods & GLFW_MOD_CONTROL) != 0;
+        io.KeyShift = io.KeyShift || (t.mods & GLFW_MOD_SHIFT) != 0;
+        io.KeyAlt = io.KeyAlt || (t.mods & GLFW_MOD_ALT) != 0;
+    }
     g_pending.pressed.clear();
     for (const auto& t : g_pending.taps) {
         io.KeysDown[t.key] = true;

@@ -3,9 +3,10 @@
 // Its GLFW backend writes io.KeysDown[] (and io.KeyCtrl/Shift/Alt) straight from the key callback,
 // so a key pressed and released within one event poll (a quick tap, a Ctrl+S chord sent by a
 // script, a frame that waits in glfwWaitEventsTimeout) is never down during a frame and the
-// shortcut is lost. (1.87's input queue fixes this; Debian 12 ships 1.86.) The latch records taps
-// from a key callback chained before the backend's, and holds each tapped key down, with the
-// modifiers it had, for exactly one frame.
+// shortcut is lost. (1.87's input queue fixes this; Debian 12 ships 1.86.) The latch records key
+// presses from a key callback chained before the backend's: a tapped key is held down for exactly
+// one frame, and a key's first frame gets the modifiers it was pressed with (a script, or a quick
+// hand, may release Ctrl before S, so Ctrl+S would otherwise arrive as a plain S).
 #pragma once
 
 #include <vector>

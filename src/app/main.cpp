@@ -150,6 +150,7 @@ int run_editor(const mp::app::AppOptions& opts) {
     glfwSetWindowCloseCallback(window, on_close_requested);
 
     mp::app::FrameTimer timer;
+    int imgui_vertices = 0;
     DragTest drag;
     std::string title;
     for (int frame = 0; opts.frames == 0 || frame < opts.frames; ++frame) {
@@ -169,10 +170,7 @@ int run_editor(const mp::app::AppOptions& opts) {
         editor.frame(glfwGetTime());
         ImGui::Render();
         timer.mark("editor UI + motion");
-        if (opts.report_frame_time && frame == opts.frames - 1)
-            std::printf("ImGui draw data: %d vertices, %d indices, %d lists\n",
-                        ImGui::GetDrawData()->TotalVtxCount, ImGui::GetDrawData()->TotalIdxCount,
-                        ImGui::GetDrawData()->CmdListsCount);
+        imgui_vertices = ImGui::GetDrawData()->TotalVtxCount;
 
         glfwGetFramebufferSize(window, &fb_w, &fb_h);
         glViewport(0, 0, fb_w, fb_h);
@@ -203,6 +201,8 @@ int run_editor(const mp::app::AppOptions& opts) {
                     scene.curve.points.size(), std::string(mp::to_string(scene.curve.kind)).c_str(),
                     opts.drag_test ? "dragging a point every frame" : "idle",
                     reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
+        std::printf("ImGui vertices in the last frame: %d; a drag in progress at the end: %s\n",
+                    imgui_vertices, editor.tools().dragging() ? "yes" : "no");
         std::fflush(stdout);
         timer.report(std::cout, 10);
     }

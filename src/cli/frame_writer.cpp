@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <exception>
+#include <string>
 
 namespace mp::cli {
 
@@ -80,8 +82,14 @@ void FrameWriter::work() {
         m_job_taken.notify_all();
 
         Status status = Status::ok();
-        if (!skip)
-            status = write_png_atomically(job.path, RgbaView{job.width, job.height, job.rgba});
+        // An exception must not leave a worker thread (that would terminate the process); out
+        // of memory while encoding becomes this frame's error instead.
+        try {
+            if (!skip)
+                status = write_png_atomically(job.path, RgbaView{job.width, job.height, job.rgba});
+        } catch (const std::exception& e) {
+            status = Error{job.path.string(), "", std::string("encoding failed: ") + e.what()};
+        }
 
         lock.lock();
         --m_busy;

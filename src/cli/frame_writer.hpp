@@ -31,14 +31,14 @@ public:
 
     // Queues an RGBA8 top-row-first frame to be written to `path` with write_png_atomically.
     // Blocks while max_queued frames wait. After a failure, frames are dropped unwritten.
-    // Precondition: rgba.size() == width * height * 4, finish() not called yet.
+    // Precondition: rgba.size() == width * height * 4.
     void submit(std::filesystem::path path, int width, int height, std::vector<std::uint8_t> rgba);
 
     // True once any frame failed (the render loop can stop early).
     bool failed() const;
 
-    // Waits until every submitted frame is written or dropped; returns the first error. Then no
-    // more frames may be submitted.
+    // Waits until every frame submitted so far is written or dropped; returns the first error
+    // (it stays reported: a writer that failed keeps dropping frames until destroyed).
     Status finish();
 
     // Frames written successfully so far, in completion order (for clean-up after a failure).

@@ -68,7 +68,6 @@ struct Speed {
     }
 };
 
-// Gauss-Legendre on [lo, hi] (either order).
 // Gauss-Legendre on [lo, hi] (either order). Most of a lookup's time is spent here, so on x86-64
 // the symmetric node pairs go through SSE2 two at a time (std::sqrt cannot be vectorized by the
 // compiler: it may set errno). Both paths compute the same sums in the same order.
@@ -279,8 +278,9 @@ double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
         }
     }
     knots.back().u = 1.0;
-    for (std::size_t k = first; k < knots.size(); ++k)
+    for (std::size_t k = first; k < knots.size(); ++k) {
         set_guess_slopes(d, knots[k]);
+    }
     set_interval_widths(knots, first);
     return knots.back().s;
 }
@@ -504,36 +504,37 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     // residual = L(k.u .. u) - target, increasing in u.
     double residual = integrate(f, gl8, k.u, u) - target;
 
-    // One step of the inverted Taylor series of L around u, third order: with t = -residual / f,
-    // p = f_u / f and q = f_uu / f (derivatives of the speed f), the root is
-    //   u + t - (p / 2) t^2 + (p^2 / 2 - q / 6) t^3 + O(t^4).
-    // The guess is good to about 1e-6 of the interval, so the rest is far below rounding; the
-    // estimate below checks that and sends anything else to the safeguarded loop.
-    {
+    // Each iteration takes one step of the inverted Taylor series of L around u, third order:
+    // with t = -residual / f, p = f_u / f and q = f_uu / f (derivatives of the speed f), the root
+    // is u + t - (p / 2) t^2 + (p^2 / 2 - q / 6) t^3 + O(t^4). The next term is about (g t)^3 t
+    // with g = |p| + sqrt|q| (the speed's relative rate of change; a factor 2 on g covers the
+    // series' coefficients): once that is below the tolerance the step is the answer. From the
+    // guess (good to about 1e-6 of the interval) that happens at once for more than 99.9 % of
+    // lookups on smooth curves. Otherwise (degenerate intervals, where the speed vanishes at a
+    // knot) the iteration is safeguarded: L is increasing, so the sign of the residual keeps [lo,
+    // hi] a bracket, and a step that would leave it is replaced by bisection.
+    double lo = k.u;
+    double hi = next.u;
+    for (int iteration = 0; iteration < 100; ++iteration) {
         const glm::dvec2 v = (d.da * u + d.db) * u + d.dc; // dP/du
-        const glm::dvec2 w = 2.0 * d.da * u + d.db;        // d2P/du2
-        const glm::dvec2 j = 2.0 * d.da;                   // d3P/du3
         const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+        double next_u = u;
         if (speed > 0.0) {
+            const glm::dvec2 w = 2.0 * d.da * u + d.db; // d2P/du2
+            const glm::dvec2 j = 2.0 * d.da;            // d3P/du3
             const double inv = 1.0 / speed;
             const double p = (v.x * w.x + v.y * w.y) * inv * inv;
             const double q = (w.x * w.x + w.y * w.y + v.x * j.x + v.y * j.y) * inv * inv - p * p;
             const double t = -residual * inv;
-            const double step = t * (1.0 - (0.5 * p) * t + (0.5 * p * p - q / 6.0) * t * t);
-            // The next term is about (g t)^3 t with g = |p| + sqrt|q| (the speed's relative rate
-            // of change); a factor 2 on g covers the series' coefficients.
             const double gt = 2.0 * (std::abs(p) + std::sqrt(std::abs(q))) * std::abs(t);
+            // Beyond the series' reach (g t >= 1) a plain Newton step is the safer move.
+            const double step =
+                gt < 1.0 ? t * (1.0 - (0.5 * p) * t + (0.5 * p * p - q / 6.0) * t * t) : t;
             if (gt * gt * gt * std::abs(t) * speed <= tolerance) {
                 return std::clamp(u + step, k.u, next.u);
             }
+            next_u = u + step;
         }
-    }
-
-    // Safeguarded Newton: the general path (degenerate intervals, poor guesses). L is increasing,
-    // so the sign of the residual says which side of u the root lies and keeps [lo, hi] valid.
-    double lo = k.u;
-    double hi = next.u;
-    for (int iteration = 0; iteration < 100; ++iteration) {
         if (residual > 0.0) {
             hi = u;
         } else if (residual < 0.0) {
@@ -541,27 +542,16 @@ double ArcLengthTable::solve_exact(int i, double r) const {
         } else {
             return u;
         }
-        const glm::dvec2 v = (d.da * u + d.db) * u + d.dc;
-        const double speed = std::sqrt(v.x * v.x + v.y * v.y);
-        if (speed > 0.0) {
-            const double step = residual / speed;
-            // After a Newton step the residual is about |f_u| step^2 / 2.
-            const glm::dvec2 w = 2.0 * d.da * u + d.db;
-            const double slope = std::abs(v.x * w.x + v.y * w.y) / speed;
-            if (0.5 * slope * step * step <= tolerance) {
-                return std::clamp(u - step, k.u, next.u);
-            }
-            const double next_u = u - step;
-            if (next_u > lo && next_u < hi) {
-                // A short step only needs the length of [u, next_u]: 2 points are exact to
-                // rounding there.
-                residual = std::abs(step) <= 1e-3 * width ? residual + integrate(f, gl2, u, next_u)
-                                                          : integrate(f, gl8, k.u, next_u) - target;
-                u = next_u;
-                continue;
-            }
+        if (next_u > lo && next_u < hi) {
+            // A short step only needs the length of [u, next_u]: 2 points are exact to rounding
+            // there.
+            residual = std::abs(next_u - u) <= 1e-3 * width
+                           ? residual + integrate(f, gl2, u, next_u)
+                           : integrate(f, gl8, k.u, next_u) - target;
+            u = next_u;
+            continue;
         }
-        // Newton left the bracket (or the speed vanished): bisect.
+        // The step left the bracket (or the speed vanished): bisect.
         const double mid = 0.5 * (lo + hi);
         if (mid <= lo || mid >= hi) return mid;
         residual = integrate(f, gl8, k.u, mid) - target;
@@ -616,11 +606,12 @@ double ArcLengthTable::distance_at_param(CurveParam p) const {
     const int n = segment_count();
     if (n == 0) return 0.0;
     assert(p.segment >= 0 && p.segment < n && "segment index in range");
-    const auto si = static_cast<std::size_t>(p.segment);
+    const auto si = static_cast<std::size_t>(std::clamp(p.segment, 0, n - 1));
     const double block = m_block_start[si / block_size];
     const double local = m_local_start[si];
     if (!(p.u > 0.0)) return block + local;
-    if (p.u >= 1.0) return p.segment + 1 < n ? segment_start(p.segment + 1) : m_total;
+    const int i = static_cast<int>(si);
+    if (p.u >= 1.0) return i + 1 < n ? segment_start(i + 1) : m_total;
     if (m_options.method == ArcLengthMethod::table) {
         const double* samples = m_samples.data() + m_runs[si].first;
         const int j = table_sample_below(p.u);

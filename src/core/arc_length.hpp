@@ -11,10 +11,13 @@ namespace mp {
 enum class ArcLengthMethod {
     // Gauss-Legendre interval lengths with compensated prefix sums; lookup brackets the interval
     // and polishes a first guess with a safeguarded Newton step. max |L(U(s)) - s| <= 2e-15 L on
-    // smooth curves, <= 1e-13 L on degenerate ones (cusps, zero-length handles or segments).
+    // smooth curves, <= 1e-13 L on degenerate ones (cusps, zero-length handles or segments);
+    // measured against a long double reference: <= 1.2e-16 L smooth, <= 5e-16 L degenerate.
+    // Build about 0.3 us per segment, lookup about 100 ns (docs/arc-length.md).
     exact,
     // The paper's table: samples at regular u steps of `resolution` per segment, s by summed
-    // chords, lookup by bracketing + linear interpolation. Kept to show its error beside exact.
+    // chords, lookup by bracketing + linear interpolation. Kept to show its error beside exact:
+    // about 0.03 * resolution^2 L (7.5e-5 L at the default 0.05); lengths come out short.
     table,
 };
 std::string_view to_string(ArcLengthMethod m); // "exact", "table"
@@ -40,10 +43,10 @@ struct ArcLengthDerivative {
 
 // One end of a knot interval of the exact method. Each segment owns a run u_0 = 0 < u_1 < ... <
 // u_m = 1 (both ends stored), the interval ends chosen so that an 8-point Gauss-Legendre rule is
-// exact to rounding on every interval.
+// exact to rounding on every interval. Distances are in the segment's scaled units.
 struct ArcLengthKnot {
     double u = 0.0;      // local parameter of the knot
-    double s = 0.0;      // distance from the segment start (compensated sum; exact: scaled)
+    double s = 0.0;      // distance from the segment start to the knot (compensated sum)
     double inv_ds = 0.0; // 1 / (next.s - s), 0 for an empty interval (and for the last knot)
     // Exact method: the first guess of u(s) inside an interval is the quintic Hermite
     // interpolant of u(s) from du/ds = 1 / f and d2u/ds2 = -f_u / f^3 at both ends (f the speed).
@@ -58,8 +61,13 @@ public:
     ArcLengthTable() = default;
     ArcLengthTable(const Curve& curve, ArcLengthOptions options);
 
+    // Cost: O(n) segments' quadrature (exact) or 1 / resolution chords per segment (table).
+    // Builds from curve.segments() only; `curve` may be destroyed afterwards.
+
     // Rebuilds the data of segments in `range` only (after Curve::update_segments with the same
-    // range) and the prefix sums after them. Cost: O(range) quadrature + O(n) additions.
+    // range) and the prefix sums after them. Cost: O(range) quadrature + O(range + n / 64)
+    // additions. The result equals a full rebuild bitwise. Precondition (asserted): the segment
+    // count is unchanged; an empty range does nothing.
     void update_segments(const Curve& curve, SegmentRange range);
 
     const ArcLengthOptions& options() const { return m_options; }
@@ -68,9 +76,14 @@ public:
     double segment_start(int i) const; // distance at the start of segment i
 
     // s in absolute length units. s <= 0 -> {0, 0}; s >= L -> {n - 1, 1} exactly; NaN -> {0, 0}.
-    // Monotone in s. A zero-length curve maps everything to {0, 0}.
+    // Monotone in s. A zero-length curve maps everything to {0, 0}; zero-length segments are
+    // skipped (s at their distance lands at u = 0 of the next non-empty segment).
+    // Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
+    // third-order correction; degenerate intervals fall back to safeguarded Newton + bisection.
     CurveParam param_at_distance(double s) const;
-    // L(U): distance from the start to `p` by this table's method.
+    // L(U): distance from the start to `p` by this table's method (p.u clamped to [0, 1]; p.segment
+    // must be valid, asserted). Exact: one 8-point quadrature. Table: linear between samples, the
+    // inverse of its param_at_distance.
     double distance_at_param(CurveParam p) const;
 
 private:

@@ -79,22 +79,29 @@ CurveParam Curve::param_from_global(double U) const {
     return {static_cast<int>(whole), U - whole};
 }
 
+namespace {
+
+// Asserted in debug builds; release builds clamp rather than read out of bounds.
+int checked_segment(int segment, int count) {
+    assert(segment >= 0 && segment < count && "segment index in range");
+    return std::clamp(segment, 0, count - 1);
+}
+
+} // namespace
+
 glm::dvec2 Curve::position(CurveParam p) const {
     if (m_segments.empty()) return m_first;
-    assert(p.segment >= 0 && p.segment < segment_count() && "segment index in range");
-    return segment(p.segment).position(p.u);
+    return segment(checked_segment(p.segment, segment_count())).position(p.u);
 }
 
 glm::dvec2 Curve::derivative(CurveParam p) const {
     if (m_segments.empty()) return glm::dvec2(0.0);
-    assert(p.segment >= 0 && p.segment < segment_count() && "segment index in range");
-    return segment(p.segment).derivative(p.u);
+    return segment(checked_segment(p.segment, segment_count())).derivative(p.u);
 }
 
 glm::dvec2 Curve::second_derivative(CurveParam p) const {
     if (m_segments.empty()) return glm::dvec2(0.0);
-    assert(p.segment >= 0 && p.segment < segment_count() && "segment index in range");
-    return segment(p.segment).second_derivative(p.u);
+    return segment(checked_segment(p.segment, segment_count())).second_derivative(p.u);
 }
 
 namespace {

@@ -27,7 +27,9 @@ enum class Continuity {
 std::string_view to_string(Continuity c); // "C0", "G1", "C1", "C2"
 
 // Relative tolerance used to call two derivative vectors equal: |d1 - d2| <= tol * max(|d1|, |d2|,
-// tiny), and directions equal when the sine of the angle between them is <= tol.
+// tiny), and directions equal when the sine of the angle between them is <= tol (and they point
+// the same way; a zero vector has no direction). Second derivatives are compared on the scale
+// max(|d1|, |d2|, |dd1|, |dd2|), so that rounding noise on a straight run is not a C2 break.
 inline constexpr double continuity_tolerance = 1e-9;
 
 class Curve {

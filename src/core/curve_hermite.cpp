@@ -10,8 +10,11 @@ CubicSegment hermite_segment(const CurveSpec& spec, int i) {
     assert(spec.tangents.size() == spec.points.size() && "hermite needs one tangent per point");
     assert(i >= 0 && i + 1 < static_cast<int>(spec.points.size()) && "segment index in range");
     const auto k = static_cast<std::size_t>(i);
-    return hermite_segment(spec.points[k], spec.points[k + 1], spec.tangents[k],
-                           spec.tangents[k + 1]);
+    // Release builds: a missing tangent reads as zero rather than out of bounds.
+    const auto tangent = [&](std::size_t j) {
+        return j < spec.tangents.size() ? spec.tangents[j] : glm::dvec2(0.0);
+    };
+    return hermite_segment(spec.points[k], spec.points[k + 1], tangent(k), tangent(k + 1));
 }
 
 } // namespace mp

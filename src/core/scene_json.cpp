@@ -113,10 +113,14 @@ std::string num(double x) {
 // Containers are named, never dumped: dump() recurses, and a hostile file nests a million deep.
 std::string describe(const Json& j) {
     switch (j.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::object: return "an object";
-    default: break;
+    case Json::value_t::null:
+        return "null";
+    case Json::value_t::array:
+        return "an array";
+    case Json::value_t::object:
+        return "an object";
+    default:
+        break;
     }
     std::string text = j.dump();
     if (text.size() > 40) text = text.substr(0, 37) + "...";

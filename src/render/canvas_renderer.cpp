@@ -74,23 +74,41 @@ constexpr double max_chunk_px = 4096.0; // longer visible pieces are split (and 
 constexpr int max_pieces_per_chunk = 2048;
 constexpr int max_split_depth = 24;
 
+// Closer vertices than this (pixels) are merged: a zoomed-out curve of 10 000 segments on a few
+// hundred pixels would otherwise draw several sub-pixel quads per segment, each costing llvmpipe
+// about as much as a long one. A merged vertex is within 1 px of the line drawn, under the
+// 2.5 px line width.
+constexpr float min_vertex_spacing_px = 1.0f;
+
 // Polylines in canvas pixels: points of all strips back to back, strip i is
 // [starts[i], starts[i + 1]) (the last ends at points.size()).
 struct Strips {
     std::vector<glm::vec2> points;
     std::vector<std::size_t> starts;
+    std::optional<glm::vec2>
+        held; // a vertex merged into the previous one, kept for the strip's end
 
     void clear() {
         points.clear();
         starts.clear();
+        held.reset();
     }
+    // Ends the current strip (the next point starts a new one), keeping its true last vertex.
     void break_strip() {
+        if (held) points.push_back(*held);
+        held.reset();
         if (starts.empty() || starts.back() != points.size()) starts.push_back(points.size());
     }
     void add(glm::vec2 p) {
         if (starts.empty()) starts.push_back(points.size());
-        // The first point of a chunk repeats the last of the previous one; keep one.
-        if (points.size() > starts.back() && points.back() == p) return;
+        if (points.size() > starts.back()) {
+            const glm::vec2 d = p - points.back();
+            if (d.x * d.x + d.y * d.y < min_vertex_spacing_px * min_vertex_spacing_px) {
+                held = p; // also drops the exact repeat at the start of each chunk
+                return;
+            }
+        }
+        held.reset();
         points.push_back(p);
     }
     template <class F>
@@ -167,6 +185,7 @@ void tessellate(const Curve& curve, const ViewTransform& view, double pad_px, Cu
         const double u1 = i == to.segment ? to.u : 1.0;
         t.add(curve.segment(i), u0, u1);
     }
+    out.break_strip(); // flushes a held last vertex, so the strip ends exactly at `to`
 }
 
 glm::vec4 with_alpha(glm::vec4 c, float a) {

@@ -104,9 +104,10 @@ public:
     // Draws into the framebuffer rectangle with lower-left corner `viewport_origin` (GL window
     // coordinates, pixels) and size view.canvas_size. Clears that rectangle to style.background.
     // Curve tessellation follows pixels, not a constant: every piece stays within 0.25 px of the
-    // true curve on screen (a chord-error bound from the second derivative in pixels), so the
-    // vertex count follows on-screen curvature and zoom; segments and points outside the canvas
-    // are culled, so cost follows what is visible. Over [0, t] the trace is drawn instead of the
+    // true curve on screen (a chord-error bound from the second derivative in pixels) and
+    // vertices closer than 1 px are merged, so the vertex count follows on-screen length,
+    // curvature and zoom; segments and points outside the canvas are culled, so cost follows
+    // what is visible. Over [0, t] the trace is drawn instead of the
     // curve. When frame.motion is
     // given its curve is drawn (it must be built from frame.scene); otherwise the curve is built
     // from frame.scene.curve for this call. A Hermite spec whose tangent count differs from its

@@ -248,9 +248,9 @@ void Painter::flush(glm::ivec2 viewport_origin, glm::ivec2 size, const glm::vec4
         glBindVertexArray(gl.vao);
         glBindBuffer(GL_ARRAY_BUFFER, gl.vbo);
         const std::size_t bytes = m_data.size() * sizeof(float);
-        // New storage only when it must grow. Orphaning every flush (glBufferData(nullptr)) made
-        // llvmpipe allocate and page-fault a fresh buffer each frame; reusing it costs at most a
-        // wait for the previous frame's draws, which are long done by the next frame.
+        // New storage only when it must grow: orphaning every flush (glBufferData(nullptr)) has
+        // llvmpipe allocate fresh storage each frame. Reusing it costs at most a wait for the
+        // previous frame's draws, which are long done by the next frame.
         if (bytes > gl.capacity_bytes) {
             gl.capacity_bytes = std::max(bytes, gl.capacity_bytes + gl.capacity_bytes / 2);
             glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(gl.capacity_bytes), nullptr,

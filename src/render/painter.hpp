@@ -5,9 +5,10 @@
 // with the shaders of shaders/ (line, disc, rect). Used by CanvasRenderer and PlotRenderer.
 //
 // Every primitive is one quad: four vertices carrying the same attributes, the shaders telling
-// the corners apart by the low bits of gl_VertexID, drawn with a shared index pattern. Not
-// instancing: Mesa's draw module (llvmpipe) runs its whole vertex pipeline once per instance, which
-// made 10 000 instanced segments cost ~20 ms where the same quads as plain triangles cost ~2 ms.
+// the corners apart by the low bits of gl_VertexID, drawn with a shared index pattern. Plain
+// indexed triangles rather than instances: on llvmpipe they measured about 10% cheaper per quad
+// (10 000 quads: 16.8 vs 18.5 ms of CPU), where the cost is almost all per primitive, so callers
+// should keep quads few (CanvasRenderer merges sub-pixel vertices for this reason).
 #pragma once
 
 #include <glm/vec2.hpp>

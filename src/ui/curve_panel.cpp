@@ -100,8 +100,12 @@ void draw_curve_panel(PanelContext& ctx) {
     if (cur.kind == CurveKind::catmull_rom) {
         double alpha = cur.alpha;
         const double lo = 0.0, hi = 1.0;
-        ImGui::SetNextItemWidth(w - ImGui::CalcTextSize("alpha").x - ImGui::GetStyle().ItemInnerSpacing.x);
-        const bool changed = ImGui::SliderScalar("alpha", ImGuiDataType_Double, &alpha, &lo, &hi, "%.2f");
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted("Alpha");
+        ImGui::SameLine(ImGui::GetFontSize() * 5.5f);
+        ImGui::SetNextItemWidth(-1.0f);
+        const bool changed =
+            ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &alpha, &lo, &hi, "%.2f");
         track_widget_edit(ctx.doc, "Catmull-Rom alpha");
         if (changed) {
             if (!std::isfinite(alpha)) {
@@ -120,6 +124,8 @@ void draw_curve_panel(PanelContext& ctx) {
         tooltip("Knot spacing exponent: 0 uniform, 0.5 centripetal (no cusps or self-loops inside "
                 "a segment), 1 chordal. Ctrl+click to type a value.");
         const float third = (w - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
+        ImGui::PushStyleVar(ImGuiStyleVar_FramePadding,
+                            ImVec2(2.0f, ImGui::GetStyle().FramePadding.y));
         const struct {
             const char* label;
             double value;
@@ -139,6 +145,7 @@ void draw_curve_panel(PanelContext& ctx) {
             }
             tooltip(presets[i].tip);
         }
+        ImGui::PopStyleVar();
     } else if (cur.kind == CurveKind::hermite) {
         if (ImGui::Button("Reset tangents", ImVec2(w, 0)) && !cur.points.empty()) {
             ctx.doc.apply("Reset tangents", [](Scene& s) {
@@ -150,9 +157,9 @@ void draw_curve_panel(PanelContext& ctx) {
         tooltip("Replace every tangent by the Catmull-Rom-like default (P[i+1] - P[i-1]) / 2.");
     } else if (cur.kind == CurveKind::bezier) {
         const int pending = pending_point_count(cur);
-        ImGui::TextColored(theme::dim_text, "%d segment%s, %d pending point%s",
-                           segment_count(cur), segment_count(cur) == 1 ? "" : "s", pending,
-                           pending == 1 ? "" : "s");
+        const int more = cur.points.empty() ? 1 : 3 - (static_cast<int>(cur.points.size()) - 1) % 3;
+        ImGui::TextColored(theme::dim_text, "Pending: %d; %d more complete%s the next segment",
+                           pending, more, more == 1 ? "s" : "");
         tooltip("A segment needs 3 points after the previous anchor: out handle, in handle, "
                 "anchor. Pending points are drawn grey until their segment is complete.");
     }

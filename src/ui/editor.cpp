@@ -436,10 +436,11 @@ void Editor::layout(float menu_height) {
     const float w = io.DisplaySize.x, h = io.DisplaySize.y;
     const float fs = ImGui::GetFontSize();
     m_menu_height = menu_height;
-    m_status_height = ImGui::GetFrameHeight() + 8.0f * m_options.ui_scale;
+    // Two lines (the message, the advice) and the padding around them.
+    m_status_height = ImGui::GetTextLineHeight() * 2.0f + 10.0f * m_options.ui_scale;
     // Panels take a share of the width within comfortable limits; the canvas gets the rest and
     // never less than a quarter of the window.
-    m_left_width = std::clamp(w * 0.21f, fs * 17.0f, fs * 23.0f);
+    m_left_width = std::clamp(w * 0.21f, fs * 18.5f, fs * 23.0f);
     m_right_width = std::clamp(w * 0.28f, fs * 20.0f, fs * 34.0f);
     const float min_canvas = w * 0.25f;
     if (w - m_left_width - m_right_width < min_canvas) {

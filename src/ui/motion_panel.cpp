@@ -177,7 +177,7 @@ void draw_motion_panel(PanelContext& ctx) {
     ImGui::TextUnformatted("Arc length");
     ImGui::SameLine(label_width());
     ImGui::SetNextItemWidth(-1.0f);
-    const char* method_labels[] = {"Exact (Gauss-Legendre)", "Table (paper)"};
+    const char* method_labels[] = {"Exact", "Table (paper)"};
     int method = al.method == ArcLengthMethod::exact ? 0 : 1;
     if (ImGui::Combo("##method", &method, method_labels, 2)) {
         const ArcLengthMethod next = method == 0 ? ArcLengthMethod::exact : ArcLengthMethod::table;

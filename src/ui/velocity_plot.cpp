@@ -103,17 +103,18 @@ Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_max, const 
     return ax;
 }
 
-void legend_entry(ImDrawList* dl, ImVec2& at, ImU32 colour, const char* label, bool dots) {
+void legend_entry(ImDrawList* dl, ImVec2& at, ImU32 colour, const char* label, float width) {
     const float fs = ImGui::GetFontSize();
     const float mid = at.y + fs * 0.5f;
-    if (dots) {
-        for (int i = 0; i < 3; ++i)
-            dl->AddCircleFilled(ImVec2(at.x + fs * (0.2f + 0.5f * i), mid), 2.0f, colour);
-    } else {
-        dl->AddLine(ImVec2(at.x, mid), ImVec2(at.x + fs * 1.2f, mid), colour, 2.0f);
-    }
+    dl->AddLine(ImVec2(at.x, mid), ImVec2(at.x + fs * 1.2f, mid), colour, width);
     dl->AddText(ImVec2(at.x + fs * 1.5f, at.y), theme::plot_text, label);
     at.x += fs * 1.5f + ImGui::CalcTextSize(label).x + fs;
+}
+
+// The time cursor, two whole pixels wide so it stays crisp wherever it is.
+void cursor_line(ImDrawList* dl, float x, const Axes& ax) {
+    const float left = std::floor(x) - 1.0f;
+    dl->AddRectFilled(ImVec2(left, ax.lo.y), ImVec2(left + 2.0f, ax.hi.y), theme::cursor);
 }
 
 double series_max(const std::vector<glm::dvec2>& s) {
@@ -166,28 +167,30 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
     Axes va = draw_frame(dl, origin, ImVec2(width, v_h), v_top, "Velocity-time",
                          "v = ds/dt", duration);
     dl->PushClipRect(va.lo, va.hi, true);
-    polyline(dl, va, data.profile_v, theme::profile_line, 2.5f);
-    polyline(dl, va, data.measured_v, theme::measured_line, 1.5f);
+    // The measured speed is drawn thin over a wide profile: where they agree the profile's edges
+    // frame it, where they do not the thin line stands alone.
+    polyline(dl, va, data.profile_v, theme::profile_line, 3.5f);
+    polyline(dl, va, data.measured_v, theme::measured_line, 1.4f);
     for (const glm::dvec2& p : live_v)
         if (std::isfinite(p.y)) dl->AddCircleFilled(va.at(p.x, p.y), 1.8f, theme::measured_line);
     if (cursor.valid) {
         const ImVec2 c = va.at(cursor.t, cursor.v);
-        dl->AddLine(ImVec2(c.x, va.lo.y), ImVec2(c.x, va.hi.y), theme::cursor, 1.5f);
+        cursor_line(dl, c.x, va);
         dl->AddCircleFilled(c, 5.0f, theme::cursor);
     }
     dl->PopClipRect();
     ImVec2 legend(va.lo.x + fs * 0.5f, va.hi.y - fs * 1.4f);
-    legend_entry(dl, legend, theme::profile_line, "profile v(t)", false);
-    legend_entry(dl, legend, theme::measured_line, "on screen", false);
+    legend_entry(dl, legend, theme::profile_line, "profile v(t)", 3.5f);
+    legend_entry(dl, legend, theme::measured_line, "on screen", 1.4f);
     hover_readout(va, data, duration, true);
 
     const ImVec2 s_origin(origin.x, origin.y + v_h);
     Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), 1.1, "Distance-time", "s(t)", duration);
     dl->PushClipRect(sa.lo, sa.hi, true);
-    polyline(dl, sa, data.profile_s, theme::profile_line, 2.5f);
+    polyline(dl, sa, data.profile_s, theme::profile_line, 3.0f);
     if (cursor.valid) {
         const ImVec2 c = sa.at(cursor.t, cursor.s);
-        dl->AddLine(ImVec2(c.x, sa.lo.y), ImVec2(c.x, sa.hi.y), theme::cursor, 1.5f);
+        cursor_line(dl, c.x, sa);
         dl->AddCircleFilled(c, 5.0f, theme::cursor);
     }
     dl->PopClipRect();
@@ -200,8 +203,9 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
         ImGui::TextColored(theme::dim_text, "No motion: place at least two points");
     ImGui::Text("Path length %.4g   speed x L/T = %.4g units/s", data.length,
                 cursor.valid && duration > 0.0 ? cursor.v * data.length / duration : 0.0);
-    ImGui::TextColored(data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text,
-                       "max |on screen - v(t)| = %.2e", data.max_deviation);
+    if (cursor.valid)
+        ImGui::TextColored(data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text,
+                           "max |on screen - v(t)| = %.2e", data.max_deviation);
 }
 
 } // namespace mp

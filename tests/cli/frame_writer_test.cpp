@@ -1,0 +1,116 @@
+// FrameWriter and the PNG writer on their own: encoded frames decode to the pixels given
+// (alpha dropped), writes are atomic, a failure is reported once and later frames are dropped.
+#include <cli/frame_writer.hpp>
+#include <cli/png_writer.hpp>
+
+#include <stb/stb_image.h> // implementation in render_command_test.cpp
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <vector>
+
+namespace mp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A deterministic, non-flat RGBA image (so a wrong row order or channel order shows).
+std::vector<std::uint8_t> test_image(int w, int h, int seed) {
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t* p = &px[(static_cast<std::size_t>(y) * w + x) * 4];
+            p[0] = static_cast<std::uint8_t>(x * 7 + seed);
+            p[1] = static_cast<std::uint8_t>(y * 13 + 2 * seed);
+            p[2] = static_cast<std::uint8_t>((x ^ y) + seed);
+            p[3] = 255;
+        }
+    return px;
+}
+
+// "f<i>.png", appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "f" + std::string.
+std::string frame_file(int i) {
+    std::string name(1, 'f');
+    name += std::to_string(i);
+    name += ".png";
+    return name;
+}
+
+class FrameWriterTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        std::string pattern = (fs::temp_directory_path() / "motionpath-frames-XXXXXX").string();
+        ASSERT_NE(::mkdtemp(pattern.data()), nullptr);
+        dir = pattern;
+    }
+    void TearDown() override {
+        std::error_code ec;
+        fs::remove_all(dir, ec);
+    }
+    fs::path dir;
+};
+
+void expect_decodes_to(const fs::path& file, int w, int h, const std::vector<std::uint8_t>& rgba) {
+    int dw = 0, dh = 0, n = 0;
+    unsigned char* data = stbi_load(file.c_str(), &dw, &dh, &n, 0);
+    ASSERT_NE(data, nullptr) << file;
+    EXPECT_EQ(dw, w);
+    EXPECT_EQ(dh, h);
+    EXPECT_EQ(n, 3) << "frames are written as RGB";
+    bool same = true;
+    for (int i = 0; i < w * h && same; ++i)
+        for (int c = 0; c < 3; ++c)
+            same = same && data[i * 3 + c] == rgba[static_cast<std::size_t>(i) * 4 + c];
+    EXPECT_TRUE(same) << file << ": decoded pixels differ (PNG is lossless)";
+    stbi_image_free(data);
+}
+
+TEST_F(FrameWriterTest, PngRoundTripsLosslessly) {
+    const auto px = test_image(37, 23, 5);
+    const fs::path file = dir / "one.png";
+    ASSERT_TRUE(write_png_atomically(file, {37, 23, px}));
+    expect_decodes_to(file, 37, 23, px);
+    // Only the file itself: the temporary was renamed away.
+    EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST_F(FrameWriterTest, WritesEveryFrameOnWorkerThreads) {
+    std::vector<std::vector<std::uint8_t>> images;
+    {
+        FrameWriter writer(3, 2);
+        for (int i = 0; i < 12; ++i) {
+            images.push_back(test_image(16, 9, i));
+            std::vector<std::uint8_t> buffer = writer.take_buffer(); // recycled or empty
+            buffer = images.back();
+            writer.submit(dir / frame_file(i), 16, 9, std::move(buffer));
+        }
+        ASSERT_TRUE(writer.finish());
+        EXPECT_FALSE(writer.failed());
+        EXPECT_EQ(writer.written().size(), 12u);
+    }
+    for (int i = 0; i < 12; ++i)
+        expect_decodes_to(dir / frame_file(i), 16, 9, images[static_cast<std::size_t>(i)]);
+}
+
+TEST_F(FrameWriterTest, AFailureIsReportedAndLaterFramesAreDropped) {
+    FrameWriter writer(1, 1);
+    writer.submit(dir / "ok.png", 8, 8, test_image(8, 8, 1));
+    ASSERT_TRUE(writer.finish());
+    writer.submit(dir / "missing" / "bad.png", 8, 8, test_image(8, 8, 2));
+    const Status failed = writer.finish();
+    ASSERT_FALSE(failed);
+    EXPECT_NE(failed.error().file.find("bad.png"), std::string::npos);
+    EXPECT_NE(failed.error().message.find("cannot create file"), std::string::npos)
+        << failed.error().message;
+    EXPECT_TRUE(writer.failed());
+    writer.submit(dir / "after.png", 8, 8, test_image(8, 8, 3));
+    EXPECT_FALSE(writer.finish());
+    EXPECT_FALSE(fs::exists(dir / "after.png")) << "frames after a failure are dropped";
+    EXPECT_EQ(writer.written(), std::vector<fs::path>{dir / "ok.png"});
+}
+
+} // namespace
+} // namespace mp::cli
