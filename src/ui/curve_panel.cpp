@@ -158,8 +158,10 @@ void draw_curve_panel(PanelContext& ctx) {
     } else if (cur.kind == CurveKind::bezier) {
         const int pending = pending_point_count(cur);
         const int more = cur.points.empty() ? 1 : 3 - (static_cast<int>(cur.points.size()) - 1) % 3;
-        ImGui::TextColored(theme::dim_text, "Pending: %d; %d more complete%s the next segment",
-                           pending, more, more == 1 ? "s" : "");
+        ImGui::PushStyleColor(ImGuiCol_Text, theme::dim_text);
+        ImGui::TextWrapped("%d pending; %d more point%s complete%s the next segment", pending, more,
+                           more == 1 ? "" : "s", more == 1 ? "s" : "");
+        ImGui::PopStyleColor();
         tooltip("A segment needs 3 points after the previous anchor: out handle, in handle, "
                 "anchor. Pending points are drawn grey until their segment is complete.");
     }

@@ -162,33 +162,34 @@ void Editor::do_save(const std::filesystem::path& path) {
     if (m_pending != Pending::none) continue_pending();
 }
 
-void Editor::do_export_csv(const std::filesystem::path& path) {
+void Editor::export_samples_csv(const std::filesystem::path& path) {
     const Motion* m = motion();
     if (m == nullptr) {
         say(error_message("Nothing to export: the scene has no valid motion"));
         return;
     }
-    // The paper's loop (steps 1-5) at 200 steps, the last sample exactly at t = 1.
-    std::string csv = "t,time_s,s,u,x,y,v\n";
+    // The paper's loop (steps 1-5) at 200 steps, the last sample exactly at t = 1, in the format
+    // of `motionpath sample` (header t,s,u,x,y,v; %.17g), so both exports read the same.
+    std::string csv = "t,s,u,x,y,v\n";
     MotionStepper stepper(*m, 200);
     char line[256];
     while (!stepper.done()) {
         const MotionSample s = stepper.next();
-        std::snprintf(line, sizeof line, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", s.t,
-                      s.t * m->duration(), s.s, s.param.global(), s.position.x, s.position.y, s.v);
+        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.t, s.s,
+                      s.param.global(), s.position.x, s.position.y, s.v);
         csv += line;
     }
     if (Status st = write_file_atomically(path, csv); !st)
         say(error_message("Export failed: " + st.error().describe()));
     else
-        say(info_message("Exported 201 samples to " + path.string()));
+        say(info_message("Exported 201 samples (t, s, u, x, y, v) to " + path.string()));
 }
 
 void Editor::on_file_chosen(const std::filesystem::path& path) {
     switch (m_file_dialog.purpose()) {
     case FileDialog::Purpose::open: open_file(path); break;
     case FileDialog::Purpose::save_as: do_save(path); break;
-    case FileDialog::Purpose::export_csv: do_export_csv(path); break;
+    case FileDialog::Purpose::export_csv: export_samples_csv(path); break;
     case FileDialog::Purpose::export_png:
         // Two frames later, so the closing dialog is not in the picture.
         m_screenshot_path = path;
@@ -319,6 +320,7 @@ void Editor::fit_view() {
     const glm::dvec2 size = glm::max(m_canvas_size * m_fb_scale, glm::dvec2(1.0));
     m_view = ViewTransform::fit(b.lo, b.hi, size, 48.0 * pixel_scale());
     m_fit_pending = false;
+    m_view_is_fit = true;
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -460,8 +462,10 @@ void Editor::layout(float menu_height) {
     if (m_fit_pending && m_built_revision == m_doc.revision()) {
         fit_view();
     } else if (fb_size != m_view.canvas_size) {
-        // Resizing keeps the centre and the zoom: the scene does not jump under the user.
-        m_view.canvas_size = fb_size;
+        // Until the user pans or zooms, the view follows the window and keeps the curve framed;
+        // after that, resizing keeps their centre and zoom so nothing jumps under them.
+        if (m_view_is_fit) fit_view();
+        else m_view.canvas_size = fb_size;
     }
 }
 
@@ -539,6 +543,7 @@ void Editor::draw_canvas_window() {
     CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
     if (r.message) say(std::move(*r.message));
     if (r.edit_committed) on_edit_committed();
+    if (r.view_changed) m_view_is_fit = false;
 
     // Overlays: the pointer's scene position, zoom, and a hint on an empty board.
     ImDrawList* dl = ImGui::GetWindowDrawList();

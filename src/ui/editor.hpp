@@ -57,6 +57,10 @@ public:
     // the current scene as it was and says why in the status bar.
     void open_file(const std::filesystem::path& path);
 
+    // File > Export samples CSV: 201 samples of the motion (the paper's loop, t = i / 200), in the
+    // format of `motionpath sample`. The outcome goes to the status bar.
+    void export_samples_csv(const std::filesystem::path& path);
+
     // Window close and File > Quit: asks first when there are unsaved changes.
     void request_quit();
     bool should_quit() const { return m_quit; }
@@ -103,7 +107,6 @@ private:
     void continue_pending();
     void do_new();
     void do_save(const std::filesystem::path& path);
-    void do_export_csv(const std::filesystem::path& path);
     void on_file_chosen(const std::filesystem::path& path);
     void on_edit_committed();
     void fit_view();
@@ -153,6 +156,7 @@ private:
     double m_now = 0.0;
     bool m_started = false;
     bool m_fit_pending = true;
+    bool m_view_is_fit = false; // the view is a fit the user has not panned or zoomed since
     bool m_quit = false;
     Pending m_pending = Pending::none;
     bool m_open_confirm = false;

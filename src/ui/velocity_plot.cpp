@@ -201,7 +201,7 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
         ImGui::Text("t = %.3f   s = %.3f   v = %.3f", cursor.t, cursor.s, cursor.v);
     else
         ImGui::TextColored(theme::dim_text, "No motion: place at least two points");
-    ImGui::Text("Path length %.4g   speed x L/T = %.4g units/s", data.length,
+    ImGui::Text("Path length %.4g   speed v L / T = %.4g units/s", data.length,
                 cursor.valid && duration > 0.0 ? cursor.v * data.length / duration : 0.0);
     if (cursor.valid)
         ImGui::TextColored(data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text,

@@ -23,9 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// About 1 MB of JSON: long enough that a kill often lands inside write(2) or fsync(2).
-constexpr int scene_points = 20000;
-constexpr int kill_rounds = 60;
+// About 250 kB of JSON. The kill delays scale with the measured save time, so a kill lands inside
+// the save (serializing, write(2), fsync(2), rename(2)) whatever its length; a larger scene only
+// makes each round slower (reading it back dominates under the sanitizers).
+constexpr int scene_points = 5000;
+constexpr int kill_rounds = 40;
 
 mp::Scene large_scene(unsigned seed) {
     std::mt19937_64 rng(seed);

@@ -582,9 +582,10 @@ TEST(ReliabilityBadInput, NotJson) {
         EXPECT_TRUE(refused(text, "")) << text;
 }
 
-// Nesting deep enough that recursive code would exhaust the stack (8 MiB), within the size limit.
+// Nesting deep enough that recursive code exhausts the 8 MiB stack (serializing 100 000 nested
+// arrays recursively did, at about 75 000 frames), well within the size limit.
 TEST(ReliabilityBadInput, DeeplyNestedJson) {
-    for (std::size_t depth : {1000u, 100000u, 1000000u}) {
+    for (std::size_t depth : {1000u, 250000u}) {
         const std::string arrays = std::string(depth, '[') + std::string(depth, ']');
         EXPECT_TRUE(refused(arrays, "")) << depth << " nested arrays";
         std::string objects;

@@ -12,6 +12,8 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace mp {
 namespace {
@@ -211,6 +213,35 @@ TEST_F(EditorTest, OpeningABadFileKeepsTheCurrentScene) {
     EXPECT_NE(e.status().message().text.find("nan.json"), std::string::npos);
 }
 
+TEST_F(EditorTest, ExportsTheMotionAsSamplesFromFirstToLastPoint) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.6));
+    ui.click(e, canvas_at(e, 0.5, 0.3));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    e.export_samples_csv(dir / "samples.csv");
+    std::ifstream in(dir / "samples.csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(line, "t,s,u,x,y,v");
+    std::vector<std::vector<double>> rows;
+    while (std::getline(in, line)) {
+        std::vector<double> row;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
+        ASSERT_EQ(row.size(), 6u) << line;
+        rows.push_back(row);
+    }
+    ASSERT_EQ(rows.size(), 201u);
+    const auto& pts = e.document().scene().curve.points;
+    EXPECT_EQ(rows.front()[0], 0.0);
+    EXPECT_EQ(rows.front()[3], pts.front().x);
+    EXPECT_EQ(rows.back()[0], 1.0);
+    EXPECT_EQ(rows.back()[3], pts.back().x) << "the ball ends on the last point, exactly";
+    EXPECT_EQ(rows.back()[4], pts.back().y);
+    for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i][1], rows[i - 1][1]) << i;
+}
+
 TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
     Editor clean(test::test_options(dir.path()));
     ui.frames(clean, 2);
@@ -250,6 +281,55 @@ TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
     const Expected<Scene> copy = read_scene_file(dir / "recovery.json", SceneReadOptions{false});
     ASSERT_TRUE(copy) << copy.error().describe();
     EXPECT_EQ(*copy, e.document().scene());
+}
+
+TEST_F(EditorTest, ResizingRelayoutsAndKeepsTheCurveFramedUntilTheUserMovesTheView) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    for (double f : {0.1, 0.5, 0.9}) ui.click(e, canvas_at(e, f, 0.5 + 0.3 * (f - 0.5)));
+    ui.tap(e, 'F'); // fit
+    const glm::dvec2 old_size = e.canvas_size();
+    ImGui::GetIO().DisplaySize = ImVec2(1000.0f, 700.0f);
+    ui.frames(e, 2);
+    EXPECT_LT(e.canvas_size().x, old_size.x);
+    EXPECT_LT(e.canvas_size().y, old_size.y);
+    EXPECT_LE(e.plot_origin().x + e.plot_size().x, 1000.0 + 1e-9);
+    for (const glm::dvec2& p : e.document().scene().curve.points) {
+        const glm::dvec2 w = e.scene_to_window(p) - e.canvas_origin();
+        EXPECT_GE(w.x, 0.0);
+        EXPECT_LE(w.x, e.canvas_size().x);
+        EXPECT_GE(w.y, 0.0);
+        EXPECT_LE(w.y, e.canvas_size().y);
+    }
+    // After a pan the user's view stays put when the window changes.
+    const glm::dvec2 c = canvas_at(e, 0.5, 0.2);
+    ui.move(c);
+    ui.frame(e);
+    ui.button(2, true);
+    ui.frame(e);
+    ui.move(c + glm::dvec2(40.0, 0.0));
+    ui.frame(e);
+    ui.button(2, false);
+    ui.frame(e);
+    const ViewTransform panned = e.view();
+    ImGui::GetIO().DisplaySize = ImVec2(1200.0f, 760.0f);
+    ui.frames(e, 2);
+    EXPECT_EQ(e.view().center, panned.center);
+    EXPECT_EQ(e.view().pixels_per_unit, panned.pixels_per_unit);
+}
+
+TEST_F(EditorTest, HiDpiFramebufferMapsClicksThroughTheScale) {
+    ImGui::GetIO().DisplayFramebufferScale = ImVec2(2.0f, 2.0f);
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    EXPECT_EQ(e.view().canvas_size, e.canvas_size() * 2.0) << "the view is in framebuffer pixels";
+    const glm::dvec2 at = canvas_at(e, 0.4, 0.6);
+    ui.click(e, at);
+    ASSERT_EQ(e.document().scene().curve.points.size(), 1u);
+    const glm::dvec2 expected = e.view().to_scene((at - e.canvas_origin()) * 2.0);
+    expect_near(e.document().scene().curve.points[0], expected, 0.05);
+    expect_near(e.scene_to_window(e.document().scene().curve.points[0]), at, 0.05);
+    ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
 }
 
 // Degenerate scenes: every number the plots show stays finite.

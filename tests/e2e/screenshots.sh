@@ -1,0 +1,159 @@
+#!/usr/bin/env bash
+# Makes the pictures of docs/user-guide.md from the real editor: starts motionpath under Xvfb
+# (its own display unless DISPLAY works), builds each curve kind with xdotool clicks and drags as
+# a user would, plays each motion profile, and writes cropped, palette-reduced PNGs (each well
+# under 150 KB) to docs/images/.
+#   usage: tests/e2e/screenshots.sh [MOTIONPATH_BINARY] [OUTPUT_DIR]
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/../.." && pwd)
+# shellcheck source=e2e_lib.sh
+source "$here/e2e_lib.sh"
+
+bin=${1:-$root/build/release/motionpath}
+out=${2:-$root/docs/images}
+[ -x "$bin" ] || { echo "no editor at $bin (build it first)" >&2; exit 2; }
+mkdir -p "$out"
+
+xvfb_pid=
+if [ -z "${DISPLAY:-}" ] || ! xdpyinfo >/dev/null 2>&1; then
+    for n in $(seq 140 160); do
+        [ -e "/tmp/.X11-unix/X$n" ] || [ -e "/tmp/.X$n-lock" ] && continue
+        Xvfb ":$n" -screen 0 1600x1000x24 -nolisten tcp >/dev/null 2>&1 &
+        xvfb_pid=$!
+        export DISPLAY=":$n"
+        for _ in $(seq 50); do xdpyinfo >/dev/null 2>&1 && break; sleep 0.1; done
+        break
+    done
+fi
+e2e_require
+work=$(mktemp -d)
+finish() {
+    e2e_cleanup
+    rm -rf "$work"
+    [ -n "$xvfb_pid" ] && kill "$xvfb_pid" 2>/dev/null
+    return 0
+}
+trap finish EXIT
+
+# save NAME [CROP [EXTRA]]: the window (or a crop WxH+X+Y of it) as docs/images/NAME.png; EXTRA
+# are more ImageMagick options (a resize).
+save() {
+    local name=$1 crop=${2:-} extra=${3:-}
+    e2e_shot "$work/raw.png"
+    local args=()
+    [ -n "$crop" ] && args+=(-crop "$crop" +repage)
+    # shellcheck disable=SC2206
+    [ -n "$extra" ] && args+=($extra)
+    convert "$work/raw.png" "${args[@]}" -strip +dither -colors 160 -define png:compression-level=9 \
+        "$out/$name.png"
+    echo "$out/$name.png: $(($(stat -c %s "$out/$name.png") / 1024)) KB"
+}
+
+# A scene variant of demo.json: scene NAME PYTHON-EXPRESSIONS-ON-s
+scene() {
+    python3 - "$root/assets/scenes/demo.json" "$work/$1.json" "$2" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+exec(sys.argv[3])
+json.dump(s, open(sys.argv[2], "w"), indent=1)
+PY
+}
+
+# Every run gets a fresh editor (and a fresh state dir, so no recovery question appears).
+run() {
+    e2e_cleanup
+    e2e_init
+    e2e_start "$bin" "$@" --window-size 1280x800
+}
+quit() { kill "$E2E_PID" 2>/dev/null || true; wait "$E2E_PID" 2>/dev/null || true; E2E_PID=; }
+
+# The button panel and the drawing board (the plots are left out of the curve pictures).
+board="925x600+0+22"
+# Canvas points for the clicked curves, as fractions of the window.
+pts=("0.28 0.70" "0.36 0.35" "0.47 0.58" "0.56 0.28" "0.66 0.62")
+
+# 1. Overview: the demo scene playing.
+run "$root/assets/scenes/demo.json"
+e2e_key space
+sleep 1.6
+e2e_key space
+save overview "" "-resize 90%"
+quit
+
+# 2. Linear, then Catmull-Rom through the same clicked points, then a point inserted on it.
+run "$work/linear.json"
+e2e_key 1
+for p in "${pts[@]}"; do read -r x y < <(e2e_at $p); e2e_click "$x" "$y"; done
+save curve-linear "$board"
+e2e_key 2
+save curve-catmull-rom "$board"
+quit
+
+# 3. Bezier with the pen: a corner, a smooth anchor (click-drag), two more clicks.
+run "$work/bezier.json"
+e2e_key 3
+read -r x y < <(e2e_at 0.28 0.70); e2e_click "$x" "$y"
+read -r x y < <(e2e_at 0.43 0.33); read -r x2 y2 < <(e2e_at 0.50 0.24); e2e_drag "$x" "$y" "$x2" "$y2"
+read -r x y < <(e2e_at 0.60 0.40); e2e_click "$x" "$y"
+read -r x y < <(e2e_at 0.67 0.68); e2e_click "$x" "$y"
+read -r x y < <(e2e_at 0.55 0.74); e2e_click "$x" "$y" # a pending out handle
+save curve-bezier "$board"
+quit
+
+# 4. Hermite: click the points, then drag a tangent out of the middle one (shot mid-drag).
+run "$work/hermite.json"
+e2e_key 4
+for p in "0.30 0.66" "0.46 0.36" "0.64 0.62"; do read -r x y < <(e2e_at $p); e2e_click "$x" "$y"; done
+read -r x y < <(e2e_at 0.46 0.36)
+xdotool mousemove --window "$E2E_WIN" "$x" "$y"; sleep 0.15; xdotool mousedown 1; sleep 0.1
+for i in 1 2 3 4 5 6; do xdotool mousemove --window "$E2E_WIN" $((x + 22 * i)) $((y + 6 * i)); sleep 0.05; done
+sleep 0.3
+save hermite-tangent "$board"
+xdotool mouseup 1
+sleep 0.3
+quit
+
+# 5. The motion profiles, each played to about the middle: controls and plots side by side.
+profile_shot() { # name scene
+    run "$work/$2.json"
+    e2e_key space
+    sleep 1.7
+    e2e_key space
+    e2e_shot "$work/raw.png"
+    convert "$work/raw.png" \( -clone 0 -crop 272x560+0+22 +repage \) \
+        \( -clone 0 -crop 355x560+925+22 +repage \) -delete 0 +append -strip +dither -colors 160 \
+        "$out/$1.png"
+    echo "$out/$1.png: $(($(stat -c %s "$out/$1.png") / 1024)) KB"
+    quit
+}
+scene profile-sine "s['motion'] = {'profile': 'sine', 'duration': 4.0}"
+scene profile-sine-constant "s['motion'].update(profile='sine-constant', k1=0.3, k2=0.6)"
+scene profile-trapezoid "s['motion'] = {'profile': 'trapezoid', 't1': 0.25, 'v': 1.5, 'derived': 't2', 'duration': 4.0}"
+profile_shot profile-sine profile-sine
+profile_shot profile-sine-constant profile-sine-constant
+profile_shot profile-trapezoid profile-trapezoid
+
+# 6. Reading the velocity graph: the paper's coarse table against the exact arc length.
+scene table-coarse "s['motion']['arc_length'] = {'method': 'table', 'resolution': 0.25}"
+for which in table-coarse; do
+    run "$work/$which.json"
+    e2e_key space
+    sleep 2.2
+    e2e_key space
+    save velocity-graph-table "355x770+925+22"
+    quit
+done
+run "$root/assets/scenes/demo.json"
+e2e_key space
+sleep 2.2
+e2e_key space
+save velocity-graph-exact "355x770+925+22"
+quit
+
+# 7. A bad file: the status bar says why and the editor carries on.
+printf '{"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e999, 2]]}}' >"$work/broken.json"
+run "$work/broken.json"
+save status-bad-file "1280x44+0+756"
+quit
+echo "done: $out"
