@@ -22,10 +22,12 @@ struct Stats {
 Stats stats(std::vector<double> v) {
     Stats s;
     if (v.empty()) return s;
-    for (double x : v) s.mean += x;
+    for (double x : v)
+        s.mean += x;
     s.mean /= static_cast<double>(v.size());
     std::sort(v.begin(), v.end());
-    s.p95 = v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(v.size())))];
+    s.p95 =
+        v[std::min(v.size() - 1, static_cast<std::size_t>(0.95 * static_cast<double>(v.size())))];
     s.max = v.back();
     return s;
 }
@@ -63,16 +65,16 @@ void FrameTimer::report(std::ostream& out, int warm_up) const {
     out << line << "measure (ms/frame)                       mean      p95      max\n";
     auto row = [&](const std::string& name, auto get) {
         std::vector<double> v;
-        for (std::size_t i = skip; i < m_frames.size(); ++i) v.push_back(get(m_frames[i]));
+        for (std::size_t i = skip; i < m_frames.size(); ++i)
+            v.push_back(get(m_frames[i]));
         const Stats s = stats(std::move(v));
         std::snprintf(line, sizeof line, "%-40s %8.3f %8.3f %8.3f\n", name.c_str(), s.mean, s.p95,
                       s.max);
         out << line;
     };
     for (std::size_t p = 0; p < m_phase_names.size(); ++p)
-        row("  " + m_phase_names[p] + " (main thread CPU)", [p](const Frame& f) {
-            return p < f.phase_ms.size() ? f.phase_ms[p] : 0.0;
-        });
+        row("  " + m_phase_names[p] + " (main thread CPU)",
+            [p](const Frame& f) { return p < f.phase_ms.size() ? f.phase_ms[p] : 0.0; });
     row("frame (main thread CPU)", [](const Frame& f) { return f.thread_ms; });
     row("frame (process CPU, all threads)", [](const Frame& f) { return f.process_ms; });
     row("frame (wall)", [](const Frame& f) { return f.wall_ms; });

@@ -23,7 +23,9 @@ Pending g_pending;
 
 } // namespace
 
-void KeyLatch::install(GLFWwindow* window) { glfwSetKeyCallback(window, &KeyLatch::on_key); }
+void KeyLatch::install(GLFWwindow* window) {
+    glfwSetKeyCallback(window, &KeyLatch::on_key);
+}
 
 void KeyLatch::on_key(GLFWwindow*, int key, int, int action, int mods) {
     if (key < 0 || key >= 512) return;

@@ -158,8 +158,10 @@ int run_editor(const mp::app::AppOptions& opts) {
         // measured mode run flat out.
         const bool busy = opts.frames > 0 || editor.playback().playing() ||
                           ImGui::IsAnyItemActive() || ImGui::IsAnyMouseDown();
-        if (busy) glfwPollEvents();
-        else glfwWaitEventsTimeout(0.1);
+        if (busy)
+            glfwPollEvents();
+        else
+            glfwWaitEventsTimeout(0.1);
 
         timer.begin();
         ImGui_ImplOpenGL3_NewFrame();
@@ -220,7 +222,8 @@ int run_editor(const mp::app::AppOptions& opts) {
 
 int main(int argc, char** argv) {
     std::vector<std::string_view> args(argv + 1, argv + argc);
-    if (!args.empty() && mp::cli::is_command(args[0])) return mp::cli::run(args, std::cout, std::cerr);
+    if (!args.empty() && mp::cli::is_command(args[0]))
+        return mp::cli::run(args, std::cout, std::cerr);
 
     std::string error;
     const auto opts = mp::app::parse_app_options(args, &error);

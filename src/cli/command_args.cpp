@@ -2,6 +2,7 @@
 
 #include "cli.hpp"
 #include "core/format_number.hpp"
+#include "core/scene.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -128,6 +129,43 @@ int usage_error(std::ostream& err, std::string_view command, const Error& error,
     err << "motionpath " << command << ": " << error.describe() << "\n"
         << synopsis << "\n(motionpath " << command << " --help explains the options)\n";
     return exit_bad_input;
+}
+
+Expected<std::string_view> scene_argument(const ParsedArgs& args) {
+    if (args.positional.empty()) return usage("", "missing the SCENE file");
+    if (args.positional.size() > 1) {
+        std::string message = "too many arguments: '";
+        message += args.positional[1];
+        message += "'";
+        return usage("", std::move(message));
+    }
+    return args.positional[0];
+}
+
+ArcLengthOptions ArcLengthOverrides::applied_to(ArcLengthOptions options) const {
+    if (method) options.method = *method;
+    if (resolution) options.resolution = *resolution;
+    return options;
+}
+
+Expected<ArcLengthOverrides> parse_arc_length_overrides(const ParsedArgs& args) {
+    ArcLengthOverrides overrides;
+    if (const auto text = args.value("--method")) {
+        overrides.method = arc_length_method_from_string(*text);
+        if (!overrides.method) {
+            std::string message = "unknown method '";
+            message += *text;
+            message += "' (expected exact or table)";
+            return usage("--method", std::move(message));
+        }
+    }
+    if (const auto text = args.value("--resolution")) {
+        const Expected<double> r =
+            parse_real("--resolution", *text, min_resolution, max_resolution);
+        if (!r) return r.error();
+        overrides.resolution = *r;
+    }
+    return overrides;
 }
 
 } // namespace mp::cli

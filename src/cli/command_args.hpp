@@ -11,6 +11,7 @@
 // flag and a repeated option are errors whose field is the option ("--steps: needs a value").
 #pragma once
 
+#include "core/arc_length.hpp"
 #include "core/expected.hpp"
 
 #include <iosfwd>
@@ -45,6 +46,18 @@ Expected<long long> parse_integer(std::string_view option, std::string_view text
                                   long long hi);
 // Finite decimal number in [lo, hi], the whole text (no trailing characters).
 Expected<double> parse_real(std::string_view option, std::string_view text, double lo, double hi);
+
+// The one SCENE argument of sample and info: an error when there is none or more than one.
+Expected<std::string_view> scene_argument(const ParsedArgs& args);
+
+// `--method exact|table` and `--resolution R` (R in [min_resolution, max_resolution]), parsed
+// before the scene is read so that usage errors come first, applied over the scene's options.
+struct ArcLengthOverrides {
+    std::optional<ArcLengthMethod> method;
+    std::optional<double> resolution;
+    ArcLengthOptions applied_to(ArcLengthOptions options) const;
+};
+Expected<ArcLengthOverrides> parse_arc_length_overrides(const ParsedArgs& args);
 
 // Prints "motionpath <command>: <error>", the first line of `usage` (the synopsis) and a pointer
 // to --help on `err`; returns exit_bad_input.

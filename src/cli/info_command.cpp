@@ -58,40 +58,19 @@ int info_command(std::span<const std::string_view> args, std::ostream& out, std:
         out << usage;
         return exit_ok;
     }
-    if (parsed->positional.empty())
-        return usage_error(err, "info", Error{"", "", "missing the SCENE file"}, usage);
-    if (parsed->positional.size() > 1)
-        return usage_error(
-            err, "info",
-            Error{"", "", "too many arguments: '" + std::string(parsed->positional[1]) + "'"},
-            usage);
-    std::optional<ArcLengthMethod> method;
-    if (const auto text = parsed->value("--method")) {
-        method = arc_length_method_from_string(*text);
-        if (!method)
-            return usage_error(
-                err, "info",
-                Error{"", "--method",
-                      "unknown method '" + std::string(*text) + "' (expected exact or table)"},
-                usage);
-    }
-    std::optional<double> resolution;
-    if (const auto text = parsed->value("--resolution")) {
-        const Expected<double> r =
-            parse_real("--resolution", *text, min_resolution, max_resolution);
-        if (!r) return usage_error(err, "info", r.error(), usage);
-        resolution = *r;
-    }
+    const Expected<std::string_view> scene_path = scene_argument(*parsed);
+    if (!scene_path) return usage_error(err, "info", scene_path.error(), usage);
+    const Expected<ArcLengthOverrides> overrides = parse_arc_length_overrides(*parsed);
+    if (!overrides) return usage_error(err, "info", overrides.error(), usage);
 
-    const std::string path(parsed->positional[0]);
+    const std::string path(*scene_path);
     Expected<Scene> scene = read_scene_file(path);
     if (!scene) {
         err << "motionpath info: " << scene.error().describe() << "\n";
         return exit_bad_input;
     }
     Scene s = std::move(scene).value();
-    if (method) s.motion.arc_length.method = *method;
-    if (resolution) s.motion.arc_length.resolution = *resolution;
+    s.motion.arc_length = overrides->applied_to(s.motion.arc_length);
     const Motion motion(s);
 
     nlohmann::ordered_json info;

@@ -64,46 +64,24 @@ int sample_command(std::span<const std::string_view> args, std::ostream& out, st
         out << usage;
         return exit_ok;
     }
-    if (parsed->positional.empty())
-        return usage_error(err, "sample", Error{"", "", "missing the SCENE file"}, usage);
-    if (parsed->positional.size() > 1)
-        return usage_error(
-            err, "sample",
-            Error{"", "", "too many arguments: '" + std::string(parsed->positional[1]) + "'"},
-            usage);
-
+    const Expected<std::string_view> path = scene_argument(*parsed);
+    if (!path) return usage_error(err, "sample", path.error(), usage);
     long long steps = 100;
     if (const auto text = parsed->value("--steps")) {
         const Expected<long long> n = parse_integer("--steps", *text, 1, max_steps);
         if (!n) return usage_error(err, "sample", n.error(), usage);
         steps = *n;
     }
-    std::optional<ArcLengthMethod> method;
-    if (const auto text = parsed->value("--method")) {
-        method = arc_length_method_from_string(*text);
-        if (!method)
-            return usage_error(
-                err, "sample",
-                Error{"", "--method",
-                      "unknown method '" + std::string(*text) + "' (expected exact or table)"},
-                usage);
-    }
-    std::optional<double> resolution;
-    if (const auto text = parsed->value("--resolution")) {
-        const Expected<double> r =
-            parse_real("--resolution", *text, min_resolution, max_resolution);
-        if (!r) return usage_error(err, "sample", r.error(), usage);
-        resolution = *r;
-    }
+    const Expected<ArcLengthOverrides> overrides = parse_arc_length_overrides(*parsed);
+    if (!overrides) return usage_error(err, "sample", overrides.error(), usage);
 
-    Expected<Scene> scene = read_scene_file(std::string(parsed->positional[0]));
+    Expected<Scene> scene = read_scene_file(std::string(*path));
     if (!scene) {
         err << "motionpath sample: " << scene.error().describe() << "\n";
         return exit_bad_input;
     }
     Scene s = std::move(scene).value();
-    if (method) s.motion.arc_length.method = *method;
-    if (resolution) s.motion.arc_length.resolution = *resolution;
+    s.motion.arc_length = overrides->applied_to(s.motion.arc_length);
 
     const Motion motion(s);
     write_sample_csv(motion, static_cast<int>(steps), out);

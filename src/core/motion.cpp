@@ -13,6 +13,15 @@ Motion::Motion(const Scene& scene)
     assert(validate(scene).is_ok() && "Motion built from a scene that does not validate");
 }
 
+void Motion::update_point(const Scene& scene, int point_index) {
+    assert(segment_count(scene.curve) == m_curve.segment_count() &&
+           "Motion::update_point after a change of segment count");
+    const SegmentRange range = segments_touched_by_point(scene.curve, point_index);
+    if (range.empty()) return;
+    m_curve.update_segments(scene.curve, range);
+    m_arc_length.update_segments(m_curve, range);
+}
+
 MotionSample Motion::at(double t) const {
     MotionSample m;
     m.t = clamp_unit(t);

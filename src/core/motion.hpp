@@ -24,6 +24,12 @@ public:
     // Precondition: validate(scene) is ok (asserted in debug builds).
     explicit Motion(const Scene& scene);
 
+    // After control point `point_index` (or its tangent) moved and nothing else changed: rebuilds
+    // only the segments that point touches (segments_touched_by_point), so dragging one point of
+    // a long curve costs O(1) quadrature instead of a full rebuild. Precondition: `scene` is the
+    // scene this motion was built from with that one point changed, and validate(scene) is ok.
+    void update_point(const Scene& scene, int point_index);
+
     const Curve& curve() const { return m_curve; }
     const ArcLengthTable& arc_length() const { return m_arc_length; }
     const TimingFunction& timing() const { return m_timing; }

@@ -88,7 +88,8 @@ std::optional<Expected<Autosave::Recovery>> Autosave::find_recovery() const {
         // file_clock -> system_clock: through the difference of their "now"s (C++20's clock_cast
         // is not in libstdc++ 12 for file_clock on every platform).
         const auto sys = std::chrono::time_point_cast<std::chrono::system_clock::duration>(
-            when - std::filesystem::file_time_type::clock::now() + std::chrono::system_clock::now());
+            when - std::filesystem::file_time_type::clock::now() +
+            std::chrono::system_clock::now());
         const std::time_t t = std::chrono::system_clock::to_time_t(sys);
         std::tm tm{};
         localtime_r(&t, &tm);
@@ -121,7 +122,8 @@ void RecentFiles::add(const std::filesystem::path& path) {
     if (m_file.empty()) return;
     if (!ensure_dir(m_file.parent_path())) return;
     std::ostringstream out;
-    for (const auto& e : m_entries) out << e.string() << "\n";
+    for (const auto& e : m_entries)
+        out << e.string() << "\n";
     (void)write_file_atomically(m_file, out.str());
 }
 

@@ -69,9 +69,12 @@ void bezier_hull(const CubicSegment& s, glm::dvec2 out[4]) {
 
 BezierRole bezier_role(int index) {
     switch (index % 3) {
-    case 0: return BezierRole::anchor;
-    case 1: return BezierRole::handle_out;
-    default: return BezierRole::handle_in;
+    case 0:
+        return BezierRole::anchor;
+    case 1:
+        return BezierRole::handle_out;
+    default:
+        return BezierRole::handle_in;
     }
 }
 
@@ -81,7 +84,8 @@ std::vector<glm::dvec2> default_hermite_tangents(const std::vector<glm::dvec2>& 
     if (n < 2) return t;
     t.front() = points[1] - points[0];
     t.back() = points[n - 1] - points[n - 2];
-    for (std::size_t i = 1; i + 1 < n; ++i) t[i] = 0.5 * (points[i + 1] - points[i - 1]);
+    for (std::size_t i = 1; i + 1 < n; ++i)
+        t[i] = 0.5 * (points[i + 1] - points[i - 1]);
     return t;
 }
 
@@ -106,7 +110,8 @@ std::string next_step_advice(const CurveSpec& spec) {
         if (n == 0)
             return "Bezier: click to place the first anchor, or click-drag to pull out its handle";
         const int more = 3 - (n - 1) % 3;
-        const std::string count = std::to_string(more) + (more == 1 ? " more point" : " more points");
+        const std::string count =
+            std::to_string(more) + (more == 1 ? " more point" : " more points");
         const char* next = n % 3 == 0   ? "the next click is an anchor"
                            : n % 3 == 1 ? "the next click is the anchor's out handle"
                                         : "the next click is the next anchor's in handle";
@@ -124,15 +129,18 @@ StatusMessage delete_point(Document& doc, int index) {
 
     if (c.kind == CurveKind::bezier && index != n - 1) {
         if (bezier_role(index) != BezierRole::anchor) {
-            return warning_message("Bezier: a handle cannot be removed on its own",
-                                   "Delete its anchor instead (removes the anchor and its handles)");
+            return warning_message(
+                "Bezier: a handle cannot be removed on its own",
+                "Delete its anchor instead (removes the anchor and its handles)");
         }
         // Remove the anchor with the handles that belong to it so every later point keeps its
         // role: the first anchor takes the next in handle along, the last the previous out handle.
         const int last_anchor = 3 * ((n - 1) / 3);
         int first = index - 1, last = index + 1;
-        if (index == 0) first = 0, last = 2;
-        else if (index == last_anchor) first = index - 2, last = index;
+        if (index == 0)
+            first = 0, last = 2;
+        else if (index == last_anchor)
+            first = index - 2, last = index;
         last = std::min(last, n - 1);
         doc.apply("Delete anchor " + std::to_string(index), [&](Scene& s) {
             auto& p = s.curve.points;
@@ -269,7 +277,16 @@ CanvasTools::Result CanvasTools::update(Document& doc, ViewTransform& view, cons
             press(doc, view, in, curve, result);
         } else if (in.right_pressed) {
             const CanvasHit hit = hit_test(doc.scene(), view, in.mouse, in.pixel_scale, nullptr);
-            if (hit.kind == CanvasHit::Kind::point || hit.kind == CanvasHit::Kind::tangent_handle) {
+            if (hit.kind == CanvasHit::Kind::tangent_handle) {
+                // The arrow's tip: back to the default tangent, the point stays.
+                const std::size_t i = static_cast<std::size_t>(hit.index);
+                const glm::dvec2 t = default_hermite_tangents(doc.scene().curve.points)[i];
+                doc.apply("Reset tangent " + std::to_string(hit.index),
+                          [&](Scene& s) { s.curve.tangents[i] = t; });
+                result.edit_committed = true;
+                result.message = info_message("Reset the tangent of point " +
+                                              std::to_string(hit.index) + " to the default");
+            } else if (hit.kind == CanvasHit::Kind::point) {
                 StatusMessage m = delete_point(doc, hit.index);
                 if (m.severity == Severity::info) {
                     m_selected = -1;
@@ -356,8 +373,8 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
                     const glm::dvec2 a = c.points[static_cast<std::size_t>(anchor)];
                     const glm::dvec2 mirror = 2.0 * a - c.points[static_cast<std::size_t>(k)];
                     const double scale = std::max(1.0, glm::length(mirror - a));
-                    m_mirrored =
-                        glm::length(c.points[static_cast<std::size_t>(other)] - mirror) <= 1e-9 * scale;
+                    m_mirrored = glm::length(c.points[static_cast<std::size_t>(other)] - mirror) <=
+                                 1e-9 * scale;
                 }
             }
         }
@@ -371,6 +388,7 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
             // de Casteljau at u: the shape is unchanged, the segment becomes two.
             const double u = hit.u;
             Scene& s = doc.modify();
+            const bool with_tangents = tangents_in_step(s.curve);
             auto& p = s.curve.points;
             const std::size_t b = static_cast<std::size_t>(3 * seg);
             const glm::dvec2 p0 = p[b], p1 = p[b + 1], p2 = p[b + 2], p3 = p[b + 3];
@@ -383,9 +401,10 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
             const glm::dvec2 insert[3] = {m, r1, q2};
             p.insert(p.begin() + static_cast<std::ptrdiff_t>(b + 3), insert, insert + 3);
             p[b + 6] = p3;
-            if (tangents_in_step(s.curve) || s.curve.tangents.size() + 3 == p.size())
+            // Tangents kept from a Hermite life stay one per point (the new ones start at zero).
+            if (with_tangents)
                 s.curve.tangents.insert(s.curve.tangents.begin() +
-                                            static_cast<std::ptrdiff_t>(std::min(b + 3, s.curve.tangents.size())),
+                                            static_cast<std::ptrdiff_t>(b + 3),
                                         3, glm::dvec2(0.0));
             new_index = 3 * seg + 3;
         } else {
@@ -410,12 +429,13 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
         }
         m_grab_offset = hit.position - at;
         m_moved = true; // the insert is the edit; any drag just positions it
-        m_done_text = "Inserted point " + std::to_string(new_index) + " on segment " +
-                      std::to_string(seg);
+        m_done_text =
+            "Inserted point " + std::to_string(new_index) + " on segment " + std::to_string(seg);
         result.message = info_message(m_done_text);
         return;
     }
-    case CanvasHit::Kind::none: break;
+    case CanvasHit::Kind::none:
+        break;
     }
 
     // Empty canvas: append.
@@ -532,7 +552,8 @@ void CanvasTools::drag(Document& doc, ViewTransform& view, const CanvasInput& in
         return;
     }
     case Drag::none:
-    case Drag::pan: return;
+    case Drag::pan:
+        return;
     }
 }
 

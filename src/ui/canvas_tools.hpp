@@ -6,7 +6,8 @@
 //   click empty canvas           append a point at the end (a drag before release positions it)
 //   click the curve              insert a point there (Bezier: exact de Casteljau split)
 //   Ctrl+click                   always append, even over the curve
-//   drag a point                 move it (Bezier anchors carry their handles; Alt: the anchor alone;
+//   drag a point                 move it (Bezier anchors carry their handles; Alt: the anchor
+//   alone;
 //                                a handle of a mirrored joint keeps the other handle mirrored)
 //   Hermite: drag from a point   draw its tangent; drag the arrow's handle to change it again;
 //                                Shift+drag moves the point instead
@@ -14,6 +15,7 @@
 //                                a plain click places the next control point (a corner anchor when
 //                                it is an anchor's turn)
 //   right-click a point, Delete  remove it (Bezier: an anchor with its handles)
+//   right-click a tangent's tip  reset that Hermite tangent to the finite-difference default
 //   middle drag, Space+drag      pan;  wheel: zoom at the cursor;  Escape: cancel the gesture
 // Every gesture that changes the scene is one undo step.
 #pragma once

@@ -15,10 +15,14 @@ namespace {
 
 const char* kind_label(CurveKind k) {
     switch (k) {
-    case CurveKind::linear: return "Linear";
-    case CurveKind::catmull_rom: return "Catmull-Rom";
-    case CurveKind::bezier: return "Bezier";
-    case CurveKind::hermite: return "Hermite";
+    case CurveKind::linear:
+        return "Linear";
+    case CurveKind::catmull_rom:
+        return "Catmull-Rom";
+    case CurveKind::bezier:
+        return "Bezier";
+    case CurveKind::hermite:
+        return "Hermite";
     }
     return "";
 }
@@ -45,8 +49,8 @@ const char* kind_tooltip(CurveKind k) {
 // A selectable that looks like a toggle button.
 bool kind_button(CurveKind k, bool active, float width) {
     if (active) {
-        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(theme::accent.x, theme::accent.y,
-                                                      theme::accent.z, 0.65f));
+        ImGui::PushStyleColor(ImGuiCol_Button,
+                              ImVec4(theme::accent.x, theme::accent.y, theme::accent.z, 0.65f));
         ImGui::PushStyleColor(ImGuiCol_ButtonHovered, theme::accent);
     }
     const bool pressed = ImGui::Button(kind_label(k), ImVec2(width, 0));
@@ -55,7 +59,9 @@ bool kind_button(CurveKind k, bool active, float width) {
     return pressed;
 }
 
-bool finite_coordinate(double v) { return std::isfinite(v) && std::abs(v) <= max_edit_coordinate; }
+bool finite_coordinate(double v) {
+    return std::isfinite(v) && std::abs(v) <= max_edit_coordinate;
+}
 
 } // namespace
 
@@ -86,8 +92,8 @@ void draw_curve_panel(PanelContext& ctx) {
     const float half = (w - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
 
     int column = 0;
-    for (CurveKind k : {CurveKind::linear, CurveKind::catmull_rom, CurveKind::bezier,
-                        CurveKind::hermite}) {
+    for (CurveKind k :
+         {CurveKind::linear, CurveKind::catmull_rom, CurveKind::bezier, CurveKind::hermite}) {
         if (column == 1) ImGui::SameLine();
         if (kind_button(k, c.kind == k, half)) {
             ctx.say(switch_curve_kind(ctx.doc, k));
@@ -195,9 +201,12 @@ void draw_curve_panel(PanelContext& ctx) {
     ImGui::Spacing();
     const char* role = "";
     if (cur.kind == CurveKind::bezier) {
-        if (sel > 3 * segment_count(cur) && segment_count(cur) > 0) role = " (pending)";
-        else if (bezier_role(sel) == BezierRole::anchor) role = " (anchor)";
-        else role = " (handle)";
+        if (sel > 3 * segment_count(cur) && segment_count(cur) > 0)
+            role = " (pending)";
+        else if (bezier_role(sel) == BezierRole::anchor)
+            role = " (anchor)";
+        else
+            role = " (handle)";
     }
     ImGui::Text("Point %d%s", sel, role);
     // Typed values apply on Enter, as one undo step each.
@@ -207,9 +216,8 @@ void draw_curve_panel(PanelContext& ctx) {
     if (ImGui::InputScalarN("##pos", ImGuiDataType_Double, &p.x, 2, nullptr, nullptr, "%.3f",
                             enter)) {
         if (finite_coordinate(p.x) && finite_coordinate(p.y)) {
-            ctx.doc.apply("Edit point " + std::to_string(sel), [&](Scene& s) {
-                s.curve.points[static_cast<std::size_t>(sel)] = p;
-            });
+            ctx.doc.apply("Edit point " + std::to_string(sel),
+                          [&](Scene& s) { s.curve.points[static_cast<std::size_t>(sel)] = p; });
             ctx.committed = true;
             ctx.say(info_message("Point " + std::to_string(sel) + " set"));
         } else {

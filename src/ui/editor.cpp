@@ -31,13 +31,15 @@ constexpr std::size_t max_live_samples = 1200;
 std::string continuity_summary(const Curve& curve) {
     if (curve.segment_count() < 2) return {};
     int counts[4] = {0, 0, 0, 0};
-    for (Continuity c : curve.joint_continuity()) ++counts[static_cast<int>(c)];
+    for (Continuity c : curve.joint_continuity())
+        ++counts[static_cast<int>(c)];
     std::string out;
     // Strongest first: a smooth curve reads "9 x C2", a kinked one "7 x C2, 2 x C0".
     for (int i = 3; i >= 0; --i) {
         if (counts[i] == 0) continue;
         if (!out.empty()) out += ", ";
-        out += std::to_string(counts[i]) + " x " + std::string(to_string(static_cast<Continuity>(i)));
+        out +=
+            std::to_string(counts[i]) + " x " + std::string(to_string(static_cast<Continuity>(i)));
     }
     return out;
 }
@@ -54,8 +56,7 @@ std::filesystem::path with_extension(const std::filesystem::path& p, const char*
 
 Editor::Editor(EditorOptions options)
     : m_options(std::move(options)), m_tools(CanvasStyle{}.tangent_scale),
-      m_autosave(m_options.state_dir, m_options.autosave_interval),
-      m_recent(m_options.state_dir) {}
+      m_autosave(m_options.state_dir, m_options.autosave_interval), m_recent(m_options.state_dir) {}
 
 glm::dvec2 Editor::scene_to_window(glm::dvec2 scene) const {
     return m_canvas_min + m_view.to_pixels(scene) / m_fb_scale;
@@ -66,7 +67,9 @@ bool Editor::modal_open() const {
            ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
-void Editor::report(StatusMessage message) { say(std::move(message)); }
+void Editor::report(StatusMessage message) {
+    say(std::move(message));
+}
 
 std::optional<std::filesystem::path> Editor::take_screenshot_request() {
     if (!m_screenshot_path || m_screenshot_delay > 0) return std::nullopt;
@@ -187,9 +190,15 @@ void Editor::export_samples_csv(const std::filesystem::path& path) {
 
 void Editor::on_file_chosen(const std::filesystem::path& path) {
     switch (m_file_dialog.purpose()) {
-    case FileDialog::Purpose::open: open_file(path); break;
-    case FileDialog::Purpose::save_as: do_save(path); break;
-    case FileDialog::Purpose::export_csv: export_samples_csv(path); break;
+    case FileDialog::Purpose::open:
+        open_file(path);
+        break;
+    case FileDialog::Purpose::save_as:
+        do_save(path);
+        break;
+    case FileDialog::Purpose::export_csv:
+        export_samples_csv(path);
+        break;
     case FileDialog::Purpose::export_png:
         // Two frames later, so the closing dialog is not in the picture.
         m_screenshot_path = path;
@@ -211,14 +220,19 @@ void Editor::continue_pending() {
     const Pending p = m_pending;
     m_pending = Pending::none;
     switch (p) {
-    case Pending::new_scene: do_new(); break;
-    case Pending::open: m_file_dialog.open(FileDialog::Purpose::open, m_doc.path()); break;
+    case Pending::new_scene:
+        do_new();
+        break;
+    case Pending::open:
+        m_file_dialog.open(FileDialog::Purpose::open, m_doc.path());
+        break;
     case Pending::quit:
         // Quitting clean or discarding on purpose: no recovery copy should be offered next time.
         m_autosave.clear();
         m_quit = true;
         break;
-    case Pending::none: break;
+    case Pending::none:
+        break;
     }
 }
 
@@ -233,15 +247,22 @@ void Editor::request_quit() {
 void Editor::run_action(EditorAction action) {
     using A = EditorAction;
     switch (action) {
-    case A::new_scene: confirm_then(Pending::new_scene); break;
-    case A::open: confirm_then(Pending::open); break;
+    case A::new_scene:
+        confirm_then(Pending::new_scene);
+        break;
+    case A::open:
+        confirm_then(Pending::open);
+        break;
     case A::save:
-        if (m_doc.path().empty()) m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
-        else do_save({});
+        if (m_doc.path().empty())
+            m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
+        else
+            do_save({});
         break;
     case A::save_as:
-        m_file_dialog.open(FileDialog::Purpose::save_as,
-                           m_doc.path().empty() ? std::filesystem::path("scene.json") : m_doc.path());
+        m_file_dialog.open(FileDialog::Purpose::save_as, m_doc.path().empty()
+                                                             ? std::filesystem::path("scene.json")
+                                                             : m_doc.path());
         break;
     case A::export_csv:
         m_file_dialog.open(FileDialog::Purpose::export_csv,
@@ -251,7 +272,9 @@ void Editor::run_action(EditorAction action) {
         m_file_dialog.open(FileDialog::Purpose::export_png,
                            with_extension(m_doc.path(), ".png", "screenshot.png"));
         break;
-    case A::quit: request_quit(); break;
+    case A::quit:
+        request_quit();
+        break;
     case A::undo:
     case A::redo: {
         const bool undo = action == A::undo;
@@ -284,18 +307,28 @@ void Editor::run_action(EditorAction action) {
         m_prev_valid = false;
         say(info_message("Rewound to t = 0"));
         break;
-    case A::kind_linear: say(switch_curve_kind(m_doc, CurveKind::linear)); on_edit_committed(); break;
+    case A::kind_linear:
+        say(switch_curve_kind(m_doc, CurveKind::linear));
+        on_edit_committed();
+        break;
     case A::kind_catmull_rom:
         say(switch_curve_kind(m_doc, CurveKind::catmull_rom));
         on_edit_committed();
         break;
-    case A::kind_bezier: say(switch_curve_kind(m_doc, CurveKind::bezier)); on_edit_committed(); break;
+    case A::kind_bezier:
+        say(switch_curve_kind(m_doc, CurveKind::bezier));
+        on_edit_committed();
+        break;
     case A::kind_hermite:
         say(switch_curve_kind(m_doc, CurveKind::hermite));
         on_edit_committed();
         break;
-    case A::show_shortcuts: m_open_shortcuts = true; break;
-    case A::show_about: m_open_about = true; break;
+    case A::show_shortcuts:
+        m_open_shortcuts = true;
+        break;
+    case A::show_about:
+        m_open_about = true;
+        break;
     }
 }
 
@@ -315,7 +348,8 @@ void Editor::fit_view() {
         b = scene_bounds(scene, m_motion->curve(), m_style.tangent_scale);
     } else if (!scene.curve.points.empty()) {
         b.lo = b.hi = scene.curve.points.front();
-        for (const glm::dvec2& p : scene.curve.points) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
+        for (const glm::dvec2& p : scene.curve.points)
+            b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
     }
     const glm::dvec2 size = glm::max(m_canvas_size * m_fb_scale, glm::dvec2(1.0));
     m_view = ViewTransform::fit(b.lo, b.hi, size, 48.0 * pixel_scale());
@@ -328,7 +362,7 @@ void Editor::fit_view() {
 
 void Editor::rebuild_if_needed() {
     if (m_built_revision == m_doc.revision()) return;
-    (void)m_doc.take_change();
+    const DocumentChange change = m_doc.take_change();
     m_built_revision = m_doc.revision();
     m_live_v.clear();
     m_prev_valid = false;
@@ -341,9 +375,18 @@ void Editor::rebuild_if_needed() {
         say(error_message("The scene is invalid: " + v.error().describe()));
         return;
     }
-    m_motion.emplace(scene);
-    m_plot = build_motion_plot_data(*m_motion);
-    m_continuity = continuity_summary(m_motion->curve());
+    // What the change touched decides what else is redone: the profile's series depend on the
+    // timing alone, the continuity report on the curve alone, and one moved point only rebuilds
+    // the segments it touches.
+    const bool fresh = !m_motion;
+    const bool curve_changed = fresh || change.structural || change.moved_point >= 0;
+    const bool timing_changed = fresh || change.motion;
+    if (!fresh && !change.structural && !change.motion && change.moved_point >= 0)
+        m_motion->update_point(scene, change.moved_point);
+    else
+        m_motion.emplace(scene);
+    refresh_motion_plot_data(m_plot, *m_motion, timing_changed);
+    if (curve_changed) m_continuity = continuity_summary(m_motion->curve());
 }
 
 void Editor::update_sample() {
@@ -365,8 +408,8 @@ void Editor::update_sample() {
         const double dt = std::abs(m_sample.t - m_prev_sample.t);
         const double expected = std::abs(m_motion_time - m_prev_time) / duration;
         if (dt > 1e-9 && std::abs(dt - expected) <= 1e-9 + 1e-6 * expected) {
-            const double v = glm::length(m_sample.position - m_prev_sample.position) /
-                             (m->length() * dt);
+            const double v =
+                glm::length(m_sample.position - m_prev_sample.position) / (m->length() * dt);
             if (std::isfinite(v)) {
                 if (m_live_v.size() >= max_live_samples) m_live_v.erase(m_live_v.begin());
                 m_live_v.emplace_back(0.5 * (m_sample.t + m_prev_sample.t), v);
@@ -401,7 +444,8 @@ void Editor::frame(double now) {
 
     const bool keys_free = !io.WantTextInput && !modal_open();
     if (keys_free) {
-        for (EditorAction a : shortcut_actions()) actions.push_back(a);
+        for (EditorAction a : shortcut_actions())
+            actions.push_back(a);
         // Space is play/pause when released without having panned (Space+drag pans).
         if (ImGui::IsKeyReleased(ImGui::GetKeyIndex(ImGuiKey_Space)) && !m_tools.space_panned())
             actions.push_back(EditorAction::toggle_play);
@@ -410,7 +454,8 @@ void Editor::frame(double now) {
     layout(menu_h);
     draw_left_panel();
     draw_canvas_window();
-    for (EditorAction a : actions) run_action(a);
+    for (EditorAction a : actions)
+        run_action(a);
     rebuild_if_needed();
     if (m_fit_pending) fit_view();
     update_sample();
@@ -464,17 +509,18 @@ void Editor::layout(float menu_height) {
     } else if (fb_size != m_view.canvas_size) {
         // Until the user pans or zooms, the view follows the window and keeps the curve framed;
         // after that, resizing keeps their centre and zoom so nothing jumps under them.
-        if (m_view_is_fit) fit_view();
-        else m_view.canvas_size = fb_size;
+        if (m_view_is_fit)
+            fit_view();
+        else
+            m_view.canvas_size = fb_size;
     }
 }
 
 namespace {
 
-constexpr ImGuiWindowFlags fixed_window = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize |
-                                          ImGuiWindowFlags_NoCollapse |
-                                          ImGuiWindowFlags_NoSavedSettings |
-                                          ImGuiWindowFlags_NoBringToFrontOnFocus;
+constexpr ImGuiWindowFlags fixed_window =
+    ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 void section_header(const char* title) {
     ImGui::Spacing();
@@ -504,19 +550,19 @@ void Editor::draw_left_panel() {
 
 void Editor::draw_canvas_window() {
     ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(static_cast<float>(m_canvas_min.x),
-                                   static_cast<float>(m_canvas_min.y)));
-    ImGui::SetNextWindowSize(ImVec2(static_cast<float>(m_canvas_size.x),
-                                    static_cast<float>(m_canvas_size.y)));
+    ImGui::SetNextWindowPos(
+        ImVec2(static_cast<float>(m_canvas_min.x), static_cast<float>(m_canvas_min.y)));
+    ImGui::SetNextWindowSize(
+        ImVec2(static_cast<float>(m_canvas_size.x), static_cast<float>(m_canvas_size.y)));
     ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
     ImGui::Begin("##canvas", nullptr,
                  fixed_window | ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground |
                      ImGuiWindowFlags_NoScrollWithMouse);
     ImGui::PopStyleVar();
-    ImGui::InvisibleButton("canvas", ImVec2(static_cast<float>(m_canvas_size.x),
-                                            static_cast<float>(m_canvas_size.y)),
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
-                               ImGuiButtonFlags_MouseButtonMiddle);
+    ImGui::InvisibleButton(
+        "canvas", ImVec2(static_cast<float>(m_canvas_size.x), static_cast<float>(m_canvas_size.y)),
+        ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+            ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
 
     CanvasInput in;
@@ -566,10 +612,12 @@ void Editor::draw_canvas_window() {
     }
     const int hp = m_tools.hovered_point();
     if (hp >= 0 && hp < static_cast<int>(m_doc.scene().curve.points.size())) {
-        const glm::dvec2 p = scene_to_window(m_doc.scene().curve.points[static_cast<std::size_t>(hp)]);
+        const glm::dvec2 p =
+            scene_to_window(m_doc.scene().curve.points[static_cast<std::size_t>(hp)]);
         std::snprintf(buf, sizeof buf, "%d", hp);
-        dl->AddText(ImVec2(static_cast<float>(p.x) + fs * 0.6f, static_cast<float>(p.y) - fs * 1.3f),
-                    ImGui::GetColorU32(ImGuiCol_Text), buf);
+        dl->AddText(
+            ImVec2(static_cast<float>(p.x) + fs * 0.6f, static_cast<float>(p.y) - fs * 1.3f),
+            ImGui::GetColorU32(ImGuiCol_Text), buf);
         ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     }
     if (m_tools.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
@@ -579,8 +627,8 @@ void Editor::draw_canvas_window() {
 void Editor::draw_right_panel() {
     ImGui::SetNextWindowPos(ImVec2(static_cast<float>(m_plot_min.x), m_menu_height));
     ImGui::SetNextWindowSize(ImVec2(m_right_width, static_cast<float>(m_plot_size.y)));
-    ImGui::Begin("##plots", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar |
-                                         ImGuiWindowFlags_NoScrollbar);
+    ImGui::Begin("##plots", nullptr,
+                 fixed_window | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
     PlotCursor cursor;
     const Motion* m = motion();
     if (m != nullptr && m->curve().segment_count() > 0 && m_has_sample) {
@@ -605,7 +653,8 @@ void Editor::draw_modals() {
     }
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr,
-                               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+                               ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings)) {
         if (m_recovery) {
             const std::string what =
                 m_recovery->source.empty() ? "an untitled scene" : m_recovery->source.string();
@@ -644,7 +693,8 @@ void Editor::draw_modals() {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     m_confirm_visible = false;
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr,
-                               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+                               ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings)) {
         m_confirm_visible = true;
         const char* before = m_pending == Pending::quit        ? "quitting"
                              : m_pending == Pending::new_scene ? "starting a new scene"
@@ -686,7 +736,8 @@ void Editor::draw_modals() {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     bool open = true;
     if (ImGui::BeginPopupModal("Keyboard shortcuts", &open,
-                               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+                               ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings)) {
         if (ImGui::BeginTable("##keys", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
             for (const auto& [keys, what] : shortcut_table()) {
                 ImGui::TableNextRow();
@@ -710,10 +761,12 @@ void Editor::draw_modals() {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     open = true;
     if (ImGui::BeginPopupModal("About motionpath", &open,
-                               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings)) {
+                               ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings)) {
         ImGui::TextUnformatted("motionpath 0.1");
         ImGui::Spacing();
-        ImGui::TextUnformatted("Build a path from control points, choose how a ball moves along it,");
+        ImGui::TextUnformatted(
+            "Build a path from control points, choose how a ball moves along it,");
         ImGui::TextUnformatted("and watch its velocity-time graph while it plays.");
         ImGui::Spacing();
         ImGui::TextColored(theme::dim_text, "After Md. Baharul Islam, \"Motion analysis using "

@@ -15,27 +15,37 @@ namespace {
 
 const char* title(FileDialog::Purpose p) {
     switch (p) {
-    case FileDialog::Purpose::open: return "Open scene";
-    case FileDialog::Purpose::save_as: return "Save scene as";
-    case FileDialog::Purpose::export_csv: return "Export samples (CSV)";
-    case FileDialog::Purpose::export_png: return "Export screenshot (PNG)";
+    case FileDialog::Purpose::open:
+        return "Open scene";
+    case FileDialog::Purpose::save_as:
+        return "Save scene as";
+    case FileDialog::Purpose::export_csv:
+        return "Export samples (CSV)";
+    case FileDialog::Purpose::export_png:
+        return "Export screenshot (PNG)";
     }
     return "";
 }
 
 const char* action(FileDialog::Purpose p) {
     switch (p) {
-    case FileDialog::Purpose::open: return "Open";
-    case FileDialog::Purpose::save_as: return "Save";
-    default: return "Export";
+    case FileDialog::Purpose::open:
+        return "Open";
+    case FileDialog::Purpose::save_as:
+        return "Save";
+    default:
+        return "Export";
     }
 }
 
 const char* extension(FileDialog::Purpose p) {
     switch (p) {
-    case FileDialog::Purpose::export_csv: return ".csv";
-    case FileDialog::Purpose::export_png: return ".png";
-    default: return ".json";
+    case FileDialog::Purpose::export_csv:
+        return ".csv";
+    case FileDialog::Purpose::export_png:
+        return ".png";
+    default:
+        return ".json";
     }
 }
 
@@ -53,8 +63,10 @@ void FileDialog::refresh_listing() {
     std::filesystem::path typed(m_path);
     std::filesystem::path dir = typed.has_parent_path() ? typed.parent_path() : ".";
     std::error_code ec;
-    if (!std::filesystem::is_directory(typed, ec)) ec.clear();
-    else dir = typed;
+    if (!std::filesystem::is_directory(typed, ec))
+        ec.clear();
+    else
+        dir = typed;
     if (dir == m_listed_dir) return;
     m_listed_dir = dir;
     m_listing.clear();
@@ -91,8 +103,7 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         m_focus_input = false;
     }
     ImGui::SetNextItemWidth(-1.0f);
-    const bool entered =
-        ImGui::InputText("##path", &m_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool entered = ImGui::InputText("##path", &m_path, ImGuiInputTextFlags_EnterReturnsTrue);
     tooltip("Type a file path; Enter confirms");
     refresh_listing();
 

@@ -48,7 +48,8 @@ std::vector<EditorAction> draw_menu_bar(const MenuState& state, float* height) {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Play")) {
-        if (ImGui::MenuItem(state.playing ? "Pause" : "Play", "Space")) out.push_back(A::toggle_play);
+        if (ImGui::MenuItem(state.playing ? "Pause" : "Play", "Space"))
+            out.push_back(A::toggle_play);
         if (ImGui::MenuItem("Rewind", "Home")) out.push_back(A::rewind);
         ImGui::EndMenu();
     }
@@ -67,8 +68,12 @@ namespace {
 // digits, GLFW_KEY_F1 = 290.
 constexpr int key_f1 = 290;
 
-bool pressed(int key) { return ImGui::IsKeyPressed(key, false); }
-bool pressed_named(ImGuiKey key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false); }
+bool pressed(int key) {
+    return ImGui::IsKeyPressed(key, false);
+}
+bool pressed_named(ImGuiKey key) {
+    return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), false);
+}
 
 } // namespace
 
@@ -86,7 +91,8 @@ std::vector<EditorAction> shortcut_actions() {
         if (pressed_named(ImGuiKey_Y)) out.push_back(A::redo);
         return out;
     }
-    if (pressed_named(ImGuiKey_Delete) || pressed_named(ImGuiKey_Backspace)) out.push_back(A::delete_point);
+    if (pressed_named(ImGuiKey_Delete) || pressed_named(ImGuiKey_Backspace))
+        out.push_back(A::delete_point);
     if (pressed_named(ImGuiKey_Home)) out.push_back(A::rewind);
     if (pressed('F')) out.push_back(A::reset_view);
     if (pressed('1')) out.push_back(A::kind_linear);
@@ -106,6 +112,7 @@ const std::vector<std::pair<const char*, const char*>>& shortcut_table() {
         {"Hermite: Shift+drag", "Move the point instead of its tangent"},
         {"Bezier: click-drag", "Place a smooth anchor with mirrored handles"},
         {"Right-click a point", "Delete it"},
+        {"Right-click a tangent's tip", "Reset that tangent to the default"},
         {"Delete / Backspace", "Delete the selected point"},
         {"Middle drag, Space+drag", "Pan the view"},
         {"Mouse wheel", "Zoom at the cursor"},

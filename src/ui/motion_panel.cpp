@@ -14,18 +14,23 @@ namespace {
 
 const char* profile_label(ProfileKind k) {
     switch (k) {
-    case ProfileKind::linear: return "Linear (constant speed)";
-    case ProfileKind::sine: return "Sine ease in/out";
-    case ProfileKind::sine_constant: return "Sine - constant - sine";
-    case ProfileKind::trapezoid: return "Trapezoid velocity";
+    case ProfileKind::linear:
+        return "Linear (constant speed)";
+    case ProfileKind::sine:
+        return "Sine ease in/out";
+    case ProfileKind::sine_constant:
+        return "Sine - constant - sine";
+    case ProfileKind::trapezoid:
+        return "Trapezoid velocity";
     }
     return "";
 }
 
 const char* profile_tooltip(ProfileKind k) {
     switch (k) {
-    case ProfileKind::linear: return "s(t) = t: the ball moves at constant speed, starting and "
-                                     "stopping abruptly.";
+    case ProfileKind::linear:
+        return "s(t) = t: the ball moves at constant speed, starting and "
+               "stopping abruptly.";
     case ProfileKind::sine:
         return "Eq. 2-3: s(t) = (sin(pi t - pi/2) + 1) / 2. Starts slowly, speeds up, slows down; "
                "never at constant speed.";
@@ -49,7 +54,9 @@ void apply_motion(PanelContext& ctx, const char* label, const MotionEdit& e) {
     if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
 }
 
-float label_width() { return ImGui::GetFontSize() * 5.5f; }
+float label_width() {
+    return ImGui::GetFontSize() * 5.5f;
+}
 
 // A slider with its label on the left, full width.
 bool labelled_slider(const char* label, const char* id, double* value, double lo, double hi,
@@ -182,7 +189,8 @@ void draw_motion_panel(PanelContext& ctx) {
     if (ImGui::Combo("##method", &method, method_labels, 2)) {
         const ArcLengthMethod next = method == 0 ? ArcLengthMethod::exact : ArcLengthMethod::table;
         if (next != al.method) {
-            ctx.doc.apply("Arc-length method", [&](Scene& s) { s.motion.arc_length.method = next; });
+            ctx.doc.apply("Arc-length method",
+                          [&](Scene& s) { s.motion.arc_length.method = next; });
             ctx.committed = true;
             ctx.say(info_message(std::string("Arc length: ") + method_labels[method]));
         }

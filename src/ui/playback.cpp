@@ -25,8 +25,10 @@ void Playback::pause(double now) {
 }
 
 void Playback::toggle(double now) {
-    if (m_playing) pause(now);
-    else play(now);
+    if (m_playing)
+        pause(now);
+    else
+        play(now);
 }
 
 void Playback::rewind(double now) {

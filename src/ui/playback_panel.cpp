@@ -12,8 +12,8 @@ void draw_playback_panel(PanelContext& ctx, double motion_time) {
     const float half = (w - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
     const bool playing = ctx.playback.playing();
     if (playing) {
-        ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(theme::accent.x, theme::accent.y,
-                                                      theme::accent.z, 0.65f));
+        ImGui::PushStyleColor(ImGuiCol_Button,
+                              ImVec4(theme::accent.x, theme::accent.y, theme::accent.z, 0.65f));
     }
     if (ImGui::Button(playing ? "Pause" : "Play", ImVec2(half, 0))) {
         ctx.playback.toggle(ctx.now);

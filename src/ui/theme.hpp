@@ -11,9 +11,9 @@ inline constexpr ImU32 rgba(int r, int g, int b, int a = 255) {
     return static_cast<ImU32>(r) | static_cast<ImU32>(g) << 8 | static_cast<ImU32>(b) << 16 |
            static_cast<ImU32>(a) << 24;
 }
-inline constexpr ImU32 profile_line = rgba(77, 191, 242);   // the canvas curve's blue
-inline constexpr ImU32 measured_line = rgba(242, 140, 51);  // the canvas trace's orange
-inline constexpr ImU32 cursor = rgba(250, 64, 115);         // the ball's colour
+inline constexpr ImU32 profile_line = rgba(77, 191, 242);  // the canvas curve's blue
+inline constexpr ImU32 measured_line = rgba(242, 140, 51); // the canvas trace's orange
+inline constexpr ImU32 cursor = rgba(250, 64, 115);        // the ball's colour
 inline constexpr ImU32 plot_background = rgba(27, 29, 34);
 inline constexpr ImU32 plot_grid = rgba(52, 55, 63);
 inline constexpr ImU32 plot_axis = rgba(120, 125, 138);

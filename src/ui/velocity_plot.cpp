@@ -13,14 +13,22 @@
 namespace mp {
 
 MotionPlotData build_motion_plot_data(const Motion& motion, int samples) {
-    samples = std::max(samples, 1);
     MotionPlotData d;
-    d.profile_v = profile_velocity_series(motion.timing(), samples);
-    d.profile_s = profile_distance_series(motion.timing(), samples);
+    refresh_motion_plot_data(d, motion, true, samples);
+    return d;
+}
+
+void refresh_motion_plot_data(MotionPlotData& d, const Motion& motion, bool timing_changed,
+                              int samples) {
+    samples = std::max(samples, 1);
+    const std::size_t size = static_cast<std::size_t>(samples) + 1;
+    if (timing_changed || d.profile_v.size() != size || d.profile_s.size() != size) {
+        d.profile_v = profile_velocity_series(motion.timing(), samples);
+        d.profile_s = profile_distance_series(motion.timing(), samples);
+    }
     d.measured_v = measured_velocity_series(motion, samples);
     d.max_deviation = max_velocity_deviation(motion, samples);
     d.length = motion.length();
-    return d;
 }
 
 double nice_tick_step(double range, int target) {
@@ -164,8 +172,8 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
     const double profile_max = std::max(series_max(data.profile_v), 1e-6);
     const double measured_max = std::min(series_max(data.measured_v), 3.0 * profile_max);
     const double v_top = std::max({profile_max, measured_max, 1.0}) * 1.15;
-    Axes va = draw_frame(dl, origin, ImVec2(width, v_h), v_top, "Velocity-time",
-                         "v = ds/dt", duration);
+    Axes va =
+        draw_frame(dl, origin, ImVec2(width, v_h), v_top, "Velocity-time", "v = ds/dt", duration);
     dl->PushClipRect(va.lo, va.hi, true);
     // The measured speed is drawn thin over a wide profile: where they agree the profile's edges
     // frame it, where they do not the thin line stands alone.

@@ -23,6 +23,10 @@ struct MotionPlotData {
 
 // `samples` intervals per series (>= 1). Cost: O(samples) motion evaluations.
 MotionPlotData build_motion_plot_data(const Motion& motion, int samples = 240);
+// The same into `data`, keeping the profile series when `timing_changed` is false and they have
+// `samples` intervals already (they depend on the timing function alone, not on the curve).
+void refresh_motion_plot_data(MotionPlotData& data, const Motion& motion, bool timing_changed,
+                              int samples = 240);
 
 // What moves every frame.
 struct PlotCursor {

@@ -221,5 +221,35 @@ TEST(Motion, DegenerateScenesAreDefined) {
     EXPECT_EQ(pending.at(1.0).position, glm::dvec2(1.0, 2.0)); // no segment yet: stays put
 }
 
+// Dragging one point: the local update must give the motion a full rebuild gives, for every kind
+// and every point (a wrong SegmentRange would leave a stale segment and show up here).
+TEST(Motion, UpdatePointMatchesAFullRebuild) {
+    for (CurveKind kind :
+         {CurveKind::linear, CurveKind::catmull_rom, CurveKind::bezier, CurveKind::hermite}) {
+        Scene scene;
+        scene.curve.kind = kind;
+        for (int i = 0; i < 7; ++i) {
+            scene.curve.points.push_back({120.0 + 90.0 * i, 310.0 + 70.0 * std::sin(1.3 * i)});
+            scene.curve.tangents.push_back({80.0 + 5.0 * i, -40.0 + 11.0 * i});
+        }
+        for (int moved = 0; moved < 7; ++moved) {
+            Motion local(scene);
+            Scene edited = scene;
+            edited.curve.points[static_cast<std::size_t>(moved)] += glm::dvec2(13.0, -27.0);
+            edited.curve.tangents[static_cast<std::size_t>(moved)] *= 1.5;
+            local.update_point(edited, moved);
+            const Motion full(edited);
+            ASSERT_EQ(local.length(), full.length()) << to_string(kind) << " point " << moved;
+            for (int i = 0; i <= 50; ++i) {
+                const double t = i / 50.0;
+                const MotionSample a = local.at(t);
+                const MotionSample b = full.at(t);
+                EXPECT_EQ(a.position.x, b.position.x) << to_string(kind) << " point " << moved;
+                EXPECT_EQ(a.position.y, b.position.y) << to_string(kind) << " point " << moved;
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace mp

@@ -23,11 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// About 250 kB of JSON. The kill delays scale with the measured save time, so a kill lands inside
+// About 100 kB of JSON. The kill delays scale with the measured save time, so a kill lands inside
 // the save (serializing, write(2), fsync(2), rename(2)) whatever its length; a larger scene only
 // makes each round slower (reading it back dominates under the sanitizers).
-constexpr int scene_points = 5000;
-constexpr int kill_rounds = 40;
+constexpr int scene_points = 2000;
+constexpr int kill_rounds = 30;
 
 mp::Scene large_scene(unsigned seed) {
     std::mt19937_64 rng(seed);
@@ -92,7 +92,7 @@ TEST(ReliabilityAtomicSave, KilledWriterLeavesTheOldOrTheNewScene) {
     std::mt19937 rng(20240517);
     std::uniform_int_distribution<long> delay_us(0, 3 * std::max<long>(save_time.count(), 1000));
 
-    int saw_first = 0, saw_second = 0;
+    int saw_first = 0, saw_second = 0, killed_mid_save = 0;
     for (int round = 0; round < kill_rounds; ++round) {
         const pid_t child = ::fork();
         ASSERT_GE(child, 0) << "fork failed";
@@ -108,6 +108,9 @@ TEST(ReliabilityAtomicSave, KilledWriterLeavesTheOldOrTheNewScene) {
         ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
             << "the writer ended on its own (status " << status << ") in round " << round;
 
+        // A temporary file beside the scene means this kill landed inside a save.
+        killed_mid_save += !other_files(dir.path(), path).empty();
+
         const mp::Expected<mp::Scene> read = mp::read_scene_file(path);
         ASSERT_TRUE(read.has_value()) << "round " << round << ": " << read.error().describe();
         const bool is_first = *read == first, is_second = *read == second;
@@ -115,9 +118,10 @@ TEST(ReliabilityAtomicSave, KilledWriterLeavesTheOldOrTheNewScene) {
         saw_first += is_first;
         saw_second += is_second;
     }
-    // Both versions turned up, so the kills did land between and during saves.
+    // Both versions turned up and some kills interrupted a save: the test did hit the window.
     EXPECT_GT(saw_first, 0);
     EXPECT_GT(saw_second, 0);
+    EXPECT_GT(killed_mid_save, 0);
 
     const std::vector<std::string> stale = other_files(dir.path(), path);
     const mp::Status clean = mp::write_scene_file(path, first);

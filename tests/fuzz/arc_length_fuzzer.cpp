@@ -138,7 +138,12 @@ long double speed_slope(const mp::CubicSegment& s, long double u) {
 }
 
 long double reference_length(const mp::CubicSegment& s) {
-    const long double scale = glm::length(s.c) + glm::length(s.b) + glm::length(s.a);
+    // In long double: in double the squares of coefficients of 1e-305 underflow, the tolerance
+    // becomes 0 and the recursion never stops.
+    auto norm = [](glm::dvec2 v) {
+        return std::sqrt(static_cast<long double>(v.x) * v.x + static_cast<long double>(v.y) * v.y);
+    };
+    const long double scale = norm(s.a) + norm(s.b) + norm(s.c);
     constexpr int samples = 256;
     long double breaks[samples + 2];
     int count = 0;
@@ -162,6 +167,19 @@ long double reference_length(const mp::CubicSegment& s) {
     for (int i = 0; i + 1 < count; ++i)
         total += adaptive(s, breaks[i], breaks[i + 1], gauss(s, breaks[i], breaks[i + 1]),
                           1e-17L * scale, 60);
+    return total;
+}
+
+// Summed chords can exceed the true length only by the rounding of the sampled positions: a few
+// ulps of the coordinates per sample (at 1e12 that is 1e-4 a sample, whatever the curve's size).
+double table_rounding(const mp::Curve& curve, const mp::ArcLengthOptions& options) {
+    const double samples_per_segment = std::ceil(1.0 / options.resolution);
+    double total = 1e-300;
+    for (const mp::CubicSegment& s : curve.segments()) {
+        const glm::dvec2 size = glm::abs(s.a) + glm::abs(s.b) + glm::abs(s.c) + glm::abs(s.d);
+        total +=
+            samples_per_segment * 4.0 * std::numeric_limits<double>::epsilon() * (size.x + size.y);
+    }
     return total;
 }
 
@@ -196,7 +214,7 @@ void check_table(const mp::Curve& curve, const mp::ArcLengthTable& table) {
             check(std::abs(length - reference_d) <= 1e-12 * reference_d + 1e-300,
                   "exact total length differs from the reference", length - reference_d);
         else
-            check(length <= reference_d * (1.0 + 1e-12) + 1e-300,
+            check(length <= reference_d * (1.0 + 1e-12) + table_rounding(curve, table.options()),
                   "table length exceeds the true length", length - reference_d);
     }
 

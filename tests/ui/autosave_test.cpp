@@ -85,8 +85,10 @@ TEST(DefaultStateDir, FollowsXdgStateHome) {
     const char* home = std::getenv("HOME");
     if (home != nullptr && home[0] != '\0')
         EXPECT_EQ(default_state_dir(), std::filesystem::path(home) / ".local/state/motionpath");
-    if (old) setenv("XDG_STATE_HOME", saved.c_str(), 1);
-    else unsetenv("XDG_STATE_HOME");
+    if (old)
+        setenv("XDG_STATE_HOME", saved.c_str(), 1);
+    else
+        unsetenv("XDG_STATE_HOME");
 }
 
 TEST(RecentFiles, NewestFirstWithoutDuplicatesAndPersisted) {
@@ -98,7 +100,8 @@ TEST(RecentFiles, NewestFirstWithoutDuplicatesAndPersisted) {
         recent.add("/a/one.json");
         ASSERT_EQ(recent.entries().size(), 2u);
         EXPECT_EQ(recent.entries()[0], "/a/one.json");
-        for (int i = 0; i < 20; ++i) recent.add("/b/" + std::to_string(i) + ".json");
+        for (int i = 0; i < 20; ++i)
+            recent.add("/b/" + std::to_string(i) + ".json");
         EXPECT_EQ(recent.entries().size(), RecentFiles::max_entries);
     }
     const RecentFiles again(dir.path());

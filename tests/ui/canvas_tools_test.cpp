@@ -35,7 +35,8 @@ protected:
     }
     CanvasTools::Result step(CanvasInput in) {
         const Curve curve(doc.scene().curve.kind == CurveKind::hermite &&
-                                  doc.scene().curve.tangents.size() != doc.scene().curve.points.size()
+                                  doc.scene().curve.tangents.size() !=
+                                      doc.scene().curve.points.size()
                               ? CurveSpec{}
                               : doc.scene().curve);
         return tools.update(doc, view, in, &curve);
@@ -67,7 +68,8 @@ protected:
     }
     glm::dvec2 px(glm::dvec2 scene) const { return view.to_pixels(scene); }
     const std::vector<glm::dvec2>& points() const { return doc.scene().curve.points; }
-    void set_points(CurveKind kind, std::vector<glm::dvec2> pts, std::vector<glm::dvec2> tans = {}) {
+    void set_points(CurveKind kind, std::vector<glm::dvec2> pts,
+                    std::vector<glm::dvec2> tans = {}) {
         Scene s;
         s.curve.kind = kind;
         s.curve.points = std::move(pts);
@@ -207,8 +209,10 @@ TEST_F(Tools, DraggingABezierAnchorCarriesItsHandles) {
                {{0, 0}, {10, 20}, {30, 20}, {40, 0}, {50, -20}, {70, -20}, {80, 0}});
     const auto before = points();
     drag(px(before[3]), px(before[3]) + glm::dvec2(25.0, 0.0)); // +10 units in x
-    for (int i : {2, 3, 4}) expect_near(points()[i], before[i] + glm::dvec2(10, 0), 1e-9, "moved");
-    for (int i : {0, 1, 5, 6}) EXPECT_EQ(points()[i], before[i]);
+    for (int i : {2, 3, 4})
+        expect_near(points()[i], before[i] + glm::dvec2(10, 0), 1e-9, "moved");
+    for (int i : {0, 1, 5, 6})
+        EXPECT_EQ(points()[i], before[i]);
     ASSERT_TRUE(doc.undo());
     drag(px(before[3]), px(before[3]) + glm::dvec2(25.0, 0.0), false, /*alt=*/true);
     EXPECT_EQ(points()[2], before[2]) << "Alt moves the anchor alone";
@@ -256,7 +260,8 @@ TEST_F(Tools, ClickOnABezierCurveSplitsItWithoutChangingItsShape) {
     for (int k = 0; k <= 20; ++k) {
         const glm::dvec2 p = before.position(CurveParam{0, k / 20.0});
         double best = 1e9;
-        for (int j = 0; j <= 4000; ++j) best = std::min(best, glm::length(after.position(j * 2.0 / 4000) - p));
+        for (int j = 0; j <= 4000; ++j)
+            best = std::min(best, glm::length(after.position(j * 2.0 / 4000) - p));
         EXPECT_LT(best, 0.05) << "k = " << k;
     }
 }
@@ -268,6 +273,18 @@ TEST_F(Tools, RightClickDeletesAPoint) {
     EXPECT_TRUE(step(in).edit_committed);
     ASSERT_EQ(points().size(), 2u);
     EXPECT_EQ(points()[1], glm::dvec2(100.0, 0.0));
+}
+
+TEST_F(Tools, RightClickOnATangentTipResetsThatTangent) {
+    set_points(CurveKind::hermite, {{0.0, 0.0}, {50.0, 10.0}, {100.0, 0.0}},
+               {{1, 0}, {60, 45}, {3, 0}});
+    const glm::dvec2 tip = points()[1] + doc.scene().curve.tangents[1] / 3.0;
+    CanvasInput in = at(px(tip));
+    in.right_pressed = true;
+    EXPECT_TRUE(step(in).edit_committed);
+    ASSERT_EQ(points().size(), 3u) << "the point stays";
+    EXPECT_EQ(doc.scene().curve.tangents[1], glm::dvec2(50.0, 0.0)) << "(P2 - P0) / 2";
+    EXPECT_EQ(doc.scene().curve.tangents[0], glm::dvec2(1, 0));
 }
 
 TEST_F(Tools, DeleteRemovesTheSelectedPoint) {
@@ -316,7 +333,8 @@ TEST_F(Tools, MiddleDragPansAndWheelZoomsAtThePointer) {
     in.wheel = 2.0;
     step(in);
     EXPECT_NEAR(view.pixels_per_unit, 2.5 * 1.15 * 1.15, 1e-12);
-    expect_near(view.to_scene({300.0, 200.0}), under, 1e-9, "zoom keeps the point under the pointer");
+    expect_near(view.to_scene({300.0, 200.0}), under, 1e-9,
+                "zoom keeps the point under the pointer");
 
     const double ppu = view.pixels_per_unit;
     const glm::dvec2 centre = view.center;

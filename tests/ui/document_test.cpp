@@ -40,7 +40,8 @@ TEST(Document, AnEditThatChangesNothingRecordsNothing) {
 TEST(Document, AContinuousEditIsOneStepHoweverManyFramesItTakes) {
     Document doc(two_points(), {});
     doc.begin_edit("Move point 1");
-    for (int i = 0; i < 30; ++i) doc.modify_point(1).curve.points[1] = {41.0 + i, 12.5};
+    for (int i = 0; i < 30; ++i)
+        doc.modify_point(1).curve.points[1] = {41.0 + i, 12.5};
     doc.begin_edit("ignored while an edit is open");
     EXPECT_TRUE(doc.end_edit());
     EXPECT_EQ(doc.undo_label(), "Move point 1");
@@ -136,7 +137,8 @@ TEST(Document, HistoryIsBounded) {
     for (int i = 0; i < static_cast<int>(Document::max_undo_steps) + 50; ++i)
         doc.apply("step", [i](Scene& s) { s.motion.duration = 1.0 + i; });
     int undone = 0;
-    while (doc.undo()) ++undone;
+    while (doc.undo())
+        ++undone;
     EXPECT_EQ(undone, static_cast<int>(Document::max_undo_steps));
 }
 

@@ -55,7 +55,8 @@ TEST_F(EditorTest, LaysOutPanelsAroundTheCanvas) {
 TEST_F(EditorTest, ClicksOnTheCanvasAddPointsWhereTheyLand) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
-    const glm::dvec2 a = canvas_at(e, 0.2, 0.7), b = canvas_at(e, 0.5, 0.3), c = canvas_at(e, 0.8, 0.6);
+    const glm::dvec2 a = canvas_at(e, 0.2, 0.7), b = canvas_at(e, 0.5, 0.3),
+                     c = canvas_at(e, 0.8, 0.6);
     ui.click(e, a);
     ui.click(e, b);
     ui.click(e, c);
@@ -125,7 +126,8 @@ TEST_F(EditorTest, BezierClickDragMirrorsTheHandles) {
 TEST_F(EditorTest, SwitchingKindKeepsThePointsAndMakesHermiteTangents) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
-    for (double f : {0.2, 0.4, 0.6, 0.8}) ui.click(e, canvas_at(e, f, 0.3 + 0.4 * f));
+    for (double f : {0.2, 0.4, 0.6, 0.8})
+        ui.click(e, canvas_at(e, f, 0.3 + 0.4 * f));
     const auto points = e.document().scene().curve.points;
     ui.tap(e, '4');
     EXPECT_EQ(e.document().scene().curve.points, points);
@@ -228,7 +230,8 @@ TEST_F(EditorTest, ExportsTheMotionAsSamplesFromFirstToLastPoint) {
     while (std::getline(in, line)) {
         std::vector<double> row;
         std::stringstream ss(line);
-        for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
+        for (std::string cell; std::getline(ss, cell, ',');)
+            row.push_back(std::stod(cell));
         ASSERT_EQ(row.size(), 6u) << line;
         rows.push_back(row);
     }
@@ -239,7 +242,8 @@ TEST_F(EditorTest, ExportsTheMotionAsSamplesFromFirstToLastPoint) {
     EXPECT_EQ(rows.back()[0], 1.0);
     EXPECT_EQ(rows.back()[3], pts.back().x) << "the ball ends on the last point, exactly";
     EXPECT_EQ(rows.back()[4], pts.back().y);
-    for (std::size_t i = 1; i < rows.size(); ++i) EXPECT_GE(rows[i][1], rows[i - 1][1]) << i;
+    for (std::size_t i = 1; i < rows.size(); ++i)
+        EXPECT_GE(rows[i][1], rows[i - 1][1]) << i;
 }
 
 TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
@@ -286,7 +290,8 @@ TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
 TEST_F(EditorTest, ResizingRelayoutsAndKeepsTheCurveFramedUntilTheUserMovesTheView) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
-    for (double f : {0.1, 0.5, 0.9}) ui.click(e, canvas_at(e, f, 0.5 + 0.3 * (f - 0.5)));
+    for (double f : {0.1, 0.5, 0.9})
+        ui.click(e, canvas_at(e, f, 0.5 + 0.3 * (f - 0.5)));
     ui.tap(e, 'F'); // fit
     const glm::dvec2 old_size = e.canvas_size();
     ImGui::GetIO().DisplaySize = ImVec2(1000.0f, 700.0f);
@@ -330,6 +335,29 @@ TEST_F(EditorTest, HiDpiFramebufferMapsClicksThroughTheScale) {
     expect_near(e.document().scene().curve.points[0], expected, 0.05);
     expect_near(e.scene_to_window(e.document().scene().curve.points[0]), at, 0.05);
     ImGui::GetIO().DisplayFramebufferScale = ImVec2(1.0f, 1.0f);
+}
+
+TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.6));
+    ui.click(e, canvas_at(e, 0.8, 0.4));
+    const Motion fresh(e.document().scene());
+    const MotionPlotData expected = build_motion_plot_data(fresh);
+    EXPECT_EQ(e.plot_data().profile_v, expected.profile_v);
+    EXPECT_EQ(e.plot_data().measured_v, expected.measured_v);
+    // A point moved: the measured series follow it (the profile cannot change).
+    const glm::dvec2 p = e.scene_to_window(e.document().scene().curve.points[1]);
+    ui.drag(e, p, p + glm::dvec2(0.0, 120.0));
+    const MotionPlotData moved = build_motion_plot_data(Motion(e.document().scene()));
+    EXPECT_EQ(e.plot_data().profile_v, moved.profile_v);
+    EXPECT_EQ(e.plot_data().measured_v, moved.measured_v);
+    EXPECT_DOUBLE_EQ(e.plot_data().length, moved.length);
+    // The profile changed: its series follow.
+    e.document().apply("profile", [](Scene& s) { s.motion.timing.kind = ProfileKind::linear; });
+    ui.frames(e, 1);
+    for (const glm::dvec2& q : e.plot_data().profile_v)
+        EXPECT_DOUBLE_EQ(q.y, 1.0);
 }
 
 // Degenerate scenes: every number the plots show stays finite.

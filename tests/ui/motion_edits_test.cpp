@@ -36,12 +36,15 @@ TEST(SineConstantEdit, K1AboveK2IsClampedToK2WithTheReason) {
 }
 
 TEST(SineConstantEdit, K2BelowK1AndOutOfRangeAreClamped) {
-    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), false, 0.1).motion.timing.sine_constant.k2,
-              0.3);
-    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), false, 1.7).motion.timing.sine_constant.k2,
-              1.0);
-    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), true, -2.0).motion.timing.sine_constant.k1,
-              0.0);
+    EXPECT_EQ(
+        edit_sine_constant(sine_constant(0.3, 0.6), false, 0.1).motion.timing.sine_constant.k2,
+        0.3);
+    EXPECT_EQ(
+        edit_sine_constant(sine_constant(0.3, 0.6), false, 1.7).motion.timing.sine_constant.k2,
+        1.0);
+    EXPECT_EQ(
+        edit_sine_constant(sine_constant(0.3, 0.6), true, -2.0).motion.timing.sine_constant.k1,
+        0.0);
 }
 
 TEST(SineConstantEdit, NaNIsRefused) {
@@ -54,16 +57,16 @@ TEST(SineConstantEdit, NaNIsRefused) {
 }
 
 TEST(TrapezoidEdit, DerivedVFollowsEq17) {
-    const MotionEdit e = edit_trapezoid(trapezoid(0.2, 0.8, TrapezoidParameter::v),
-                                        TrapezoidParameter::t1, 0.4);
+    const MotionEdit e =
+        edit_trapezoid(trapezoid(0.2, 0.8, TrapezoidParameter::v), TrapezoidParameter::t1, 0.4);
     ASSERT_TRUE(e.accepted);
     EXPECT_FALSE(e.message);
     EXPECT_DOUBLE_EQ(e.motion.timing.trapezoid.v, 2.0 / (1.0 + 0.8 - 0.4)); // eq. 17
 }
 
 TEST(TrapezoidEdit, T1PastT2IsClampedWhenVIsDerived) {
-    const MotionEdit e = edit_trapezoid(trapezoid(0.2, 0.5, TrapezoidParameter::v),
-                                        TrapezoidParameter::t1, 0.9);
+    const MotionEdit e =
+        edit_trapezoid(trapezoid(0.2, 0.5, TrapezoidParameter::v), TrapezoidParameter::t1, 0.9);
     ASSERT_TRUE(e.accepted);
     EXPECT_DOUBLE_EQ(e.motion.timing.trapezoid.t1, 0.5);
     EXPECT_DOUBLE_EQ(e.motion.timing.trapezoid.v, 2.0);
@@ -79,7 +82,8 @@ TEST(TrapezoidEdit, VThatPushesDerivedT2PastOneIsClampedWithTheCoreReason) {
     EXPECT_NEAR(e.motion.timing.trapezoid.v, 2.0 / 1.7, 1e-9);
     EXPECT_LE(e.motion.timing.trapezoid.t2, 1.0);
     ASSERT_TRUE(e.message);
-    EXPECT_NE(e.message->text.find("v clamped to"), std::string::npos) << e.message->text;
+    EXPECT_EQ(e.message->text.rfind("v must be between", 0), 0u) << e.message->text;
+    EXPECT_NE(e.message->text.find("v clamped to 1.176"), std::string::npos) << e.message->text;
     EXPECT_TRUE(validate(e.motion.timing));
 }
 
@@ -105,7 +109,8 @@ TEST(TrapezoidEdit, AnyValueGivesAValidProfile) {
         const MotionEdit e = edit_trapezoid(m, which, value);
         const TrapezoidProfile& p = e.motion.timing.trapezoid;
         ASSERT_TRUE(std::isfinite(p.t1) && std::isfinite(p.t2) && std::isfinite(p.v)) << i;
-        ASSERT_TRUE(validate(e.motion.timing)) << i << ": " << validate(e.motion.timing).error().message;
+        ASSERT_TRUE(validate(e.motion.timing))
+            << i << ": " << validate(e.motion.timing).error().message;
         ASSERT_NEAR(p.v * (1.0 + p.t2 - p.t1) / 2.0, 1.0, 1e-9) << "eq. 14, iteration " << i;
         m = e.motion;
     }

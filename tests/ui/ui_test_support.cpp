@@ -40,7 +40,9 @@ ImGuiHarness::ImGuiHarness(glm::vec2 display) {
     io.MousePos = ImVec2(-1.0f, -1.0f);
 }
 
-ImGuiHarness::~ImGuiHarness() { ImGui::DestroyContext(m_context); }
+ImGuiHarness::~ImGuiHarness() {
+    ImGui::DestroyContext(m_context);
+}
 
 void ImGuiHarness::frame(Editor& editor) {
     ImGui::NewFrame();
@@ -50,16 +52,21 @@ void ImGuiHarness::frame(Editor& editor) {
 }
 
 void ImGuiHarness::frames(Editor& editor, int n) {
-    for (int i = 0; i < n; ++i) frame(editor);
+    for (int i = 0; i < n; ++i)
+        frame(editor);
 }
 
 void ImGuiHarness::move(glm::dvec2 p) {
     ImGui::GetIO().MousePos = ImVec2(static_cast<float>(p.x), static_cast<float>(p.y));
 }
 
-void ImGuiHarness::button(int b, bool down) { ImGui::GetIO().MouseDown[b] = down; }
+void ImGuiHarness::button(int b, bool down) {
+    ImGui::GetIO().MouseDown[b] = down;
+}
 
-void ImGuiHarness::key(int k, bool down) { ImGui::GetIO().KeysDown[k] = down; }
+void ImGuiHarness::key(int k, bool down) {
+    ImGui::GetIO().KeysDown[k] = down;
+}
 
 void ImGuiHarness::modifiers(bool ctrl, bool shift, bool alt) {
     ImGuiIO& io = ImGui::GetIO();
@@ -105,8 +112,8 @@ void ImGuiHarness::tap(Editor& editor, int k, bool ctrl, bool shift) {
 TempDir::TempDir() {
     std::random_device rd;
     for (int attempt = 0; attempt < 100; ++attempt) {
-        const auto p = std::filesystem::temp_directory_path() /
-                       ("motionpath-ui-test-" + std::to_string(rd()));
+        const auto p =
+            std::filesystem::temp_directory_path() / ("motionpath-ui-test-" + std::to_string(rd()));
         std::error_code ec;
         if (std::filesystem::create_directory(p, ec)) {
             m_path = p;
