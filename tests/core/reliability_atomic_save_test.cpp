@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -83,33 +84,68 @@ TEST(ReliabilityAtomicSave, KilledWriterLeavesTheOldOrTheNewScene) {
     const mp::Scene first = large_scene(1), second = large_scene(2);
     ASSERT_NE(first, second);
 
-    // One timed save sets the range of the kill delays: zero to about three saves.
+    // One timed save sets the range of the kill delays.
     const auto started = std::chrono::steady_clock::now();
     const mp::Status saved = mp::write_scene_file(path, first);
     ASSERT_TRUE(saved.is_ok()) << saved.error().describe();
     const auto save_time = std::chrono::duration_cast<std::chrono::microseconds>(
         std::chrono::steady_clock::now() - started);
     std::mt19937 rng(20240517);
-    std::uniform_int_distribution<long> delay_us(0, 3 * std::max<long>(save_time.count(), 1000));
+    std::uniform_int_distribution<long> delay_us(0,
+                                                 3 * std::max<long>(save_time.count(), 1000) / 2);
 
     int saw_first = 0, saw_second = 0, killed_mid_save = 0;
     for (int round = 0; round < kill_rounds; ++round) {
+        // The child reports each finished save on a pipe. The parent waits for 0, 1 or 2 of them
+        // before a random delay (or, one round in four, for the temporary file), so that kills
+        // land before, in and between saves however slow fork and the first save are on a loaded
+        // machine (ASan makes both slow).
+        int progress[2];
+        ASSERT_EQ(::pipe(progress), 0);
+        const std::vector<std::string> before = other_files(dir.path(), path);
         const pid_t child = ::fork();
         ASSERT_GE(child, 0) << "fork failed";
         if (child == 0) {
-            // The writer: never returns into the test framework.
-            for (unsigned i = static_cast<unsigned>(round);; ++i)
+            // The writer: never returns into the test framework. Its first save alternates
+            // between the versions from one group of four rounds to the next, so both versions
+            // are seen after each kind of wait below.
+            ::close(progress[0]);
+            for (unsigned i = static_cast<unsigned>(round / 4);; ++i) {
                 (void)mp::write_scene_file(path, i % 2 ? first : second);
+                const char done = 1;
+                if (::write(progress[1], &done, 1) != 1) ::_exit(1); // the parent reports it
+            }
         }
-        std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+        ::close(progress[1]);
+        auto new_temporary = [&] {
+            for (const std::string& name : other_files(dir.path(), path))
+                if (std::find(before.begin(), before.end(), name) == before.end()) return true;
+            return false;
+        };
+        if (round % 4 == 3) {
+            // Aim at the file itself: wait until this writer's temporary exists (it is between
+            // open(2) and rename(2)), then kill at once. Serializing, which comes first, is most
+            // of a save under ASan, so random delays alone can miss this window.
+            const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+            while (!new_temporary() && std::chrono::steady_clock::now() < give_up)
+                std::this_thread::sleep_for(std::chrono::microseconds(20));
+        } else {
+            for (int wait = 0; wait < round % 4; ++wait) {
+                char done = 0;
+                ASSERT_EQ(::read(progress[0], &done, 1), 1)
+                    << "the writer stopped in round " << round;
+            }
+            std::this_thread::sleep_for(std::chrono::microseconds(delay_us(rng)));
+        }
         ::kill(child, SIGKILL);
         int status = 0;
         ASSERT_EQ(::waitpid(child, &status, 0), child);
+        ::close(progress[0]);
         ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL)
             << "the writer ended on its own (status " << status << ") in round " << round;
 
-        // A temporary file beside the scene means this kill landed inside a save.
-        killed_mid_save += !other_files(dir.path(), path).empty();
+        // A temporary file that was not there before this writer: it was killed inside a write.
+        killed_mid_save += new_temporary();
 
         const mp::Expected<mp::Scene> read = mp::read_scene_file(path);
         ASSERT_TRUE(read.has_value()) << "round " << round << ": " << read.error().describe();

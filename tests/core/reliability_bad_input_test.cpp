@@ -294,6 +294,7 @@ TEST(ReliabilityBadInput, TruncatedAtEveryByte) {
         }
     }
     EXPECT_GT(cases, 1000);
+    RecordProperty("cases", cases);
 }
 
 TEST(ReliabilityBadInput, WrongTypeAtEveryField) {
@@ -315,6 +316,7 @@ TEST(ReliabilityBadInput, WrongTypeAtEveryField) {
         });
     }
     EXPECT_GT(cases, 200);
+    RecordProperty("cases", cases);
 }
 
 TEST(ReliabilityBadInput, UnknownFieldAtEveryLevel) {

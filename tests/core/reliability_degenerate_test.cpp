@@ -276,12 +276,26 @@ TEST_P(DegenerateCurve, MotionDefinedForEveryProfileAndMethod) {
     }
 }
 
+std::string case_name(const ::testing::TestParamInfo<std::tuple<mp::CurveKind, int>>& info) {
+    std::string kind(mp::to_string(std::get<0>(info.param)));
+    std::replace(kind.begin(), kind.end(), '-', '_');
+    return kind + "_" + degenerate_cases()[static_cast<std::size_t>(std::get<1>(info.param))].name;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryKind, DegenerateCurve,
+    ::testing::Combine(::testing::Values(mp::CurveKind::linear, mp::CurveKind::catmull_rom,
+                                         mp::CurveKind::bezier, mp::CurveKind::hermite),
+                       ::testing::Range(0, static_cast<int>(degenerate_cases().size()))),
+    case_name);
+
 // A polyline's length is the sum of its chords, for either method, also when chords are zero,
 // back-track, or are so small or so large that squaring them would underflow or lose digits.
-TEST_P(DegenerateCurve, PolylineLengthIsTheSumOfItsChords) {
-    const auto [kind, index] = GetParam();
-    if (kind != mp::CurveKind::linear) GTEST_SKIP() << "analytic length for polylines only";
-    const DegenerateCase& c = degenerate_cases()[static_cast<std::size_t>(index)];
+class DegeneratePolyline : public ::testing::TestWithParam<int> {};
+
+TEST_P(DegeneratePolyline, LengthIsTheSumOfItsChords) {
+    const mp::CurveKind kind = mp::CurveKind::linear;
+    const DegenerateCase& c = degenerate_cases()[static_cast<std::size_t>(GetParam())];
     long double chords = 0.0L;
     for (std::size_t i = 1; i < c.points.size(); ++i)
         chords += std::hypot(static_cast<long double>(c.points[i].x - c.points[i - 1].x),
@@ -308,18 +322,12 @@ TEST_P(DegenerateCurve, PolylineLengthIsTheSumOfItsChords) {
     }
 }
 
-std::string case_name(const ::testing::TestParamInfo<std::tuple<mp::CurveKind, int>>& info) {
-    std::string kind(mp::to_string(std::get<0>(info.param)));
-    std::replace(kind.begin(), kind.end(), '-', '_');
-    return kind + "_" + degenerate_cases()[static_cast<std::size_t>(std::get<1>(info.param))].name;
-}
-
-INSTANTIATE_TEST_SUITE_P(
-    EveryKind, DegenerateCurve,
-    ::testing::Combine(::testing::Values(mp::CurveKind::linear, mp::CurveKind::catmull_rom,
-                                         mp::CurveKind::bezier, mp::CurveKind::hermite),
-                       ::testing::Range(0, static_cast<int>(degenerate_cases().size()))),
-    case_name);
+INSTANTIATE_TEST_SUITE_P(EveryCase, DegeneratePolyline,
+                         ::testing::Range(0, static_cast<int>(degenerate_cases().size())),
+                         [](const ::testing::TestParamInfo<int>& info) {
+                             return std::string(
+                                 degenerate_cases()[static_cast<std::size_t>(info.param)].name);
+                         });
 
 // What the continuity report can say about degenerate joints, with derivatives known by hand.
 std::vector<mp::Continuity> continuity_of(mp::CurveKind kind, std::vector<dvec2> points) {
