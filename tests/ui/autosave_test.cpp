@@ -83,8 +83,9 @@ TEST(DefaultStateDir, FollowsXdgStateHome) {
     EXPECT_EQ(default_state_dir(), std::filesystem::path("/tmp/xdg-state-test/motionpath"));
     setenv("XDG_STATE_HOME", "relative/is/ignored", 1);
     const char* home = std::getenv("HOME");
-    if (home != nullptr && home[0] != '\0')
+    if (home != nullptr && home[0] != '\0') {
         EXPECT_EQ(default_state_dir(), std::filesystem::path(home) / ".local/state/motionpath");
+    }
     if (old)
         setenv("XDG_STATE_HOME", saved.c_str(), 1);
     else
