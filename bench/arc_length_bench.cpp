@@ -47,9 +47,11 @@ std::vector<double> random_distances(double length, std::size_t count, std::uint
 // ------------------------------------------------------------------------------------------
 // Lookups s -> point on 100 segments.
 
-void lookup_random(benchmark::State& state, mp::ArcLengthMethod method, mp::CurveKind kind) {
-    const mp::Curve curve(random_walk_spec(100, kind, 7));
-    const mp::ArcLengthTable table(curve, {method, 0.05});
+// Random s over the whole curve, the lookup plus the evaluation the ball needs.
+void lookup_random_on(benchmark::State& state, const mp::CurveSpec& spec,
+                      mp::ArcLengthOptions options) {
+    const mp::Curve curve(spec);
+    const mp::ArcLengthTable table(curve, options);
     const std::vector<double> s = random_distances(table.total_length(), 1 << 14, 11);
     std::size_t i = 0;
     for (auto _ : state) {
@@ -60,6 +62,10 @@ void lookup_random(benchmark::State& state, mp::ArcLengthMethod method, mp::Curv
     state.SetItemsProcessed(state.iterations());
 }
 
+void lookup_random(benchmark::State& state, mp::ArcLengthMethod method, mp::CurveKind kind) {
+    lookup_random_on(state, random_walk_spec(100, kind, 7), {method, 0.05});
+}
+
 // Degenerate on purpose: every Bezier handle collapsed onto its joint point, so the speed
 // vanishes at both ends of every segment and lookups near them take the safeguarded loop.
 void BM_ExactLookupRandomZeroHandles(benchmark::State& state) {
@@ -68,16 +74,7 @@ void BM_ExactLookupRandomZeroHandles(benchmark::State& state) {
         spec.points[j + 1] = spec.points[j];
         spec.points[j + 2] = spec.points[j + 3];
     }
-    const mp::Curve curve(spec);
-    const mp::ArcLengthTable table(curve, {});
-    const std::vector<double> s = random_distances(table.total_length(), 1 << 14, 11);
-    std::size_t i = 0;
-    for (auto _ : state) {
-        const glm::dvec2 p = curve.position(table.param_at_distance(s[i]));
-        benchmark::DoNotOptimize(p);
-        i = (i + 1) & (s.size() - 1);
-    }
-    state.SetItemsProcessed(state.iterations());
+    lookup_random_on(state, spec, {});
 }
 BENCHMARK(BM_ExactLookupRandomZeroHandles);
 
