@@ -22,11 +22,23 @@ if(MOTIONPATH_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Include roots: each layer's headers are reached as <layer/header.hpp> through a directory of its
+# own in the build tree that holds one link, <root>/<layer> -> src/<layer>. A target sees only the
+# roots of the layers it links, so an upward include (core including "ui/editor.hpp") fails to
+# compile instead of holding by discipline. tests/layering proves it.
+function(motionpath_include_root target layer)
+  set(root ${PROJECT_BINARY_DIR}/include_roots/${layer})
+  file(MAKE_DIRECTORY ${root})
+  file(CREATE_LINK ${PROJECT_SOURCE_DIR}/src/${layer} ${root}/${layer} SYMBOLIC)
+  target_include_directories(${target} PUBLIC ${root})
+endfunction()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(src/core)
 if(MOTIONPATH_BUILD_APP)
+  add_subdirectory(src/view)
   add_subdirectory(src/render)
   add_subdirectory(src/cli)
   add_subdirectory(src/ui)

@@ -23,8 +23,11 @@ endfunction()
 motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core LABELS core)
 if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME cli_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli LIBS motion_cli LABELS cli)
+  motionpath_add_suite(NAME view_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/view LIBS motion_view
+                       LABELS view)
   motionpath_add_suite(NAME render_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/render
                        LIBS motion_render motion_offscreen LABELS gl)
   motionpath_add_suite(NAME ui_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/ui LIBS motion_ui LABELS ui)
   add_subdirectory(e2e)
+  add_subdirectory(layering)
 endif()

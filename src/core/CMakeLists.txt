@@ -3,5 +3,5 @@
 file(GLOB motion_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(motion_core STATIC ${motion_core_sources})
 add_library(motionpath::core ALIAS motion_core)
-target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+motionpath_include_root(motion_core core)
 target_link_libraries(motion_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)

@@ -31,9 +31,10 @@ file(GLOB motion_render_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 list(FILTER motion_render_sources EXCLUDE REGEX "offscreen_osmesa\\.cpp$")
 add_library(motion_render STATIC ${motion_render_sources} ${shaders_header})
 add_library(motionpath::render ALIAS motion_render)
-target_include_directories(motion_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
-                                         PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_link_libraries(motion_render PUBLIC motion_core motion_glad PRIVATE motionpath_warnings)
+motionpath_include_root(motion_render render)
+target_include_directories(motion_render PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(motion_render PUBLIC motion_view motion_core motion_glad
+                      PRIVATE motionpath_warnings)
 
 # --- Offscreen contexts (OSMesa, core profile) for the CLI and the GL tests ---------------------
 find_package(PkgConfig REQUIRED)

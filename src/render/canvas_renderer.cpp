@@ -14,55 +14,6 @@
 
 namespace mp {
 
-// ---- Helpers ------------------------------------------------------------------------------------
-
-GridSpacing grid_spacing(double pixels_per_unit, double min_step_px) {
-    if (!(pixels_per_unit > 0.0) || !(min_step_px > 0.0) || !std::isfinite(pixels_per_unit) ||
-        !std::isfinite(min_step_px))
-        return {};
-    const double wanted = min_step_px / pixels_per_unit; // smallest step in scene units
-    const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
-    // log10 rounding can leave `decade` a hair above or below the true power of ten; the
-    // relative slack makes 1, 2, 5 x decade still count as >= wanted when equal up to rounding.
-    constexpr double slack = 1e-9;
-    for (const double mantissa : {1.0, 2.0, 5.0, 10.0}) {
-        const double step = mantissa * decade;
-        if (step >= wanted * (1.0 - slack))
-            return {step, mantissa == 5.0 ? 2.0 * step : 5.0 * step};
-    }
-    return {10.0 * decade, 50.0 * decade};
-}
-
-PointRole point_role(const CurveSpec& spec, int i) {
-    if (spec.kind != CurveKind::bezier || i < 0 || i >= static_cast<int>(spec.points.size()))
-        return PointRole::point;
-    const int segments = segment_count(spec);
-    if (segments == 0 || i > 3 * segments) return PointRole::pending;
-    return i % 3 == 0 ? PointRole::anchor : PointRole::handle;
-}
-
-SceneBounds scene_bounds(const Scene& scene, const Curve& curve, double tangent_scale) {
-    SceneBounds b;
-    b.lo = glm::dvec2(INFINITY);
-    b.hi = glm::dvec2(-INFINITY);
-    auto grow = [&b](glm::dvec2 p) {
-        b.lo = glm::min(b.lo, p);
-        b.hi = glm::max(b.hi, p);
-    };
-    const CurveSpec& spec = scene.curve;
-    for (glm::dvec2 p : spec.points)
-        grow(p);
-    if (spec.kind == CurveKind::hermite && spec.tangents.size() == spec.points.size())
-        for (std::size_t i = 0; i < spec.points.size(); ++i)
-            grow(spec.points[i] + spec.tangents[i] * tangent_scale);
-    constexpr int samples_per_segment = 16;
-    for (const CubicSegment& s : curve.segments())
-        for (int k = 1; k < samples_per_segment; ++k)
-            grow(s.position(static_cast<double>(k) / samples_per_segment));
-    if (spec.points.empty()) return SceneBounds{};
-    return b;
-}
-
 namespace {
 
 // ---- Curve tessellation -------------------------------------------------------------------------

@@ -6,7 +6,10 @@
 // Painter (painter.hpp) and the shaders of shaders/, the same in the editor and headless.
 #pragma once
 
-#include "view_transform.hpp"
+#include <view/grid_spacing.hpp>
+#include <view/point_role.hpp>
+#include <view/scene_bounds.hpp>
+#include <view/view_transform.hpp>
 
 #include <core/motion.hpp>
 #include <core/scene.hpp>
@@ -63,33 +66,6 @@ struct CanvasFrame {
     int selected_tangent = -1; // Hermite: index of the point whose tangent handle is selected
     int hovered_tangent = -1;
 };
-
-// ---- Helpers shared with the editor and the tests ---------------------------------------------
-
-// Grid steps in scene units for a zoom: `minor` is the smallest of 1, 2, 5 x 10^k with
-// minor * pixels_per_unit >= min_step_px; `major` is 5 minor, or 2 minor when minor's mantissa is
-// 5, so majors always fall on 5 x 10^k or 10^k. Non-positive or non-finite arguments give the
-// defaults {1, 5}.
-struct GridSpacing {
-    double minor = 1.0;
-    double major = 5.0;
-};
-GridSpacing grid_spacing(double pixels_per_unit, double min_step_px = 24.0);
-
-// How a control point is drawn. Linear, Catmull-Rom and Hermite points are all `point`; Bezier
-// points are anchors (on the curve, index 3k), handles (3k + 1, 3k + 2) or pending (after the
-// last complete segment, or every point while there are fewer than 4). i out of range: point.
-enum class PointRole { point, anchor, handle, pending };
-PointRole point_role(const CurveSpec& spec, int i);
-
-// The box the CLI frames: control points, Hermite tangent arrow tips (P + T tangent_scale) and
-// the curve itself (16 samples per segment; Catmull-Rom and Hermite can leave the points' box).
-// No points: lo > hi (an empty box, which ViewTransform::fit maps to the default view).
-// Cost: O(points + 16 segments).
-struct SceneBounds {
-    glm::dvec2 lo{0.0}, hi{-1.0};
-};
-SceneBounds scene_bounds(const Scene& scene, const Curve& curve, double tangent_scale = 1.0 / 3.0);
 
 class CanvasRenderer {
 public:

@@ -5,6 +5,6 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 file(GLOB motion_ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(motion_ui STATIC ${motion_ui_sources})
 add_library(motionpath::ui ALIAS motion_ui)
-target_include_directories(motion_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(motion_ui PUBLIC motion_core motion_render PkgConfig::IMGUI
+motionpath_include_root(motion_ui ui)
+target_link_libraries(motion_ui PUBLIC motion_core motion_view motion_render PkgConfig::IMGUI
                       PRIVATE motionpath_warnings)

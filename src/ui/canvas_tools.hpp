@@ -24,7 +24,7 @@
 #include "status_bar.hpp"
 
 #include "core/curve.hpp"
-#include "render/view_transform.hpp"
+#include "view/view_transform.hpp"
 
 #include <glm/vec2.hpp>
 

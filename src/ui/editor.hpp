@@ -18,7 +18,7 @@
 
 #include "core/motion.hpp"
 #include "render/canvas_renderer.hpp"
-#include "render/view_transform.hpp"
+#include "view/view_transform.hpp"
 
 #include <glm/vec2.hpp>
 

@@ -3,7 +3,7 @@
 // message and leave no file behind.
 #include <render/canvas_renderer.hpp>
 #include <render/plot_renderer.hpp>
-#include <render/view_transform.hpp>
+#include <view/view_transform.hpp>
 
 #include <core/motion.hpp>
 #include <core/scene_json.hpp>

@@ -1,6 +1,6 @@
 // ViewTransform: the one scene <-> pixel mapping. Fixtures are asymmetric and away from the
 // origin (STYLE), so a swapped axis or a lost sign shows.
-#include <render/view_transform.hpp>
+#include <view/view_transform.hpp>
 
 #include <gtest/gtest.h>
 
