@@ -130,26 +130,26 @@ std::vector<Continuity> Curve::joint_continuity(double tolerance) const {
     const int n = segment_count();
     if (n < 2) return joints;
     joints.reserve(static_cast<std::size_t>(n - 1));
-    for (int i = 0; i + 1 < n; ++i) {
-        const CubicSegment& left = segment(i);
-        const CubicSegment& right = segment(i + 1);
-        const glm::dvec2 d1 = left.derivative(1.0);
-        const glm::dvec2 d2 = right.derivative(0.0);
-        Continuity c = Continuity::C0;
-        if (nearly_equal(d1, d2, 0.0, tolerance)) {
-            // Second derivatives are compared on the scale of the first ones too: on a straight
-            // run both are rounding noise around zero, and noise must not demote C2 to C1.
-            const double scale = std::max(glm::length(d1), glm::length(d2));
-            c = nearly_equal(left.second_derivative(1.0), right.second_derivative(0.0), scale,
-                             tolerance)
-                    ? Continuity::C2
-                    : Continuity::C1;
-        } else if (same_direction(d1, d2, tolerance)) {
-            c = Continuity::G1;
-        }
-        joints.push_back(c);
-    }
+    for (int i = 0; i + 1 < n; ++i)
+        joints.push_back(joint_continuity_at(i, tolerance));
     return joints;
+}
+
+Continuity Curve::joint_continuity_at(int joint, double tolerance) const {
+    const CubicSegment& left = segment(joint);
+    const CubicSegment& right = segment(joint + 1);
+    const glm::dvec2 d1 = left.derivative(1.0);
+    const glm::dvec2 d2 = right.derivative(0.0);
+    if (nearly_equal(d1, d2, 0.0, tolerance)) {
+        // Second derivatives are compared on the scale of the first ones too: on a straight
+        // run both are rounding noise around zero, and noise must not demote C2 to C1.
+        const double scale = std::max(glm::length(d1), glm::length(d2));
+        return nearly_equal(left.second_derivative(1.0), right.second_derivative(0.0), scale,
+                            tolerance)
+                   ? Continuity::C2
+                   : Continuity::C1;
+    }
+    return same_direction(d1, d2, tolerance) ? Continuity::G1 : Continuity::C0;
 }
 
 } // namespace mp

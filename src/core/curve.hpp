@@ -62,6 +62,8 @@ public:
 
     // Continuity at each of the n - 1 interior joints (joint i is between segments i and i + 1).
     std::vector<Continuity> joint_continuity(double tolerance = continuity_tolerance) const;
+    // One joint of the above (0 <= joint < n - 1), so an edit can re-measure only its joints.
+    Continuity joint_continuity_at(int joint, double tolerance = continuity_tolerance) const;
 
 private:
     std::vector<CubicSegment> m_segments;

@@ -32,6 +32,17 @@ int segment_count(const CurveSpec& spec) {
     return std::max(points - 1, 0);
 }
 
+glm::dvec2 hermite_out_tangent(const CurveSpec& spec, int i) {
+    const auto k = static_cast<std::size_t>(i);
+    return i >= 0 && k < spec.tangents.size() ? spec.tangents[k] : glm::dvec2(0.0);
+}
+
+glm::dvec2 hermite_in_tangent(const CurveSpec& spec, int i) {
+    if (spec.tangents_in.empty()) return hermite_out_tangent(spec, i);
+    const auto k = static_cast<std::size_t>(i);
+    return i >= 0 && k < spec.tangents_in.size() ? spec.tangents_in[k] : glm::dvec2(0.0);
+}
+
 int pending_point_count(const CurveSpec& spec) {
     if (spec.kind != CurveKind::bezier) return 0;
     const int points = static_cast<int>(spec.points.size());

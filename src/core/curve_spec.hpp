@@ -30,8 +30,16 @@ struct CurveSpec {
     CurveKind kind = CurveKind::catmull_rom;
     std::vector<glm::dvec2> points;
     // Hermite only: dP/du at each point (same count as points). Ignored by the other kinds, but
-    // kept, so switching kind and back loses nothing.
+    // kept, so switching kind and back loses nothing. With `tangents_in` empty this is the tangent
+    // on both sides of the point (every joint C1); otherwise it is the out tangent, the one the
+    // segment starting at the point leaves with.
     std::vector<glm::dvec2> tangents;
+    // Hermite only, optional: the in tangent at each point, dP/du of the segment ending there.
+    // Empty (the usual case, and every file written before it existed): in = out = `tangents`.
+    // Non-empty: one per point, same limits as `tangents`. A shape-keeping insert
+    // (curve_edit.hpp) creates it, because splitting a segment at u scales the tangents on the
+    // two sides of the new point by u and 1 - u (the same direction, different lengths).
+    std::vector<glm::dvec2> tangents_in;
     // Catmull-Rom only: knot exponent. 0 uniform, 0.5 centripetal (default), 1 chordal.
     double alpha = 0.5;
 
@@ -41,6 +49,11 @@ struct CurveSpec {
 // Number of complete segments the spec defines:
 //   linear, catmull-rom, hermite: max(points - 1, 0); bezier: (points - 1) / 3 when points >= 4.
 int segment_count(const CurveSpec& spec);
+
+// Hermite: the tangent arriving at point i (tangents_in[i], or tangents[i] when tangents_in is
+// empty) and the one leaving it (tangents[i]). Zero when the point has no tangent stored.
+glm::dvec2 hermite_in_tangent(const CurveSpec& spec, int i);
+glm::dvec2 hermite_out_tangent(const CurveSpec& spec, int i);
 
 // Bezier only: points after the last complete segment (kept, drawn, but not moved along).
 // 0 for the other kinds.

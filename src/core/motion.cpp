@@ -16,10 +16,22 @@ Motion::Motion(const Scene& scene)
 void Motion::update_point(const Scene& scene, int point_index) {
     assert(segment_count(scene.curve) == m_curve.segment_count() &&
            "Motion::update_point after a change of segment count");
-    const SegmentRange range = segments_touched_by_point(scene.curve, point_index);
+    update_segments(scene, segments_touched_by_point(scene.curve, point_index));
+}
+
+void Motion::update_segments(const Scene& scene, SegmentRange range) {
+    assert(segment_count(scene.curve) == m_curve.segment_count() &&
+           "Motion::update_segments after a change of segment count");
     if (range.empty()) return;
     m_curve.update_segments(scene.curve, range);
     m_arc_length.update_segments(m_curve, range);
+}
+
+void Motion::update_timing(const MotionSpec& motion) {
+    assert(motion.arc_length == m_arc_length.options() &&
+           "Motion::update_timing after a change of arc-length options");
+    m_timing = motion.timing;
+    m_duration = motion.duration;
 }
 
 MotionSample Motion::at(double t) const {

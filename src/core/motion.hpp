@@ -29,6 +29,12 @@ public:
     // a long curve costs O(1) quadrature instead of a full rebuild. Precondition: `scene` is the
     // scene this motion was built from with that one point changed, and validate(scene) is ok.
     void update_point(const Scene& scene, int point_index);
+    // The same for a run of segments (a typed edit that moved several neighbouring points).
+    // Precondition as above, with only segments in `range` changed; an empty range does nothing.
+    void update_segments(const Scene& scene, SegmentRange range);
+    // After only the timing function or the duration changed (same curve, same arc-length
+    // options): O(1), the curve and its arc length are kept.
+    void update_timing(const MotionSpec& motion);
 
     const Curve& curve() const { return m_curve; }
     const ArcLengthTable& arc_length() const { return m_arc_length; }

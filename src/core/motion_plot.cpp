@@ -61,10 +61,59 @@ std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {
 }
 
 double max_velocity_deviation(const Motion& motion, int n) {
+    return max_velocity_deviation(measured_velocity_series(motion, n), motion.timing());
+}
+
+double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
+                              const TimingFunction& timing) {
     double worst = 0.0;
-    for (const glm::dvec2& m : measured_velocity_series(motion, n))
-        worst = std::max(worst, std::fabs(m.y - evaluate(motion.timing(), m.x).v));
+    for (const glm::dvec2& m : measured)
+        worst = std::max(worst, std::fabs(m.y - evaluate(timing, m.x).v));
     return worst;
+}
+
+PlotSeries PlotSeries::compute(const Motion& motion, int n) {
+    PlotSeries s;
+    refresh_plot_series(s, motion, true, n);
+    return s;
+}
+
+void refresh_plot_series(PlotSeries& s, const Motion& motion, bool timing_changed, int n) {
+    n = std::max(n, 1);
+    const std::size_t size = static_cast<std::size_t>(n) + 1;
+    if (timing_changed || s.profile_velocity.size() != size || s.profile_distance.size() != size) {
+        s.timing = motion.timing();
+        s.profile_velocity = profile_velocity_series(motion.timing(), n);
+        s.profile_distance = profile_distance_series(motion.timing(), n);
+    }
+    // One pass over the positions gives both measured series (the chords of
+    // measured_velocity_series and their running sum), so each position is computed once.
+    s.measured_velocity.clear();
+    s.measured_velocity.reserve(size - 1);
+    s.measured_distance.clear();
+    s.measured_distance.reserve(size);
+    const double length = motion.length();
+    double travelled = 0.0;
+    glm::dvec2 previous = motion.at(0.0).position;
+    double previous_t = 0.0;
+    s.measured_distance.push_back({0.0, 0.0});
+    for (int i = 1; i <= n; ++i) {
+        const double t = sample_time(i, n);
+        const glm::dvec2 p = motion.at(t).position;
+        const double chord = glm::length(p - previous);
+        const double v = length > 0.0 ? chord / (length * (t - previous_t)) : 0.0;
+        s.measured_velocity.emplace_back(0.5 * (previous_t + t), std::isfinite(v) ? v : 0.0);
+        travelled += chord;
+        s.measured_distance.push_back({t, length > 0.0 ? travelled / length : 0.0});
+        previous = p;
+        previous_t = t;
+    }
+    s.v_max = 1.0;
+    for (const auto* series : {&s.profile_velocity, &s.measured_velocity})
+        for (const glm::dvec2& p : *series)
+            if (std::isfinite(p.y)) s.v_max = std::max(s.v_max, p.y);
+    s.max_deviation = max_velocity_deviation(s.measured_velocity, s.timing);
+    s.length = length;
 }
 
 } // namespace mp

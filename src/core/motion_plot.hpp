@@ -1,5 +1,6 @@
 // Series for the velocity-time and distance-time plots (the paper's fig. 9), shared by the
-// editor's ImGui plot and the headless renderer's --plot so both show the same numbers.
+// editor's ImGui plot and the headless renderer's --plot so both show the same numbers: one
+// PlotSeries type, built here, drawn by both.
 #pragma once
 
 #include "motion.hpp"
@@ -25,5 +26,33 @@ std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n);
 
 // Largest |v_measured - v_profile| over the series above (profile evaluated at the midpoints).
 double max_velocity_deviation(const Motion& motion, int n);
+// The same from a measured series already computed (no motion evaluations).
+double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
+                              const TimingFunction& timing);
+
+// Everything the plots show that does not depend on the current t: computed once per motion.
+struct PlotSeries {
+    TimingFunction timing;                     // for the value under the cursor
+    std::vector<glm::dvec2> profile_velocity;  // (t, v(t)), profile_velocity_series
+    std::vector<glm::dvec2> profile_distance;  // (t, s(t)), profile_distance_series
+    std::vector<glm::dvec2> measured_velocity; // measured_velocity_series: chords of positions
+    // (t_i, sum of chords |P(t_k) - P(t_k-1)| for k <= i, over L): how far the ball really got,
+    // measured on its positions the same way as measured_velocity. 0 on a zero-length path.
+    std::vector<glm::dvec2> measured_distance;
+    double v_max = 1.0;         // largest v in either velocity series (>= 1, the mean speed)
+    double max_deviation = 0.0; // max |measured - profile| velocity (max_velocity_deviation)
+    double length = 0.0;        // path length L in scene units
+
+    // n intervals per series (clamped to >= 1). Cost: n + 1 Motion::at (one pass gives both
+    // measured series) plus 2 (n + 1) + n profile evaluations.
+    static PlotSeries compute(const Motion& motion, int n = 240);
+    bool operator==(const PlotSeries&) const = default;
+};
+
+// Recomputes `series` for `motion`, keeping the profile series when `timing_changed` is false and
+// they already have n intervals (they depend on the timing function alone, not on the curve).
+// Equal, bitwise, to PlotSeries::compute(motion, n).
+void refresh_plot_series(PlotSeries& series, const Motion& motion, bool timing_changed,
+                         int n = 240);
 
 } // namespace mp

@@ -196,7 +196,7 @@ Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string&
 }
 
 Status read_curve(const Json& j, CurveSpec& curve) {
-    if (Status s = check_object(j, "/curve", {"kind", "points", "tangents", "alpha"}); !s) return s;
+    if (Status s = check_object(j, "/curve", {"kind", "points", "tangents", "tangents_in", "alpha"}); !s) return s;
     const Json* kind = member(j, "kind");
     if (!kind) return at("/curve/kind", "missing (linear, catmull-rom, bezier or hermite)");
     Expected<std::string> kind_name = read_string(*kind, "/curve/kind");
@@ -221,6 +221,14 @@ Status read_curve(const Json& j, CurveSpec& curve) {
     } else if (curve.kind == CurveKind::hermite) {
         return at("/curve/tangents",
                   "missing; a hermite curve needs one tangent [dx/du, dy/du] per point");
+    }
+
+    // Optional (format 1 files before it existed have none: in tangents equal the tangents).
+    if (const Json* tangents_in = member(j, "tangents_in")) {
+        Expected<std::vector<glm::dvec2>> t =
+            read_vectors(*tangents_in, "/curve/tangents_in", "in tangents");
+        if (!t) return t.error();
+        curve.tangents_in = std::move(t).value();
     }
 
     if (const Json* alpha = member(j, "alpha")) {
@@ -517,6 +525,11 @@ std::string scene_to_json(const Scene& scene) {
     out += ",\n";
     if (!curve.tangents.empty() || curve.kind == CurveKind::hermite) {
         write_vectors(out, "tangents", curve.tangents);
+        out += ",\n";
+    }
+    // Written only when the curve has them, so a curve without broken tangents saves as before.
+    if (!curve.tangents_in.empty()) {
+        write_vectors(out, "tangents_in", curve.tangents_in);
         out += ",\n";
     }
     out += "    \"alpha\": " + number_text(curve.alpha) + "\n  },\n";

@@ -404,7 +404,9 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
     draw_control_polygon(painter, m_gl->scratch_points, spec, view, style);
 
     std::optional<MotionSample> ball;
-    if (frame.motion) ball = frame.motion->at(std::clamp(frame.t, 0.0, 1.0));
+    if (frame.motion)
+        ball = frame.sample != nullptr ? *frame.sample
+                                       : frame.motion->at(std::clamp(frame.t, 0.0, 1.0));
 
     // The trace replaces the curve over [0, t] rather than covering it: each part is drawn once,
     // which halves the fill work of a long trace on llvmpipe.

@@ -57,6 +57,9 @@ struct CanvasFrame {
     const Scene* scene = nullptr;   // required
     const Motion* motion = nullptr; // optional: without it no ball and no trace
     double t = 0.0;                 // normalized time of the ball; the trace covers [0, t]
+    // Optional: the ball at t as the caller already computed it (the editor's model does, once
+    // per frame); without it the renderer evaluates motion->at(t) itself.
+    const MotionSample* sample = nullptr;
     bool show_ball = true;
     int selected_point = -1;
     int hovered_point = -1;

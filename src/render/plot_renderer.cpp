@@ -13,30 +13,6 @@
 
 namespace mp {
 
-PlotSeries PlotSeries::compute(const Motion& motion, int n) {
-    n = std::max(n, 1);
-    PlotSeries s;
-    s.timing = motion.timing();
-    s.profile_velocity = profile_velocity_series(motion.timing(), n);
-    s.measured_velocity = measured_velocity_series(motion, n);
-    s.profile_distance = profile_distance_series(motion.timing(), n);
-    s.measured_distance.reserve(static_cast<std::size_t>(n) + 1);
-    const double length = motion.length();
-    double travelled = 0.0;
-    glm::dvec2 previous = motion.at(0.0).position;
-    for (int i = 0; i <= n; ++i) {
-        const double t = static_cast<double>(i) / n;
-        const glm::dvec2 p = motion.at(t).position;
-        travelled += glm::distance(previous, p);
-        previous = p;
-        s.measured_distance.push_back({t, length > 0.0 ? travelled / length : 0.0});
-    }
-    for (const auto* series : {&s.profile_velocity, &s.measured_velocity})
-        for (const glm::dvec2& p : *series)
-            if (std::isfinite(p.y)) s.v_max = std::max(s.v_max, p.y);
-    return s;
-}
-
 glm::dvec2 PlotLayout::to_pixels(double t, double value) const {
     return {lo.x + (hi.x - lo.x) * t, hi.y - (hi.y - lo.y) * (value / y_max)};
 }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <core/motion.hpp>
+#include <core/motion_plot.hpp> // PlotSeries
 
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
@@ -13,21 +14,6 @@
 #include <vector>
 
 namespace mp {
-
-// Everything the plots show that does not depend on the current t: computed once per motion.
-struct PlotSeries {
-    TimingFunction timing;                     // for the value under the cursor
-    std::vector<glm::dvec2> profile_velocity;  // (t, v(t)), profile_velocity_series
-    std::vector<glm::dvec2> measured_velocity; // (t, speed from real positions), normalized by L
-    std::vector<glm::dvec2> profile_distance;  // (t, s(t))
-    // (t_i, sum of chords |P(t_k) - P(t_k-1)| for k <= i, over L): how far the ball really got,
-    // measured on its positions the same way as measured_velocity. 0 on a zero-length path.
-    std::vector<glm::dvec2> measured_distance;
-    double v_max = 1.0; // largest v in either velocity series (>= 1, the mean speed)
-
-    // Precondition: n >= 1 (clamped). Cost: 2 (n + 1) Motion::at plus the profile evaluations.
-    static PlotSeries compute(const Motion& motion, int n = 240);
-};
 
 struct PlotStyle {
     glm::vec4 background{0.10f, 0.11f, 0.13f, 1.0f};

@@ -17,7 +17,10 @@
 //   right-click a point, Delete  remove it (Bezier: an anchor with its handles)
 //   right-click a tangent's tip  reset that Hermite tangent to the finite-difference default
 //   middle drag, Space+drag      pan;  wheel: zoom at the cursor;  Escape: cancel the gesture
-// Every gesture that changes the scene is one undo step.
+// Every gesture that changes the scene is one undo step: the gesture's state (one struct per
+// gesture, held in a std::variant) owns the Document::EditScope its typed edits go through.
+// Escape cancels the scope (the scene is as before the press) and restores the selection the
+// press replaced, so nothing points at a point the cancel removed.
 #pragma once
 
 #include "document.hpp"
@@ -30,6 +33,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace mp {
@@ -66,30 +70,69 @@ struct CanvasHit {
     glm::dvec2 position{0.0}; // scene position of what was hit (curve: the closest curve point)
 };
 
-// Role of a control point in a composite Bezier (3k + 1 points: anchor, out handle, in handle,
-// anchor, ...).
-enum class BezierRole { anchor, handle_out, handle_in };
-BezierRole bezier_role(int index);
-
-// Tangents for a Hermite curve that has none (dP/du per point): Catmull-Rom-like finite
-// differences, (P[i+1] - P[i-1]) / 2 inside, one-sided chords at the ends, zero for a lone point.
-std::vector<glm::dvec2> default_hermite_tangents(const std::vector<glm::dvec2>& points);
-
 // The status bar's standing advice for the next step with this curve, e.g.
 // "Bezier: 2 more points complete the next segment".
 std::string next_step_advice(const CurveSpec& spec);
 
-// Removes point `index` the way each kind needs (Bezier: an anchor and its handles; a handle only
-// when it is the last point). Returns what happened, or an Error-like warning when refused.
-// Precondition: 0 <= index < points.size().
+// Removes point `index` the way each kind needs (DeletePoint: a Bezier anchor with its handles; a
+// handle only when it is the last point). Returns what happened, or a warning when refused.
 StatusMessage delete_point(Document& doc, int index);
 
 // Sizes of the hit targets in logical pixels (multiplied by CanvasInput::pixel_scale).
 inline constexpr double point_hit_radius = 9.0;
 inline constexpr double curve_hit_radius = 6.0;
 inline constexpr double drag_threshold = 4.0;
-// Edited coordinates are kept within this, far inside max_coordinate, whatever the zoom.
-inline constexpr double max_edit_coordinate = 1e9;
+
+// The gestures, one struct each with only the fields it needs.
+namespace gesture {
+struct Idle {};
+// Pressed on a point, not yet past the drag threshold: a click selects, a drag moves the point
+// (or, on a Hermite point without Shift, draws its tangent).
+struct PressOnPoint {
+    int index = -1;
+    glm::dvec2 press_px{0.0};
+    glm::dvec2 grab_offset{0.0}; // scene: grabbed thing minus pointer, so it does not jump
+    bool hermite_pull = false;
+    int selected_before = -1;
+    Document::EditScope edit;
+};
+// Moving a point (and, by the handle rules, its handles); also a point just added or inserted.
+struct MovePoint {
+    int index = -1;
+    DragBase base;
+    glm::dvec2 press_px{0.0};
+    glm::dvec2 last_px{0.0};
+    glm::dvec2 grab_offset{0.0};
+    std::string done_text; // what the gesture says when it ends with a change
+    bool report_position = false;
+    int selected_before = -1;
+    Document::EditScope edit;
+};
+// Drawing or dragging a Hermite tangent's arrow.
+struct MoveTangent {
+    int index = -1;
+    glm::dvec2 grab_offset{0.0};
+    std::string done_text;
+    int selected_before = -1;
+    Document::EditScope edit;
+};
+// Bezier pen: a click places the next control point, a drag turns it into a smooth anchor.
+struct BezierPen {
+    int base_count = 0;    // points before the press
+    glm::dvec2 last{0.0};  // the last of them as it was
+    glm::dvec2 anchor{0.0};
+    glm::dvec2 press_px{0.0};
+    bool moved = false;
+    int selected_before = -1;
+    Document::EditScope edit;
+};
+struct Pan {
+    bool with_middle = false;
+    glm::dvec2 last_px{0.0};
+};
+} // namespace gesture
+using Gesture = std::variant<gesture::Idle, gesture::PressOnPoint, gesture::MovePoint,
+                             gesture::MoveTangent, gesture::BezierPen, gesture::Pan>;
 
 class CanvasTools {
 public:
@@ -119,9 +162,10 @@ public:
     void select(int index) { m_selected = index; }
     const CanvasHit& hovered() const { return m_hover; }
     int hovered_point() const;
-    bool dragging() const { return m_drag != Drag::none; }
+    bool dragging() const { return !std::holds_alternative<gesture::Idle>(m_gesture); }
+    const Gesture& gesture() const { return m_gesture; }
     // The point whose Hermite tangent is being drawn or dragged, -1 otherwise.
-    int active_tangent() const { return m_drag == Drag::move_tangent ? m_index : -1; }
+    int active_tangent() const;
     // True once the current Space press has been used to pan (so its release is not play/pause).
     bool space_panned() const { return m_space_panned; }
 
@@ -131,32 +175,16 @@ public:
                        double pixel_scale, const Curve* curve) const;
 
 private:
-    enum class Drag { none, press_on_point, move_point, move_tangent, bezier_pen, pan };
-
     void press(Document& doc, const ViewTransform& view, const CanvasInput& in, const Curve* curve,
                Result& result);
     void drag(Document& doc, ViewTransform& view, const CanvasInput& in);
     void release(Document& doc, Result& result);
-    void move_point_to(Document& doc, glm::dvec2 target, bool alt);
-    void set_tangent_towards(Document& doc, glm::dvec2 tip);
+    void cancel();
 
     double m_tangent_scale;
-    Drag m_drag = Drag::none;
-    int m_index = -1;
-    glm::dvec2 m_press_px{0.0};
-    glm::dvec2 m_last_px{0.0};
-    glm::dvec2 m_grab_offset{0.0}; // scene: grabbed thing minus pointer, so it does not jump
-    bool m_moved = false;
-    double m_step = 1e-2; // decimal rounding of positions this gesture places (see tidy())
-    bool m_pan_with_middle = false;
+    Gesture m_gesture;
+    double m_step = 1e-2;      // decimal rounding of positions this gesture places (see tidy())
     bool m_space_panned = false;
-    bool m_hermite_pull = false; // press on a Hermite point draws its tangent (no Shift)
-    std::string m_done_text;     // what the gesture says when it ends with a change
-
-    // Bezier: positions at the press (anchor drags carry handles; pen re-applies from the base).
-    std::vector<glm::dvec2> m_base_points;
-    bool m_mirrored = false;
-
     int m_selected = -1;
     CanvasHit m_hover;
 };

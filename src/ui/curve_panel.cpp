@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -68,14 +69,9 @@ bool finite_coordinate(double v) {
 StatusMessage switch_curve_kind(Document& doc, CurveKind kind) {
     if (doc.scene().curve.kind == kind)
         return info_message(std::string("Curve kind is already ") + kind_label(kind));
-    bool made_tangents = false;
-    doc.apply(std::string("Curve kind: ") + kind_label(kind), [&](Scene& s) {
-        s.curve.kind = kind;
-        if (kind == CurveKind::hermite && s.curve.tangents.size() != s.curve.points.size()) {
-            s.curve.tangents = default_hermite_tangents(s.curve.points);
-            made_tangents = true;
-        }
-    });
+    const CurveSpec& c = doc.scene().curve;
+    const bool made_tangents = kind == CurveKind::hermite && c.tangents.size() != c.points.size();
+    (void)doc.apply(std::string("Curve kind: ") + kind_label(kind), SetCurveKind{kind});
     std::string text = std::string("Curve kind: ") + kind_label(kind) + " (points kept";
     if (made_tangents) text += "; default tangents from neighbouring points";
     if (kind == CurveKind::bezier) {
@@ -122,7 +118,7 @@ void draw_curve_panel(PanelContext& ctx) {
                     ctx.say(warning_message("alpha must be between 0 (uniform) and 1 (chordal) — "
                                             "clamped"));
                 ctx.doc.begin_edit("Catmull-Rom alpha");
-                ctx.doc.modify().curve.alpha = a;
+                (void)ctx.doc.apply_in_edit(SetAlpha{a});
                 if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
             }
         }
@@ -143,8 +139,7 @@ void draw_curve_panel(PanelContext& ctx) {
             if (i > 0) ImGui::SameLine();
             if (ImGui::Button(presets[i].label, ImVec2(third, 0)) &&
                 ctx.doc.scene().curve.alpha != presets[i].value) {
-                ctx.doc.apply("Catmull-Rom alpha",
-                              [&](Scene& s) { s.curve.alpha = presets[i].value; });
+                (void)ctx.doc.apply("Catmull-Rom alpha", SetAlpha{presets[i].value});
                 ctx.committed = true;
                 ctx.say(info_message(std::string("Catmull-Rom: ") + presets[i].label + " (" +
                                      presets[i].tip + ")"));
@@ -154,9 +149,7 @@ void draw_curve_panel(PanelContext& ctx) {
         ImGui::PopStyleVar();
     } else if (cur.kind == CurveKind::hermite) {
         if (ImGui::Button("Reset tangents", ImVec2(w, 0)) && !cur.points.empty()) {
-            ctx.doc.apply("Reset tangents", [](Scene& s) {
-                s.curve.tangents = default_hermite_tangents(s.curve.points);
-            });
+            (void)ctx.doc.apply("Reset tangents", ResetTangents{});
             ctx.committed = true;
             ctx.say(info_message("Tangents reset to finite differences of the neighbours"));
         }
@@ -177,10 +170,7 @@ void draw_curve_panel(PanelContext& ctx) {
     ImGui::SameLine(w - ImGui::CalcTextSize("Clear").x - ImGui::GetStyle().FramePadding.x);
     ImGui::BeginDisabled(cur.points.empty());
     if (ImGui::SmallButton("Clear")) {
-        ctx.doc.apply("Clear points", [](Scene& s) {
-            s.curve.points.clear();
-            s.curve.tangents.clear();
-        });
+        (void)ctx.doc.apply("Clear points", ClearPoints{});
         ctx.tools.select(-1);
         ctx.committed = true;
         ctx.say(info_message("Cleared all points (Ctrl+Z brings them back)"));
@@ -216,8 +206,7 @@ void draw_curve_panel(PanelContext& ctx) {
     if (ImGui::InputScalarN("##pos", ImGuiDataType_Double, &p.x, 2, nullptr, nullptr, "%.3f",
                             enter)) {
         if (finite_coordinate(p.x) && finite_coordinate(p.y)) {
-            ctx.doc.apply("Edit point " + std::to_string(sel),
-                          [&](Scene& s) { s.curve.points[static_cast<std::size_t>(sel)] = p; });
+            (void)ctx.doc.apply("Edit point " + std::to_string(sel), MovePoints{sel, {p}});
             ctx.committed = true;
             ctx.say(info_message("Point " + std::to_string(sel) + " set"));
         } else {
@@ -234,9 +223,7 @@ void draw_curve_panel(PanelContext& ctx) {
         if (ImGui::InputScalarN("##tan", ImGuiDataType_Double, &t.x, 2, nullptr, nullptr, "%.3f",
                                 enter)) {
             if (finite_coordinate(t.x) && finite_coordinate(t.y)) {
-                ctx.doc.apply("Edit tangent " + std::to_string(sel), [&](Scene& s) {
-                    s.curve.tangents[static_cast<std::size_t>(sel)] = t;
-                });
+                (void)ctx.doc.apply("Edit tangent " + std::to_string(sel), SetTangent{sel, t});
                 ctx.committed = true;
                 ctx.say(info_message("Tangent of point " + std::to_string(sel) + " set"));
             } else {

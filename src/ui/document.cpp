@@ -2,6 +2,7 @@
 
 #include "core/scene_json.hpp"
 
+#include <cassert>
 #include <utility>
 
 namespace mp {
@@ -17,11 +18,20 @@ std::string Document::display_name() const {
 // -------------------------------------------------------------------------------------------------
 // Edits
 
-bool Document::apply(std::string_view label, const std::function<void(Scene&)>& edit) {
-    const bool outer = !m_editing;
-    if (outer) begin_edit(label);
-    edit(modify());
-    return outer ? end_edit() : true;
+Status Document::apply(std::string_view label, const SceneEdit& edit) {
+    if (m_editing) return apply_in_edit(edit);
+    begin_edit(label);
+    Status s = apply_in_edit(edit);
+    end_edit();
+    return s;
+}
+
+Status Document::apply_in_edit(const SceneEdit& edit) {
+    assert(m_editing && "apply_in_edit outside begin_edit / end_edit");
+    Expected<SceneChange> change = apply_edit(m_scene, edit);
+    if (!change) return change.error();
+    if (change->any()) record(*change);
+    return Status::ok();
 }
 
 void Document::begin_edit(std::string_view label) {
@@ -36,10 +46,7 @@ void Document::cancel_edit() {
     if (m_revision == m_edit_snapshot.revision) return;
     m_scene = std::move(m_edit_snapshot.scene);
     m_revision = m_edit_snapshot.revision;
-    m_change.any = true;
-    m_change.structural = true;
-    m_change.motion = true;
-    m_change.moved_point = -1;
+    m_change = SceneChange::everything();
 }
 
 bool Document::end_edit() {
@@ -57,50 +64,61 @@ bool Document::end_edit() {
     return true;
 }
 
-Scene& Document::modify_point(int point_index) {
-    bump(point_index, false, false);
-    return m_scene;
-}
-
-Scene& Document::modify() {
-    bump(-1, true, true);
-    return m_scene;
-}
-
-Scene& Document::modify_motion() {
-    bump(-1, false, true);
-    return m_scene;
-}
-
-void Document::bump(int moved_point, bool structural, bool motion) {
+void Document::record(const SceneChange& change) {
     m_revision = m_next_revision++;
-    if (structural) {
-        m_change.structural = true;
-        m_change.moved_point = -1;
-    } else if (moved_point >= 0 && !m_change.structural) {
-        // Two different points moved since the last rebuild: no longer a local change.
-        if (m_change.moved_point >= 0 && m_change.moved_point != moved_point) {
-            m_change.structural = true;
-            m_change.moved_point = -1;
-        } else {
-            m_change.moved_point = moved_point;
-        }
-    }
-    m_change.motion = m_change.motion || motion;
-    m_change.any = true;
+    m_change.merge(change);
 }
 
-DocumentChange Document::take_change() {
-    DocumentChange c = m_change;
+SceneChange Document::take_change() {
+    SceneChange c = m_change;
     m_change = {};
     return c;
+}
+
+// -------------------------------------------------------------------------------------------------
+// Edit scopes
+
+Document::EditScope::EditScope(Document& doc, std::string_view label)
+    : m_doc(&doc), m_owner(!doc.editing()) {
+    doc.begin_edit(label);
+}
+
+Document::EditScope::EditScope(EditScope&& other) noexcept
+    : m_doc(std::exchange(other.m_doc, nullptr)), m_owner(other.m_owner) {}
+
+Document::EditScope& Document::EditScope::operator=(EditScope&& other) noexcept {
+    if (this != &other) {
+        commit();
+        m_doc = std::exchange(other.m_doc, nullptr);
+        m_owner = other.m_owner;
+    }
+    return *this;
+}
+
+Document::EditScope::~EditScope() {
+    commit();
+}
+
+Status Document::EditScope::apply(const SceneEdit& edit) {
+    assert(m_doc != nullptr && "EditScope::apply after commit or cancel");
+    return m_doc->apply_in_edit(edit);
+}
+
+bool Document::EditScope::commit() {
+    Document* doc = std::exchange(m_doc, nullptr);
+    return doc != nullptr && m_owner && doc->end_edit();
+}
+
+void Document::EditScope::cancel() {
+    Document* doc = std::exchange(m_doc, nullptr);
+    if (doc != nullptr && m_owner) doc->cancel_edit();
 }
 
 // -------------------------------------------------------------------------------------------------
 // Undo / redo
 
 std::size_t Document::point_load(const Scene& s) {
-    return s.curve.points.size() + s.curve.tangents.size() + 1;
+    return s.curve.points.size() + s.curve.tangents.size() + s.curve.tangents_in.size() + 1;
 }
 
 void Document::push_undo(Step step) {
@@ -129,7 +147,7 @@ bool Document::undo() {
     m_redo.push_back(Step{std::move(m_scene), step.label, m_revision});
     m_scene = std::move(step.scene);
     m_revision = step.revision;
-    m_change = {true, -1, true, true};
+    m_change = SceneChange::everything();
     return true;
 }
 
@@ -140,7 +158,7 @@ bool Document::redo() {
     push_undo(Step{std::move(m_scene), step.label, m_revision});
     m_scene = std::move(step.scene);
     m_revision = step.revision;
-    m_change = {true, -1, true, true};
+    m_change = SceneChange::everything();
     return true;
 }
 
@@ -156,7 +174,7 @@ void Document::reset(Scene scene, std::filesystem::path path) {
     m_undo_points = 0;
     m_revision = m_next_revision++;
     m_saved_revision = m_revision;
-    m_change = {true, -1, true, true};
+    m_change = SceneChange::everything();
 }
 
 void Document::mark_dirty() {

@@ -1,9 +1,12 @@
 // The document the editor edits: a Scene, the file it belongs to, whether it has unsaved changes,
 // and an undo/redo history of Scene snapshots.
 //
-// Every change goes through the edit API below, so every change is undoable and bumps revision(),
-// which is how derived data (the Motion, the plot series) knows to rebuild.
+// Every change is a typed SceneEdit (scene_edit.hpp) applied through the API below, so every
+// change is undoable, bumps revision(), and records exactly what it touched (take_change()), which
+// is what the derived data (the Motion, the plot series) rebuilds from.
 #pragma once
+
+#include "scene_edit.hpp"
 
 #include "core/expected.hpp"
 #include "core/scene.hpp"
@@ -12,21 +15,10 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
-#include <functional>
 #include <string>
 #include <string_view>
 
 namespace mp {
-
-// What the edits since the last take_change() touched, so a rebuild can be as small as the edit.
-struct DocumentChange {
-    bool any = false;
-    // Only point `moved_point` (and its tangent) changed position; counts, kind and motion are the
-    // same. -1 when the change was anything else (then `structural` is true).
-    int moved_point = -1;
-    bool structural = false;
-    bool motion = false; // the MotionSpec changed (timing, duration, arc length)
-};
 
 class Document {
 public:
@@ -50,26 +42,46 @@ public:
 
     // ---------------------------------------------------------------------------------------------
     // Edits
-    // A one-shot edit: snapshot for undo, run `edit`, record it (no step when nothing changed).
-    // Returns whether the scene changed.
-    bool apply(std::string_view label, const std::function<void(Scene&)>& edit);
+    // One undo step: applies `edit` (no step when it changed nothing). Inside an open edit it joins
+    // that edit instead. An edit refused by apply_edit changes nothing and returns its Error.
+    Status apply(std::string_view label, const SceneEdit& edit);
 
-    // A continuous edit (a drag, a slider held down): begin_edit() snapshots the scene, any number
-    // of modify_*() calls change it live (each bumps revision()), end_edit() records one undo step
-    // when the scene differs from the snapshot. begin_edit() while editing is ignored (the outer
-    // edit wins), so nested widgets cannot split a gesture into several steps.
+    // A continuous edit (a drag, a slider held down): begin_edit() snapshots the scene (O(points),
+    // once per gesture), any number of apply_in_edit() change it live, end_edit() records one undo
+    // step when the scene differs from the snapshot. begin_edit() while editing is ignored (the
+    // outer edit wins), so nested widgets cannot split a gesture into several steps.
     void begin_edit(std::string_view label);
     bool editing() const { return m_editing; }
+    // Precondition: editing(). Each call costs what apply_edit costs for `edit`.
+    Status apply_in_edit(const SceneEdit& edit);
     // Restores the snapshot and ends the edit without an undo step (Escape during a drag).
     void cancel_edit();
     // Returns whether the scene changed during the edit.
     bool end_edit();
 
-    // Mutable access between begin_edit() and end_edit(). modify_point() says only one point (and
-    // its tangent) moves, which lets the motion be rebuilt locally; modify() says anything may.
-    Scene& modify_point(int point_index);
-    Scene& modify();
-    Scene& modify_motion();
+    // The RAII form for a gesture: opens an edit (or joins the open one), closes it when it dies
+    // unless cancel() or commit() did already. Movable, so a gesture's state can own it.
+    class EditScope {
+    public:
+        EditScope() = default;
+        EditScope(Document& doc, std::string_view label);
+        EditScope(EditScope&& other) noexcept;
+        EditScope& operator=(EditScope&& other) noexcept;
+        EditScope(const EditScope&) = delete;
+        EditScope& operator=(const EditScope&) = delete;
+        ~EditScope();
+
+        Status apply(const SceneEdit& edit);
+        // Ends the edit: one undo step when the scene changed (returns whether it did).
+        bool commit();
+        // Ends the edit, restoring the scene as it was at the start.
+        void cancel();
+        bool open() const { return m_doc != nullptr; }
+
+    private:
+        Document* m_doc = nullptr;
+        bool m_owner = false; // false when it joined an edit opened by someone else
+    };
 
     // ---------------------------------------------------------------------------------------------
     // Undo / redo
@@ -92,8 +104,9 @@ public:
     // is clean; on failure nothing changes. An empty `path` saves to path() (an Error when unset).
     Status save(const std::filesystem::path& path = {});
 
-    // What changed since the last call (see DocumentChange); resets the record.
-    DocumentChange take_change();
+    // What changed since the last call (the merged SceneChange of every edit; everything after
+    // undo, redo, cancel or reset); resets the record.
+    SceneChange take_change();
 
 private:
     struct Step {
@@ -102,7 +115,7 @@ private:
         std::uint64_t revision = 0;
     };
     void push_undo(Step step);
-    void bump(int moved_point, bool structural, bool motion);
+    void record(const SceneChange& change);
     static std::size_t point_load(const Scene& s);
 
     Scene m_scene;
@@ -116,7 +129,7 @@ private:
 
     bool m_editing = false;
     Step m_edit_snapshot;
-    DocumentChange m_change;
+    SceneChange m_change = SceneChange::everything();
 };
 
 } // namespace mp

@@ -25,25 +25,6 @@ namespace {
 // short of its first segment); everything else the reader checks still applies.
 constexpr SceneReadOptions editor_read_options{false};
 
-// How many displayed-frame speed samples the plot keeps (about 20 s at 60 fps).
-constexpr std::size_t max_live_samples = 1200;
-
-std::string continuity_summary(const Curve& curve) {
-    if (curve.segment_count() < 2) return {};
-    int counts[4] = {0, 0, 0, 0};
-    for (Continuity c : curve.joint_continuity())
-        ++counts[static_cast<int>(c)];
-    std::string out;
-    // Strongest first: a smooth curve reads "9 x C2", a kinked one "7 x C2, 2 x C0".
-    for (int i = 3; i >= 0; --i) {
-        if (counts[i] == 0) continue;
-        if (!out.empty()) out += ", ";
-        out +=
-            std::to_string(counts[i]) + " x " + std::string(to_string(static_cast<Continuity>(i)));
-    }
-    return out;
-}
-
 std::filesystem::path with_extension(const std::filesystem::path& p, const char* ext,
                                      const char* fallback) {
     if (p.empty()) return fallback;
@@ -123,8 +104,8 @@ void Editor::do_new() {
     m_autosave.clear();
     m_tools.on_document_changed(m_doc);
     m_tools.select(-1);
-    m_playback.pause(m_now);
-    m_playback.rewind(m_now);
+    m_model.playback().pause(m_now);
+    m_model.playback().rewind(m_now);
     m_fit_pending = true;
     say(info_message("New scene"));
 }
@@ -142,7 +123,7 @@ void Editor::open_file(const std::filesystem::path& path) {
     m_autosave.clear();
     m_tools.on_document_changed(m_doc);
     m_tools.select(-1);
-    m_playback.rewind(m_now);
+    m_model.playback().rewind(m_now);
     m_fit_pending = true;
     say(info_message("Opened " + path.string()));
 }
@@ -299,12 +280,12 @@ void Editor::run_action(EditorAction action) {
         say(info_message("View reset to fit the curve"));
         break;
     case A::toggle_play:
-        m_playback.toggle(m_now);
-        say(info_message(m_playback.playing() ? "Playing" : "Paused"));
+        m_model.playback().toggle(m_now);
+        say(info_message(m_model.playback().playing() ? "Playing" : "Paused"));
         break;
     case A::rewind:
-        m_playback.rewind(m_now);
-        m_prev_valid = false;
+        m_model.playback().rewind(m_now);
+        m_model.restart_measurement();
         say(info_message("Rewound to t = 0"));
         break;
     case A::kind_linear:
@@ -333,19 +314,16 @@ void Editor::run_action(EditorAction action) {
 }
 
 void Editor::on_edit_committed() {
-    // The curve or motion changed: a playing ball starts over on the new path instead of jumping
-    // to where the same t happens to be on it.
-    if (m_playback.playing()) m_playback.rewind(m_now);
-    m_live_v.clear();
-    m_prev_valid = false;
+    // The curve or motion changed: playback goes on from the current time, on the new path.
+    m_model.on_edit_committed();
 }
 
 void Editor::fit_view() {
     // The curve's own box (it can leave the points' box) when it is built for this scene.
     SceneBounds b;
     const Scene& scene = m_doc.scene();
-    if (m_motion && m_built_revision == m_doc.revision()) {
-        b = scene_bounds(scene, m_motion->curve(), m_style.tangent_scale);
+    if (motion() != nullptr && m_model.up_to_date()) {
+        b = scene_bounds(scene, motion()->curve(), m_style.tangent_scale);
     } else if (!scene.curve.points.empty()) {
         b.lo = b.hi = scene.curve.points.front();
         for (const glm::dvec2& p : scene.curve.points)
@@ -359,67 +337,6 @@ void Editor::fit_view() {
 
 // -------------------------------------------------------------------------------------------------
 // Derived data
-
-void Editor::rebuild_if_needed() {
-    if (m_built_revision == m_doc.revision()) return;
-    const DocumentChange change = m_doc.take_change();
-    m_built_revision = m_doc.revision();
-    m_live_v.clear();
-    m_prev_valid = false;
-    const Scene& scene = m_doc.scene();
-    if (Status v = validate(scene); !v) {
-        // Only a loaded file could get here (edits are clamped); keep drawing the points.
-        m_motion.reset();
-        m_plot = {};
-        m_continuity.clear();
-        say(error_message("The scene is invalid: " + v.error().describe()));
-        return;
-    }
-    // What the change touched decides what else is redone: the profile's series depend on the
-    // timing alone, the continuity report on the curve alone, and one moved point only rebuilds
-    // the segments it touches.
-    const bool fresh = !m_motion;
-    const bool curve_changed = fresh || change.structural || change.moved_point >= 0;
-    const bool timing_changed = fresh || change.motion;
-    if (!fresh && !change.structural && !change.motion && change.moved_point >= 0)
-        m_motion->update_point(scene, change.moved_point);
-    else
-        m_motion.emplace(scene);
-    refresh_motion_plot_data(m_plot, *m_motion, timing_changed);
-    if (curve_changed) m_continuity = continuity_summary(m_motion->curve());
-}
-
-void Editor::update_sample() {
-    m_playback.update(m_now, m_doc.scene().motion.duration);
-    m_motion_time = m_playback.time(m_now);
-    const Motion* m = motion();
-    m_has_sample = m != nullptr && !m_doc.scene().curve.points.empty();
-    if (!m_has_sample) {
-        m_sample = {};
-        m_prev_valid = false;
-        return;
-    }
-    m_sample = m->at_time(m_motion_time, m_playback.mode());
-
-    // The speed the ball shows on screen, from the positions drawn in consecutive frames. Pairs
-    // across a loop wrap or a ping-pong turn are skipped: there the chord is not the path.
-    const double duration = m->duration();
-    if (m_prev_valid && m->length() > 0.0 && duration > 0.0) {
-        const double dt = std::abs(m_sample.t - m_prev_sample.t);
-        const double expected = std::abs(m_motion_time - m_prev_time) / duration;
-        if (dt > 1e-9 && std::abs(dt - expected) <= 1e-9 + 1e-6 * expected) {
-            const double v =
-                glm::length(m_sample.position - m_prev_sample.position) / (m->length() * dt);
-            if (std::isfinite(v)) {
-                if (m_live_v.size() >= max_live_samples) m_live_v.erase(m_live_v.begin());
-                m_live_v.emplace_back(0.5 * (m_sample.t + m_prev_sample.t), v);
-            }
-        }
-    }
-    m_prev_sample = m_sample;
-    m_prev_time = m_motion_time;
-    m_prev_valid = true;
-}
 
 // -------------------------------------------------------------------------------------------------
 // Frame
@@ -437,7 +354,7 @@ void Editor::frame(double now) {
     ms.undo_label = m_doc.undo_label();
     ms.redo_label = m_doc.redo_label();
     ms.has_selection = m_tools.selected_point() >= 0;
-    ms.playing = m_playback.playing();
+    ms.playing = m_model.playback().playing();
     ms.style = &m_style;
     float menu_h = 0.0f;
     std::vector<EditorAction> actions = draw_menu_bar(ms, &menu_h);
@@ -456,16 +373,16 @@ void Editor::frame(double now) {
     draw_canvas_window();
     for (EditorAction a : actions)
         run_action(a);
-    rebuild_if_needed();
+    m_model.rebuild();
     if (m_fit_pending) fit_view();
-    update_sample();
+    m_model.advance(m_now);
     draw_right_panel();
 
-    m_status.set_advice(next_step_advice(m_doc.scene().curve));
-    m_status.draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height, io.DisplaySize.x,
+    m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
+    m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height, io.DisplaySize.x,
                   m_status_height, m_now);
     draw_modals();
-    rebuild_if_needed(); // a modal may have opened or restored a scene
+    m_model.rebuild(); // a modal may have opened or restored a scene
     if (m_fit_pending) fit_view();
 
     // A continuous edit is closed by the widget or gesture that opened it; should one be missed
@@ -504,7 +421,7 @@ void Editor::layout(float menu_height) {
     const glm::dvec2 fb_size = m_canvas_size * m_fb_scale;
     // A pending fit waits for the motion of the new scene (rebuilt later this frame) unless it
     // is already current, so the curve's own box is what gets framed.
-    if (m_fit_pending && m_built_revision == m_doc.revision()) {
+    if (m_fit_pending && m_model.up_to_date()) {
         fit_view();
     } else if (fb_size != m_view.canvas_size) {
         // Until the user pans or zooms, the view follows the window and keeps the curve framed;
@@ -537,13 +454,14 @@ void Editor::draw_left_panel() {
     ImGui::SetNextWindowPos(ImVec2(0.0f, m_menu_height));
     ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_canvas_size.y)));
     ImGui::Begin("##controls", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar);
-    PanelContext ctx{m_doc, m_status, m_tools, m_playback, motion(), m_continuity, m_now};
+    PanelContext ctx{m_doc,    m_model.status(), m_tools, m_model.playback(), motion(),
+                     m_model.derived().continuity_summary(), m_now};
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
     draw_motion_panel(ctx);
     section_header("PLAYBACK");
-    draw_playback_panel(ctx, m_motion_time);
+    draw_playback_panel(ctx, m_model.shown_time());
     if (ctx.committed) on_edit_committed();
     ImGui::End();
 }
@@ -585,7 +503,7 @@ void Editor::draw_canvas_window() {
 
     // The curve for inserting on it only when it was built from the scene as it is now.
     const Curve* curve =
-        m_motion && m_built_revision == m_doc.revision() ? &m_motion->curve() : nullptr;
+        motion() != nullptr && m_model.up_to_date() ? &motion()->curve() : nullptr;
     CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
     if (r.message) say(std::move(*r.message));
     if (r.edit_committed) on_edit_committed();
@@ -631,14 +549,16 @@ void Editor::draw_right_panel() {
                  fixed_window | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
     PlotCursor cursor;
     const Motion* m = motion();
-    if (m != nullptr && m->curve().segment_count() > 0 && m_has_sample) {
+    if (m != nullptr && m->curve().segment_count() > 0 && m_model.has_sample()) {
+        const MotionSample& sample = m_model.sample();
         cursor.valid = true;
-        cursor.t = m_sample.t;
-        cursor.s = m_sample.s;
-        cursor.v = m_sample.v;
+        cursor.t = sample.t;
+        cursor.s = sample.s;
+        cursor.v = sample.v;
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    draw_motion_plots(m_plot, cursor, m_live_v, m_doc.scene().motion.duration, avail.x, avail.y);
+    draw_motion_plots(m_model.derived().plot(), cursor, m_model.live_velocity(),
+                      m_doc.scene().motion.duration, avail.x, avail.y);
     ImGui::End();
 }
 
@@ -789,7 +709,9 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     frame.scene = &m_doc.scene();
     const Motion* m = motion();
     frame.motion = m != nullptr && !m_doc.scene().curve.points.empty() ? m : nullptr;
-    frame.t = m_sample.t;
+    // The sample the model computed this frame: the ball is evaluated once, not again here.
+    frame.t = m_model.sample().t;
+    frame.sample = &m_model.sample();
     frame.show_ball = frame.motion != nullptr;
     frame.selected_point = m_tools.selected_point();
     frame.hovered_point = m_tools.hovered_point();

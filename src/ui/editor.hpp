@@ -1,7 +1,9 @@
 // The editor: menu bar, button panel, drawing board, velocity/distance plots and status bar (the
-// paper's section 4 layout), over one Document. It builds its UI with ImGui each frame and draws
-// the canvas with mp::CanvasRenderer; the window, the GL context and the ImGui backends belong to
-// the caller (src/app), so tests drive it headlessly with synthetic ImGui input.
+// paper's section 4 layout), the ImGui shell around an EditorModel (editor_model.hpp: document,
+// derived data, playback, status; no ImGui). Each frame it runs the views over the model, applies
+// the edits they return, and draws the canvas with mp::CanvasRenderer from the model's sample;
+// the window, the GL context and the ImGui backends belong to the caller (src/app), so tests
+// drive it headlessly with synthetic ImGui input.
 //
 // Per frame:   ImGui::NewFrame(); editor.frame(now); ImGui::Render();
 //              editor.draw_canvas(renderer, framebuffer_size);  then ImGui's draw data.
@@ -10,6 +12,7 @@
 #include "autosave.hpp"
 #include "canvas_tools.hpp"
 #include "document.hpp"
+#include "editor_model.hpp"
 #include "file_dialog.hpp"
 #include "menu_bar.hpp"
 #include "playback.hpp"
@@ -71,20 +74,22 @@ public:
     void report(StatusMessage message);
 
     // --- State, for tests and the app's frame-time mode ------------------------------------------
-    Document& document() { return m_doc; }
-    const Document& document() const { return m_doc; }
-    const StatusBar& status() const { return m_status; }
+    EditorModel& model() { return m_model; }
+    const EditorModel& model() const { return m_model; }
+    Document& document() { return m_model.document(); }
+    const Document& document() const { return m_model.document(); }
+    const StatusBar& status() const { return m_model.status(); }
     const CanvasTools& tools() const { return m_tools; }
-    Playback& playback() { return m_playback; }
+    Playback& playback() { return m_model.playback(); }
     const ViewTransform& view() const { return m_view; }
     const CanvasStyle& style() const { return m_style; }
     // The motion built from the current scene; null when the scene is invalid.
-    const Motion* motion() const { return m_motion ? &*m_motion : nullptr; }
-    const MotionPlotData& plot_data() const { return m_plot; }
-    const std::vector<glm::dvec2>& live_velocity() const { return m_live_v; }
+    const Motion* motion() const { return m_model.motion(); }
+    const PlotSeries& plot_data() const { return m_model.derived().plot(); }
+    const std::vector<glm::dvec2>& live_velocity() const { return m_model.live_velocity(); }
     // The ball's normalized time this frame.
-    double ball_t() const { return m_sample.t; }
-    glm::dvec2 ball_position() const { return m_sample.position; }
+    double ball_t() const { return m_model.sample().t; }
+    glm::dvec2 ball_position() const { return m_model.sample().position; }
     // Canvas and plot rectangles in logical window pixels (after the first frame).
     glm::dvec2 canvas_origin() const { return m_canvas_min; }
     glm::dvec2 canvas_size() const { return m_canvas_size; }
@@ -110,42 +115,24 @@ private:
     void on_file_chosen(const std::filesystem::path& path);
     void on_edit_committed();
     void fit_view();
-    void rebuild_if_needed();
-    void update_sample();
 
     void layout(float menu_height);
     void draw_left_panel();
     void draw_canvas_window();
     void draw_right_panel();
     void draw_modals();
-    void say(StatusMessage m) { m_status.set(std::move(m), m_now); }
+    void say(StatusMessage m) { m_model.status().set(std::move(m), m_now); }
     double pixel_scale() const { return m_fb_scale * m_options.ui_scale; }
 
     EditorOptions m_options;
-    Document m_doc;
+    EditorModel m_model;
+    Document& m_doc = m_model.document(); // the model's, for brevity
     CanvasTools m_tools;
-    Playback m_playback;
-    StatusBar m_status;
     Autosave m_autosave;
     RecentFiles m_recent;
     FileDialog m_file_dialog;
     CanvasStyle m_style;
     ViewTransform m_view;
-
-    // Derived from the document (rebuilt when its revision changes).
-    std::optional<Motion> m_motion;
-    std::uint64_t m_built_revision = 0;
-    MotionPlotData m_plot;
-    std::string m_continuity;
-
-    // Playback this frame, and the speed measured from the positions actually shown.
-    double m_motion_time = 0.0;
-    MotionSample m_sample;
-    bool m_has_sample = false;
-    std::vector<glm::dvec2> m_live_v;
-    bool m_prev_valid = false;
-    double m_prev_time = 0.0;
-    MotionSample m_prev_sample;
 
     // Layout (logical pixels).
     glm::dvec2 m_canvas_min{0.0}, m_canvas_size{0.0};

@@ -50,7 +50,8 @@ void apply_motion(PanelContext& ctx, const char* label, const MotionEdit& e) {
     if (e.message) ctx.say(*e.message);
     if (!e.accepted || e.motion == ctx.doc.scene().motion) return;
     ctx.doc.begin_edit(label);
-    ctx.doc.modify_motion().motion = e.motion;
+    if (Status s = ctx.doc.apply_in_edit(SetMotion{e.motion}); !s)
+        ctx.say(error_message(s.error().describe()));
     if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
 }
 
@@ -80,7 +81,7 @@ void trapezoid_controls(PanelContext& ctx) {
         const std::string name(to_string(p));
         if (ImGui::RadioButton(name.c_str(), derived == p) && derived != p) {
             const MotionSpec next = set_trapezoid_derived(m, p);
-            ctx.doc.apply("Derive " + name, [&](Scene& s) { s.motion = next; });
+            (void)ctx.doc.apply("Derive " + name, SetMotion{next});
             ctx.committed = true;
             ctx.say(info_message("Trapezoid: " + name + " is now derived from the other two"));
         }
@@ -135,8 +136,9 @@ void draw_motion_panel(PanelContext& ctx) {
         for (ProfileKind k : {ProfileKind::linear, ProfileKind::sine, ProfileKind::sine_constant,
                               ProfileKind::trapezoid}) {
             if (ImGui::Selectable(profile_label(k), m.timing.kind == k) && m.timing.kind != k) {
-                ctx.doc.apply(std::string("Profile: ") + profile_label(k),
-                              [&](Scene& s) { s.motion.timing.kind = k; });
+                MotionSpec next = m;
+                next.timing.kind = k;
+                (void)ctx.doc.apply(std::string("Profile: ") + profile_label(k), SetMotion{next});
                 ctx.committed = true;
                 ctx.say(info_message(std::string("Motion profile: ") + profile_label(k)));
             }
@@ -189,8 +191,9 @@ void draw_motion_panel(PanelContext& ctx) {
     if (ImGui::Combo("##method", &method, method_labels, 2)) {
         const ArcLengthMethod next = method == 0 ? ArcLengthMethod::exact : ArcLengthMethod::table;
         if (next != al.method) {
-            ctx.doc.apply("Arc-length method",
-                          [&](Scene& s) { s.motion.arc_length.method = next; });
+            MotionSpec spec = ctx.doc.scene().motion;
+            spec.arc_length.method = next;
+            (void)ctx.doc.apply("Arc-length method", SetMotion{spec});
             ctx.committed = true;
             ctx.say(info_message(std::string("Arc length: ") + method_labels[method]));
         }

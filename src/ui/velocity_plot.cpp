@@ -2,34 +2,15 @@
 
 #include "theme.hpp"
 
-#include "core/motion_plot.hpp"
+#include "core/format_number.hpp"
 
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <string>
 
 namespace mp {
-
-MotionPlotData build_motion_plot_data(const Motion& motion, int samples) {
-    MotionPlotData d;
-    refresh_motion_plot_data(d, motion, true, samples);
-    return d;
-}
-
-void refresh_motion_plot_data(MotionPlotData& d, const Motion& motion, bool timing_changed,
-                              int samples) {
-    samples = std::max(samples, 1);
-    const std::size_t size = static_cast<std::size_t>(samples) + 1;
-    if (timing_changed || d.profile_v.size() != size || d.profile_s.size() != size) {
-        d.profile_v = profile_velocity_series(motion.timing(), samples);
-        d.profile_s = profile_distance_series(motion.timing(), samples);
-    }
-    d.measured_v = measured_velocity_series(motion, samples);
-    d.max_deviation = max_velocity_deviation(motion, samples);
-    d.length = motion.length();
-}
 
 double nice_tick_step(double range, int target) {
     if (!(range > 0.0) || !std::isfinite(range) || target < 1) return 1.0;
@@ -41,6 +22,10 @@ double nice_tick_step(double range, int target) {
 }
 
 namespace {
+
+void text_line(const std::string& text) {
+    ImGui::TextUnformatted(text.c_str());
+}
 
 struct Axes {
     ImVec2 lo, hi; // plot rectangle in screen pixels
@@ -76,15 +61,15 @@ Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_max, const 
     dl->AddText(ImVec2(origin.x + fs * 0.2f, origin.y + fs * 0.15f),
                 ImGui::GetColorU32(ImGuiCol_Text), title);
 
-    char buf[32];
     // Horizontal grid and y ticks.
     const double ys = nice_tick_step(y_max, 4);
     for (double y = 0.0; y <= y_max + 1e-9; y += ys) {
         const ImVec2 p = ax.at(0.0, y);
         dl->AddLine(ImVec2(ax.lo.x, p.y), ImVec2(ax.hi.x, p.y), theme::plot_grid);
-        std::snprintf(buf, sizeof buf, ys < 0.1 ? "%.2f" : "%.1f", y);
-        const ImVec2 ts = ImGui::CalcTextSize(buf);
-        dl->AddText(ImVec2(ax.lo.x - ts.x - fs * 0.35f, p.y - ts.y * 0.5f), theme::plot_text, buf);
+        const std::string label = format_readable(y, 3);
+        const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
+        dl->AddText(ImVec2(ax.lo.x - ts.x - fs * 0.35f, p.y - ts.y * 0.5f), theme::plot_text,
+                    label.c_str());
     }
     // Vertical grid and t ticks (normalized time, seconds in the axis label).
     for (int i = 0; i <= 10; ++i) {
@@ -92,19 +77,18 @@ Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_max, const 
         const ImVec2 p = ax.at(t, 0.0);
         dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), theme::plot_grid);
         if (i % 2 != 0) continue;
-        std::snprintf(buf, sizeof buf, "%.1f", t);
-        const ImVec2 ts = ImGui::CalcTextSize(buf);
-        dl->AddText(ImVec2(p.x - ts.x * 0.5f, ax.hi.y + fs * 0.2f), theme::plot_text, buf);
+        const std::string label = format_readable(t, 2);
+        const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
+        dl->AddText(ImVec2(p.x - ts.x * 0.5f, ax.hi.y + fs * 0.2f), theme::plot_text,
+                    label.c_str());
     }
     dl->AddLine(ImVec2(ax.lo.x, ax.hi.y), ax.hi, theme::plot_axis, 1.0f);
     dl->AddLine(ax.lo, ImVec2(ax.lo.x, ax.hi.y), theme::plot_axis, 1.0f);
 
-    std::snprintf(buf, sizeof buf, "%.2f s", duration);
-    char x_label[96];
-    std::snprintf(x_label, sizeof x_label, "t  (normalized time; 1 = %s)", buf);
-    const ImVec2 xs = ImGui::CalcTextSize(x_label);
+    const std::string x_label = "t  (normalized time; 1 = " + format_readable(duration) + " s)";
+    const ImVec2 xs = ImGui::CalcTextSize(x_label.c_str());
     dl->AddText(ImVec2((ax.lo.x + ax.hi.x - xs.x) * 0.5f, ax.hi.y + fs * 1.35f), theme::plot_text,
-                x_label);
+                x_label.c_str());
     const ImVec2 ys_size = ImGui::CalcTextSize(y_label);
     dl->AddText(ImVec2(ax.hi.x - ys_size.x - fs * 0.3f, ax.lo.y + fs * 0.25f), theme::plot_text,
                 y_label);
@@ -132,31 +116,32 @@ double series_max(const std::vector<glm::dvec2>& s) {
     return m;
 }
 
-void hover_readout(const Axes& ax, const MotionPlotData& data, double duration, bool velocity) {
+void hover_readout(const Axes& ax, const PlotSeries& data, double duration, bool velocity) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     if (mouse.x < ax.lo.x || mouse.x > ax.hi.x || mouse.y < ax.lo.y || mouse.y > ax.hi.y) return;
     if (!ImGui::IsWindowHovered()) return;
     const double t = std::clamp((mouse.x - ax.lo.x) / (ax.hi.x - ax.lo.x), 0.0f, 1.0f);
-    const auto& profile = velocity ? data.profile_v : data.profile_s;
+    const auto& profile = velocity ? data.profile_velocity : data.profile_distance;
     if (profile.size() < 2) return;
     const std::size_t i = std::min(profile.size() - 1,
                                    static_cast<std::size_t>(std::lround(t * (profile.size() - 1))));
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddLine(ImVec2(mouse.x, ax.lo.y), ImVec2(mouse.x, ax.hi.y), theme::plot_axis);
     ImGui::BeginTooltip();
-    ImGui::Text("t = %.3f  (%.2f s)", profile[i].x, profile[i].x * duration);
-    ImGui::Text(velocity ? "v(t) = %.4f" : "s(t) = %.4f", profile[i].y);
-    if (velocity && !data.measured_v.empty()) {
-        const std::size_t j = std::min(data.measured_v.size() - 1,
-                                       static_cast<std::size_t>(t * data.measured_v.size()));
-        ImGui::Text("measured = %.4f", data.measured_v[j].y);
+    text_line("t = " + format_readable(profile[i].x, 3) + "  (" +
+              format_readable(profile[i].x * duration) + " s)");
+    text_line((velocity ? "v(t) = " : "s(t) = ") + format_readable(profile[i].y));
+    if (velocity && !data.measured_velocity.empty()) {
+        const std::size_t j = std::min(data.measured_velocity.size() - 1,
+                                       static_cast<std::size_t>(t * data.measured_velocity.size()));
+        text_line("measured = " + format_readable(data.measured_velocity[j].y));
     }
     ImGui::EndTooltip();
 }
 
 } // namespace
 
-void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
+void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                        const std::vector<glm::dvec2>& live_v, double duration, float width,
                        float height) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -169,16 +154,16 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
 
     // Velocity: the scale follows the profile, with room for the measured speed; a wild
     // measurement (a very coarse table) is clipped rather than flattening the profile.
-    const double profile_max = std::max(series_max(data.profile_v), 1e-6);
-    const double measured_max = std::min(series_max(data.measured_v), 3.0 * profile_max);
+    const double profile_max = std::max(series_max(data.profile_velocity), 1e-6);
+    const double measured_max = std::min(series_max(data.measured_velocity), 3.0 * profile_max);
     const double v_top = std::max({profile_max, measured_max, 1.0}) * 1.15;
     Axes va =
         draw_frame(dl, origin, ImVec2(width, v_h), v_top, "Velocity-time", "v = ds/dt", duration);
     dl->PushClipRect(va.lo, va.hi, true);
     // The measured speed is drawn thin over a wide profile: where they agree the profile's edges
     // frame it, where they do not the thin line stands alone.
-    polyline(dl, va, data.profile_v, theme::profile_line, 3.5f);
-    polyline(dl, va, data.measured_v, theme::measured_line, 1.4f);
+    polyline(dl, va, data.profile_velocity, theme::profile_line, 3.5f);
+    polyline(dl, va, data.measured_velocity, theme::measured_line, 1.4f);
     for (const glm::dvec2& p : live_v)
         if (std::isfinite(p.y)) dl->AddCircleFilled(va.at(p.x, p.y), 1.8f, theme::measured_line);
     if (cursor.valid) {
@@ -195,7 +180,7 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
     const ImVec2 s_origin(origin.x, origin.y + v_h);
     Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), 1.1, "Distance-time", "s(t)", duration);
     dl->PushClipRect(sa.lo, sa.hi, true);
-    polyline(dl, sa, data.profile_s, theme::profile_line, 3.0f);
+    polyline(dl, sa, data.profile_distance, theme::profile_line, 3.0f);
     if (cursor.valid) {
         const ImVec2 c = sa.at(cursor.t, cursor.s);
         cursor_line(dl, c.x, sa);
@@ -206,14 +191,20 @@ void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
 
     ImGui::Dummy(ImVec2(width, plots_h));
     if (cursor.valid)
-        ImGui::Text("t = %.3f   s = %.3f   v = %.3f", cursor.t, cursor.s, cursor.v);
+        text_line("t = " + format_readable(cursor.t, 3) + "   s = " + format_readable(cursor.s, 3) +
+                  "   v = " + format_readable(cursor.v, 3));
     else
         ImGui::TextColored(theme::dim_text, "No motion: place at least two points");
-    ImGui::Text("Path length %.4g   speed v L / T = %.4g units/s", data.length,
-                cursor.valid && duration > 0.0 ? cursor.v * data.length / duration : 0.0);
-    if (cursor.valid)
-        ImGui::TextColored(data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text,
-                           "max |on screen - v(t)| = %.2e", data.max_deviation);
+    text_line("Path length " + format_readable(data.length) + "   speed v L / T = " +
+              format_readable(cursor.valid && duration > 0.0 ? cursor.v * data.length / duration
+                                                             : 0.0) +
+              " units/s");
+    if (cursor.valid) {
+        ImGui::PushStyleColor(ImGuiCol_Text,
+                              data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text);
+        text_line("max |on screen - v(t)| = " + format_readable(data.max_deviation, 3));
+        ImGui::PopStyleColor();
+    }
 }
 
 } // namespace mp

@@ -1,32 +1,18 @@
 // The velocity-time and distance-time plots beside the canvas (the paper's fig. 9), drawn with
 // ImGui draw lists: the profile's v(t) over the whole motion, the speed the ball really has on
 // screen drawn over it (so an arc-length table's error is visible), a cursor at the current time,
-// and s(t) below.
+// and s(t) below. The series are core's PlotSeries (the same the headless renderer draws), built by
+// the model (editor_model.hpp) when the motion changes, not every frame.
 #pragma once
 
 #include "core/motion.hpp"
+#include "core/motion_plot.hpp"
 
 #include <glm/vec2.hpp>
 
 #include <vector>
 
 namespace mp {
-
-// The series, rebuilt when the motion changes (not every frame).
-struct MotionPlotData {
-    std::vector<glm::dvec2> profile_v;  // (t, v(t)), mp::profile_velocity_series
-    std::vector<glm::dvec2> profile_s;  // (t, s(t)), mp::profile_distance_series
-    std::vector<glm::dvec2> measured_v; // mp::measured_velocity_series: chords of real positions
-    double max_deviation = 0.0;         // max |measured - profile| (mp::max_velocity_deviation)
-    double length = 0.0;                // path length L in scene units
-};
-
-// `samples` intervals per series (>= 1). Cost: O(samples) motion evaluations.
-MotionPlotData build_motion_plot_data(const Motion& motion, int samples = 240);
-// The same into `data`, keeping the profile series when `timing_changed` is false and they have
-// `samples` intervals already (they depend on the timing function alone, not on the curve).
-void refresh_motion_plot_data(MotionPlotData& data, const Motion& motion, bool timing_changed,
-                              int samples = 240);
 
 // What moves every frame.
 struct PlotCursor {
@@ -39,7 +25,7 @@ struct PlotCursor {
 // Both plots stacked in a region of `size` (logical pixels) at the cursor position of the current
 // window. `live_v` are (t, v) samples measured from the positions the ball was actually drawn at
 // in the frames shown so far (drawn as dots). `duration` labels the time axis in seconds.
-void draw_motion_plots(const MotionPlotData& data, const PlotCursor& cursor,
+void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                        const std::vector<glm::dvec2>& live_v, double duration, float width,
                        float height);
 
