@@ -107,8 +107,9 @@ StatusMessage delete_point(Document& doc, int index) {
                                "Delete its anchor instead (removes the anchor and its handles)");
     const bool anchor_with_handles = range->last > range->first;
     const std::string what = anchor_with_handles ? "anchor " : "point ";
-    if (Status s = doc.apply("Delete " + what + std::to_string(index), DeletePoint{index}); !s)
-        return warning_message("Cannot delete: " + s.error().describe());
+    if (Expected<bool> r = doc.apply("Delete " + what + std::to_string(index), DeletePoint{index});
+        !r)
+        return warning_message("Cannot delete: " + r.error().describe());
     if (anchor_with_handles)
         return info_message("Deleted anchor " + std::to_string(index) + " and its handles");
     return info_message("Deleted point " + std::to_string(index));

@@ -18,12 +18,13 @@ std::string Document::display_name() const {
 // -------------------------------------------------------------------------------------------------
 // Edits
 
-Status Document::apply(std::string_view label, const SceneEdit& edit) {
-    if (m_editing) return apply_in_edit(edit);
-    begin_edit(label);
+Expected<bool> Document::apply(std::string_view label, const SceneEdit& edit) {
+    const bool outer = !m_editing;
+    if (outer) begin_edit(label);
     Status s = apply_in_edit(edit);
-    end_edit();
-    return s;
+    const bool changed = outer ? end_edit() : true;
+    if (!s) return s.error();
+    return changed;
 }
 
 Status Document::apply_in_edit(const SceneEdit& edit) {
@@ -52,7 +53,7 @@ void Document::cancel_edit() {
 bool Document::end_edit() {
     if (!m_editing) return false;
     m_editing = false;
-    // modify() bumps the revision even when the caller then writes the same values; the content
+    // An edit bumps the revision even when it writes the values already there; the content
     // comparison keeps no-op gestures (a click that selects) out of the history.
     if (m_revision == m_edit_snapshot.revision) return false;
     if (m_scene == m_edit_snapshot.scene) {

@@ -42,9 +42,10 @@ public:
 
     // ---------------------------------------------------------------------------------------------
     // Edits
-    // One undo step: applies `edit` (no step when it changed nothing). Inside an open edit it joins
-    // that edit instead. An edit refused by apply_edit changes nothing and returns its Error.
-    Status apply(std::string_view label, const SceneEdit& edit);
+    // One undo step: applies `edit` (no step when it changed nothing) and returns whether the
+    // scene changed. Inside an open edit it joins that edit instead (and returns true). An edit
+    // refused by apply_edit changes nothing and returns its Error.
+    Expected<bool> apply(std::string_view label, const SceneEdit& edit);
 
     // A continuous edit (a drag, a slider held down): begin_edit() snapshots the scene (O(points),
     // once per gesture), any number of apply_in_edit() change it live, end_edit() records one undo

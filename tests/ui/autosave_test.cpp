@@ -23,14 +23,14 @@ TEST(Autosave, WritesOnlyWhileDirtyAndAfterTheInterval) {
     Autosave autosave(dir.path(), 30.0);
     Document doc(one_point(), "/somewhere/scene.json");
     EXPECT_FALSE(autosave.tick(0.0, doc)) << "clean: nothing to save";
-    doc.apply("edit", [](Scene& s) { s.curve.points.push_back({40.0, 2.0}); });
+    (void)doc.apply("edit", AppendPoint{{40.0, 2.0}});
     EXPECT_FALSE(autosave.tick(1.0, doc));
     EXPECT_FALSE(autosave.tick(30.5, doc)) << "30 s after it became dirty, not yet";
     const auto written = autosave.tick(31.0, doc);
     ASSERT_TRUE(written);
     EXPECT_TRUE(*written) << written->error().describe();
     EXPECT_FALSE(autosave.tick(70.0, doc)) << "unchanged since the last copy";
-    doc.apply("edit", [](Scene& s) { s.curve.points.push_back({50.0, 9.0}); });
+    (void)doc.apply("edit", AppendPoint{{50.0, 9.0}});
     EXPECT_FALSE(autosave.tick(60.0, doc));
     EXPECT_TRUE(autosave.tick(61.0, doc));
 
@@ -49,7 +49,7 @@ TEST(Autosave, AnIncompleteCurveIsRecoverable) {
     test::TempDir dir;
     Autosave autosave(dir.path(), 0.0);
     Document doc(Scene{}, {});
-    doc.apply("edit", [](Scene& s) { s.curve = one_point().curve; });
+    (void)doc.apply("edit", AppendPoint{one_point().curve.points.at(0)});
     ASSERT_TRUE(autosave.tick(1.0, doc));
     const auto found = autosave.find_recovery();
     ASSERT_TRUE(found && *found);

@@ -145,7 +145,7 @@ TEST_F(Tools, HermiteTangentHandleCanBeDraggedAgain) {
 }
 
 TEST_F(Tools, HermiteAppendKeepsOneTangentPerPoint) {
-    doc.apply("kind", [](Scene& s) { s.curve.kind = CurveKind::hermite; });
+    (void)doc.apply("kind", SetCurveKind{CurveKind::hermite});
     click({200.0, 300.0});
     click({400.0, 250.0});
     click({600.0, 320.0});
@@ -158,7 +158,7 @@ TEST_F(Tools, HermiteAppendKeepsOneTangentPerPoint) {
 }
 
 TEST_F(Tools, BezierPlainClicksPlaceControlPointsInOrder) {
-    doc.apply("kind", [](Scene& s) { s.curve.kind = CurveKind::bezier; });
+    (void)doc.apply("kind", SetCurveKind{CurveKind::bezier});
     EXPECT_NE(next_step_advice(doc.scene().curve).find("first anchor"), std::string::npos);
     click({100.0, 400.0});
     click({200.0, 200.0});
@@ -173,7 +173,7 @@ TEST_F(Tools, BezierPlainClicksPlaceControlPointsInOrder) {
 }
 
 TEST_F(Tools, BezierClickDragPlacesASmoothAnchorWithMirroredHandles) {
-    doc.apply("kind", [](Scene& s) { s.curve.kind = CurveKind::bezier; });
+    (void)doc.apply("kind", SetCurveKind{CurveKind::bezier});
     drag({100.0, 400.0}, {150.0, 300.0}); // first anchor + its out handle
     ASSERT_EQ(points().size(), 2u);
     drag({500.0, 350.0}, {560.0, 420.0}); // in handle (mirrored), anchor, out handle
@@ -195,7 +195,7 @@ TEST_F(Tools, BezierClickDragPlacesASmoothAnchorWithMirroredHandles) {
 }
 
 TEST_F(Tools, BezierPlainClickAfterAnAnchorThenDragAddsTheMissingOutHandle) {
-    doc.apply("kind", [](Scene& s) { s.curve.kind = CurveKind::bezier; });
+    (void)doc.apply("kind", SetCurveKind{CurveKind::bezier});
     click({100.0, 400.0});                // corner anchor 0
     drag({500.0, 350.0}, {560.0, 420.0}); // out handle of 0 (a third along), in, anchor, out
     ASSERT_EQ(points().size(), 5u);

@@ -158,7 +158,7 @@ TEST_F(EditorTest, SpacePlaysAndTheBallMoves) {
     EXPECT_LT(e.ball_t(), 0.05) << "Home rewinds";
 }
 
-TEST_F(EditorTest, EditingDuringPlaybackRestartsTheMotion) {
+TEST_F(EditorTest, EditingDuringPlaybackKeepsPlayingFromTheCurrentTime) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
     ui.click(e, canvas_at(e, 0.2, 0.5));
@@ -167,9 +167,13 @@ TEST_F(EditorTest, EditingDuringPlaybackRestartsTheMotion) {
     ui.advance(1.5);
     ui.frames(e, 2);
     ASSERT_GT(e.ball_t(), 0.3);
+    const double before = e.ball_t();
     ui.click(e, canvas_at(e, 0.8, 0.8)); // a third point
-    EXPECT_LT(e.ball_t(), 0.05);
+    // The clock goes on: the ball is at (about) the same t on the new path, not back at 0.
+    EXPECT_GE(e.ball_t(), before);
+    EXPECT_LT(e.ball_t(), before + 0.1);
     EXPECT_TRUE(e.playback().playing());
+    EXPECT_EQ(e.document().scene().curve.points.size(), 3u);
 }
 
 TEST_F(EditorTest, MissingSceneOnTheCommandLineBecomesTheSaveTarget) {
@@ -343,20 +347,22 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
     ui.click(e, canvas_at(e, 0.2, 0.6));
     ui.click(e, canvas_at(e, 0.8, 0.4));
     const Motion fresh(e.document().scene());
-    const MotionPlotData expected = build_motion_plot_data(fresh);
-    EXPECT_EQ(e.plot_data().profile_v, expected.profile_v);
-    EXPECT_EQ(e.plot_data().measured_v, expected.measured_v);
+    const PlotSeries expected = PlotSeries::compute(fresh);
+    EXPECT_EQ(e.plot_data().profile_velocity, expected.profile_velocity);
+    EXPECT_EQ(e.plot_data().measured_velocity, expected.measured_velocity);
     // A point moved: the measured series follow it (the profile cannot change).
     const glm::dvec2 p = e.scene_to_window(e.document().scene().curve.points[1]);
     ui.drag(e, p, p + glm::dvec2(0.0, 120.0));
-    const MotionPlotData moved = build_motion_plot_data(Motion(e.document().scene()));
-    EXPECT_EQ(e.plot_data().profile_v, moved.profile_v);
-    EXPECT_EQ(e.plot_data().measured_v, moved.measured_v);
+    const PlotSeries moved = PlotSeries::compute(Motion(e.document().scene()));
+    EXPECT_EQ(e.plot_data().profile_velocity, moved.profile_velocity);
+    EXPECT_EQ(e.plot_data().measured_velocity, moved.measured_velocity);
     EXPECT_DOUBLE_EQ(e.plot_data().length, moved.length);
     // The profile changed: its series follow.
-    e.document().apply("profile", [](Scene& s) { s.motion.timing.kind = ProfileKind::linear; });
+    MotionSpec linear = e.document().scene().motion;
+    linear.timing.kind = ProfileKind::linear;
+    (void)e.document().apply("profile", SetMotion{linear});
     ui.frames(e, 1);
-    for (const glm::dvec2& q : e.plot_data().profile_v)
+    for (const glm::dvec2& q : e.plot_data().profile_velocity)
         EXPECT_DOUBLE_EQ(q.y, 1.0);
 }
 
@@ -377,8 +383,8 @@ TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
             if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
         return true;
     };
-    EXPECT_TRUE(finite(e.plot_data().profile_v));
-    EXPECT_TRUE(finite(e.plot_data().measured_v));
+    EXPECT_TRUE(finite(e.plot_data().profile_velocity));
+    EXPECT_TRUE(finite(e.plot_data().measured_velocity));
     EXPECT_TRUE(finite(e.live_velocity()));
     EXPECT_TRUE(std::isfinite(e.ball_position().x) && std::isfinite(e.ball_position().y));
 }
