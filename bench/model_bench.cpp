@@ -1,0 +1,80 @@
+// The editor model's cost per frame while a point is dragged: one MovePoints edit through the
+// gesture's EditScope, the rebuild of what it touched (segments, arc length, joints, plot series),
+// and the frame's playback sample: what Editor::frame() does for the model on a drag frame, with
+// no window. At 100, 10 000 and 100 000 control points; it must not grow with the curve (O(1)
+// segments rebuilt; the arc length's block prefix sums add n / 64 additions, the plot series
+// 240 lookups of O(log n)).
+//   build/release/bench/model_bench --benchmark_min_time=0.5
+#include "ui/editor_model.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+// A long hand-drawn-like path (seeded): a random walk of Catmull-Rom points.
+mp::Scene long_scene(int points, mp::CurveKind kind) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    mp::Scene scene;
+    scene.curve.kind = kind;
+    glm::dvec2 p{200.0, 300.0};
+    double heading = 0.3;
+    for (int i = 0; i < points; ++i) {
+        scene.curve.points.push_back(p);
+        scene.curve.tangents.push_back(80.0 * glm::dvec2(std::cos(heading), std::sin(heading)));
+        heading += 2.0 * (unit(rng) - 0.5);
+        p += (30.0 + 90.0 * unit(rng)) * glm::dvec2(std::cos(heading), std::sin(heading));
+    }
+    if (kind != mp::CurveKind::hermite) scene.curve.tangents.clear();
+    return scene;
+}
+
+void drag_frame(benchmark::State& state, mp::CurveKind kind) {
+    const int points = static_cast<int>(state.range(0));
+    mp::EditorModel model;
+    model.document().reset(long_scene(points, kind), {});
+    model.rebuild();
+    model.playback().play(0.0);
+    const int index = points / 2;
+    const glm::dvec2 start = model.scene().curve.points[static_cast<std::size_t>(index)];
+    // The gesture's scope: one snapshot at the press (not part of the per-frame cost).
+    mp::Document::EditScope drag(model.document(), "Move point");
+    double now = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        ++frame;
+        now += 1.0 / 60.0;
+        const double a = 0.05 * frame;
+        const glm::dvec2 at = start + 60.0 * glm::dvec2(std::cos(a) - 1.0, std::sin(a));
+        const mp::Status applied = drag.apply(mp::MovePoints{index, {at}});
+        model.rebuild();
+        model.advance(now);
+        benchmark::DoNotOptimize(applied);
+        benchmark::DoNotOptimize(model.sample().position);
+    }
+    drag.cancel();
+    state.counters["points"] = points;
+}
+
+void BM_ModelDragFrame_CatmullRom(benchmark::State& state) {
+    drag_frame(state, mp::CurveKind::catmull_rom);
+}
+void BM_ModelDragFrame_Hermite(benchmark::State& state) {
+    drag_frame(state, mp::CurveKind::hermite);
+}
+
+} // namespace
+
+BENCHMARK(BM_ModelDragFrame_CatmullRom)
+    ->Arg(100)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModelDragFrame_Hermite)
+    ->Arg(100)
+    ->Arg(10'000)
+    ->Arg(100'000)
+    ->Unit(benchmark::kMicrosecond);
