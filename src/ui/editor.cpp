@@ -4,6 +4,7 @@
 #include "theme.hpp"
 #include "widgets.hpp"
 
+#include "core/format_number.hpp"
 #include "core/motion_plot.hpp"
 #include "core/scene_json.hpp"
 
@@ -345,7 +346,7 @@ void Editor::frame(double now) {
     m_now = now;
     ImGuiIO& io = ImGui::GetIO();
     m_fb_scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
-    if (!m_started) start_up();
+    if (!m_started) guarded("Start-up", [&] { start_up(); });
     if (m_screenshot_delay > 0) --m_screenshot_delay;
 
     MenuState ms;
@@ -372,7 +373,7 @@ void Editor::frame(double now) {
     draw_left_panel();
     draw_canvas_window();
     for (EditorAction a : actions)
-        run_action(a);
+        guarded("That command", [&] { run_action(a); });
     m_model.rebuild();
     if (m_fit_pending) fit_view();
     m_model.advance(m_now);
@@ -391,8 +392,10 @@ void Editor::frame(double now) {
         if (m_doc.end_edit()) on_edit_committed();
     }
 
-    if (auto written = m_autosave.tick(m_now, m_doc); written && !*written)
-        say(warning_message("Autosave failed: " + written->error().describe()));
+    guarded("Autosave failed", [&] {
+        if (auto written = m_autosave.tick(m_now, m_doc); written && !*written)
+            say(warning_message("Autosave failed: " + written->error().describe()));
+    });
 }
 
 void Editor::layout(float menu_height) {
@@ -521,21 +524,22 @@ void Editor::draw_canvas_window() {
         dl->AddText(ImVec2((lo.x + hi.x - ts.x) * 0.5f, (lo.y + hi.y - ts.y) * 0.5f),
                     theme::plot_text, hint);
     }
-    char buf[128];
     if (hovered) {
         const glm::dvec2 at = m_view.to_scene(in.mouse);
-        std::snprintf(buf, sizeof buf, "x %.2f   y %.2f   zoom %.3g px/unit", at.x, at.y,
-                      m_view.pixels_per_unit / m_fb_scale);
-        dl->AddText(ImVec2(lo.x + fs * 0.6f, hi.y - fs * 1.5f), theme::plot_text, buf);
+        const std::string where = "x " + format_readable(at.x, 5) + "   y " +
+                                  format_readable(at.y, 5) + "   zoom " +
+                                  format_readable(m_view.pixels_per_unit / m_fb_scale, 3) +
+                                  " px/unit";
+        dl->AddText(ImVec2(lo.x + fs * 0.6f, hi.y - fs * 1.5f), theme::plot_text, where.c_str());
     }
     const int hp = m_tools.hovered_point();
     if (hp >= 0 && hp < static_cast<int>(m_doc.scene().curve.points.size())) {
         const glm::dvec2 p =
             scene_to_window(m_doc.scene().curve.points[static_cast<std::size_t>(hp)]);
-        std::snprintf(buf, sizeof buf, "%d", hp);
+        const std::string label = std::to_string(hp);
         dl->AddText(
             ImVec2(static_cast<float>(p.x) + fs * 0.6f, static_cast<float>(p.y) - fs * 1.3f),
-            ImGui::GetColorU32(ImGuiCol_Text), buf);
+            ImGui::GetColorU32(ImGuiCol_Text), label.c_str());
         ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     }
     if (m_tools.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
@@ -627,7 +631,7 @@ void Editor::draw_modals() {
             if (m_doc.path().empty())
                 m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
             else
-                do_save({});
+                guarded("Save failed", [&] { do_save({}); });
         }
         ImGui::SameLine();
         if (ImGui::Button("Don't save", ImVec2(fs * 7, 0))) {
@@ -643,7 +647,8 @@ void Editor::draw_modals() {
         ImGui::EndPopup();
     }
 
-    if (auto chosen = m_file_dialog.draw(m_recent)) on_file_chosen(*chosen);
+    if (auto chosen = m_file_dialog.draw(m_recent))
+        guarded("That file operation", [&] { on_file_chosen(*chosen); });
     // Closing the Save As dialog without saving abandons what was waiting for the save.
     if (!m_file_dialog.is_open() && m_pending != Pending::none &&
         !ImGui::IsPopupOpen("Unsaved changes"))

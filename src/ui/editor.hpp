@@ -25,6 +25,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <exception>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -122,6 +123,20 @@ private:
     void draw_right_panel();
     void draw_modals();
     void say(StatusMessage m) { m_model.status().set(std::move(m), m_now); }
+    // Runs `f`; an exception from it (std::filesystem errors: a deleted working directory, a
+    // path the OS refuses) becomes an error in the status bar instead of ending the frame loop.
+    template <class F>
+    void guarded(const char* what, F&& f) noexcept {
+        try {
+            f();
+        } catch (const std::filesystem::filesystem_error& e) {
+            say(error_message(std::string(what) + ": " + e.code().message() +
+                                  (e.path1().empty() ? "" : " (" + e.path1().string() + ")"),
+                              "Check the file's folder and permissions, then try again"));
+        } catch (const std::exception& e) {
+            say(error_message(std::string(what) + ": " + e.what()));
+        }
+    }
     double pixel_scale() const { return m_fb_scale * m_options.ui_scale; }
 
     EditorOptions m_options;

@@ -96,8 +96,11 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         m_open = false;
         return std::nullopt;
     }
-    ImGui::TextColored(theme::dim_text, "Path (relative paths are from %s)",
-                       std::filesystem::current_path().string().c_str());
+    // A working directory deleted under us is an error code here, not an exception.
+    std::error_code cwd_error;
+    const std::filesystem::path cwd = std::filesystem::current_path(cwd_error);
+    const std::string from = cwd_error ? "(the working directory is gone)" : cwd.string();
+    ImGui::TextColored(theme::dim_text, "Path (relative paths are from %s)", from.c_str());
     if (m_focus_input) {
         ImGui::SetKeyboardFocusHere();
         m_focus_input = false;

@@ -1,17 +1,17 @@
 #include "motion_edits.hpp"
 
+#include "core/format_number.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <string>
 
 namespace mp {
 
 namespace {
 
 std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v);
-    return buf;
+    return format_readable(v);
 }
 
 // The core's trapezoid messages leave the parameter to Error::field ("must be between ...");

@@ -36,8 +36,9 @@ void draw_curve_panel(PanelContext& ctx);
 // duration, arc-length method and resolution.
 void draw_motion_panel(PanelContext& ctx);
 
-// Play/pause, rewind, once/loop/ping-pong, speed, and the time read-out.
-void draw_playback_panel(PanelContext& ctx, double motion_time);
+// Play/pause, rewind, once/loop/ping-pong, speed, and the time read-out: `shown_time` is the
+// ball's time on the motion (EditorModel::shown_time, wrapped in loop and ping-pong).
+void draw_playback_panel(PanelContext& ctx, double shown_time);
 
 // Switches the curve kind as the panel and the 1-4 shortcuts do. Returns the status message.
 StatusMessage switch_curve_kind(Document& doc, CurveKind kind);

@@ -3,11 +3,15 @@
 #include "theme.hpp"
 #include "widgets.hpp"
 
+#include "core/format_number.hpp"
+
 #include <imgui.h>
+
+#include <string>
 
 namespace mp {
 
-void draw_playback_panel(PanelContext& ctx, double motion_time) {
+void draw_playback_panel(PanelContext& ctx, double shown_time) {
     const float w = ImGui::GetContentRegionAvail().x;
     const float half = (w - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
     const bool playing = ctx.playback.playing();
@@ -58,8 +62,13 @@ void draw_playback_panel(PanelContext& ctx, double motion_time) {
     }
     tooltip("Playback rate (1 = real time). Changes how fast the clock runs, not the motion.");
 
+    // The ball's own time on the motion (wrapped in loop and ping-pong), not the clock's.
     const double duration = ctx.doc.scene().motion.duration;
-    ImGui::TextColored(theme::dim_text, "Time %.2f s of %.2f s", motion_time, duration);
+    const std::string readout =
+        "Time " + format_readable(shown_time, 3) + " s of " + format_readable(duration) + " s";
+    ImGui::PushStyleColor(ImGuiCol_Text, theme::dim_text);
+    ImGui::TextUnformatted(readout.c_str());
+    ImGui::PopStyleColor();
 }
 
 } // namespace mp

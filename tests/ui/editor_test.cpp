@@ -391,3 +391,58 @@ TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
 
 } // namespace
 } // namespace mp
+
+namespace mp {
+namespace {
+
+TEST_F(EditorTest, AFileSystemErrorBecomesAStatusMessageNotAnExit) {
+    // A working directory deleted under the editor makes std::filesystem::absolute() throw;
+    // autosave asks it for the absolute path of a scene given by a relative path.
+    const std::filesystem::path home = std::filesystem::current_path();
+    const std::filesystem::path gone = dir / "gone";
+    std::filesystem::create_directories(gone);
+    EditorOptions o = test::test_options(dir / "state", "relative.json");
+    o.autosave_interval = 0.5;
+    Editor e(o);
+    std::filesystem::current_path(gone);
+    std::filesystem::remove(gone);
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.3, 0.5)); // dirty
+    ui.advance(1.0);                     // past the autosave interval: it runs this frame
+    ui.frames(e, 2);
+    std::filesystem::current_path(home);
+    EXPECT_EQ(e.status().message().severity, Severity::error) << e.status().message().text;
+    EXPECT_NE(e.status().message().text.find("Autosave failed"), std::string::npos)
+        << e.status().message().text;
+    EXPECT_EQ(e.document().scene().curve.points.size(), 1u) << "the scene is kept";
+    ui.frames(e, 1); // and the editor goes on
+}
+
+TEST_F(EditorTest, EscapeCancelsAnInsertAndLeavesNoStaleSelection) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    ui.click(e, canvas_at(e, 0.2, 0.5)); // select point 0
+    ASSERT_EQ(e.tools().selected_point(), 0);
+    // Press on the curve (an insert selects the new point 1), then Escape before releasing.
+    const glm::dvec2 mid = canvas_at(e, 0.5, 0.5);
+    ui.move(mid);
+    ui.frames(e, 1);
+    ui.button(0, true);
+    ui.frames(e, 1);
+    ASSERT_EQ(e.document().scene().curve.points.size(), 3u) << "inserted while pressed";
+    ASSERT_EQ(e.tools().selected_point(), 1);
+    ui.key(test::key_escape, true);
+    ui.frames(e, 1);
+    ui.key(test::key_escape, false);
+    ui.button(0, false);
+    ui.frames(e, 2);
+    EXPECT_EQ(e.document().scene().curve.points.size(), 2u) << "the insert is undone";
+    EXPECT_EQ(e.tools().selected_point(), 0) << "the selection before the press, not the gone point";
+    EXPECT_FALSE(e.tools().dragging());
+    EXPECT_FALSE(e.document().can_redo());
+}
+
+} // namespace
+} // namespace mp
