@@ -11,6 +11,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <imgui.h>
+#include <imgui_internal.h> // ClosePopupsExceptModals, GetTopMostPopupModal
 
 #include <algorithm>
 #include <cmath>
@@ -348,6 +349,13 @@ void Editor::frame(double now) {
     m_fb_scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
     if (!m_started) guarded("Start-up", [&] { start_up(); });
     if (m_screenshot_delay > 0) --m_screenshot_delay;
+
+    // Escape closes an open menu. ImGui closes popups on Escape only with keyboard navigation,
+    // which the editor leaves off (Space is play/pause, not "activate"); without this a menu
+    // stayed open after Escape and the next click on another menu title toggled that one shut.
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) &&
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) && ImGui::GetTopMostPopupModal() == nullptr)
+        ImGui::ClosePopupsExceptModals();
 
     MenuState ms;
     ms.can_undo = m_doc.can_undo() && !m_doc.editing();

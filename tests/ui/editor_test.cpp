@@ -446,3 +446,29 @@ TEST_F(EditorTest, EscapeCancelsAnInsertAndLeavesNoStaleSelection) {
 
 } // namespace
 } // namespace mp
+
+namespace mp {
+namespace {
+
+bool any_popup_open() {
+    return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+}
+
+TEST_F(EditorTest, AMenuOpensWithOneClickAfterEscapeClosedAnother) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    const float fs = ImGui::GetFontSize();
+    const glm::dvec2 file_menu(fs * 1.0, fs * 0.6), edit_menu(fs * 3.6, fs * 0.6);
+    ui.click(e, file_menu);
+    ui.frames(e, 1);
+    ASSERT_TRUE(any_popup_open()) << "File opens";
+    ui.tap(e, test::key_escape);
+    ui.frames(e, 1);
+    ASSERT_FALSE(any_popup_open()) << "Escape closes it";
+    ui.click(e, edit_menu);
+    ui.frames(e, 1);
+    EXPECT_TRUE(any_popup_open()) << "one click on Edit opens it";
+}
+
+} // namespace
+} // namespace mp
