@@ -46,7 +46,7 @@ glm::dvec2 Editor::scene_to_window(glm::dvec2 scene) const {
 }
 
 bool Editor::modal_open() const {
-    return m_file_dialog.is_open() || m_pending != Pending::none || m_recovery.has_value() ||
+    return m_file_dialog.is_open() || !m_unsaved.idle() || m_recovery.has_value() ||
            ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
@@ -134,7 +134,7 @@ void Editor::do_save(const std::filesystem::path& path) {
     if (Status s = m_doc.save(path); !s) {
         say(error_message("Save failed: " + s.error().describe(),
                           "Pick another place with File > Save As"));
-        m_pending = Pending::none;
+        carry_out(m_unsaved.saved(false));
         return;
     }
     m_recent.add(m_doc.path());
@@ -145,7 +145,7 @@ void Editor::do_save(const std::filesystem::path& path) {
                              " before the command-line tools can play it"));
     else
         say(info_message("Saved " + m_doc.path().string()));
-    if (m_pending != Pending::none) continue_pending();
+    carry_out(m_unsaved.saved(true));
 }
 
 void Editor::export_samples_csv(const std::filesystem::path& path) {
@@ -190,38 +190,45 @@ void Editor::on_file_chosen(const std::filesystem::path& path) {
     }
 }
 
-void Editor::confirm_then(Pending pending) {
-    m_pending = pending;
-    if (m_doc.dirty()) {
+void Editor::carry_out(UnsavedChanges::Step step) {
+    using Step = UnsavedChanges::Step;
+    switch (step) {
+    case Step::none:
+        break;
+    case Step::run:
+        if (auto action = m_unsaved.pending_run()) perform(*action);
+        break;
+    case Step::ask:
         m_open_confirm = true;
-        return;
+        break;
+    case Step::save:
+        do_save({});
+        break;
+    case Step::choose_file:
+        m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
+        break;
     }
-    continue_pending();
 }
 
-void Editor::continue_pending() {
-    const Pending p = m_pending;
-    m_pending = Pending::none;
-    switch (p) {
-    case Pending::new_scene:
+void Editor::perform(PendingAction action) {
+    switch (action) {
+    case PendingAction::new_scene:
         do_new();
         break;
-    case Pending::open:
+    case PendingAction::open:
         m_file_dialog.open(FileDialog::Purpose::open, m_doc.path());
         break;
-    case Pending::quit:
+    case PendingAction::quit:
         // Quitting clean or discarding on purpose: no recovery copy should be offered next time.
         m_autosave.clear();
         m_quit = true;
-        break;
-    case Pending::none:
         break;
     }
 }
 
 void Editor::request_quit() {
     if (m_quit) return;
-    confirm_then(Pending::quit);
+    carry_out(m_unsaved.request(PendingAction::quit, m_doc.dirty()));
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -231,10 +238,10 @@ void Editor::run_action(EditorAction action) {
     using A = EditorAction;
     switch (action) {
     case A::new_scene:
-        confirm_then(Pending::new_scene);
+        carry_out(m_unsaved.request(PendingAction::new_scene, m_doc.dirty()));
         break;
     case A::open:
-        confirm_then(Pending::open);
+        carry_out(m_unsaved.request(PendingAction::open, m_doc.dirty()));
         break;
     case A::save:
         if (m_doc.path().empty())
@@ -628,29 +635,28 @@ void Editor::draw_modals() {
                                ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoSavedSettings)) {
         m_confirm_visible = true;
-        const char* before = m_pending == Pending::quit        ? "quitting"
-                             : m_pending == Pending::new_scene ? "starting a new scene"
-                                                               : "opening another scene";
+        const std::optional<PendingAction> then = m_unsaved.waiting();
+        const char* before = then == PendingAction::quit        ? "quitting"
+                             : then == PendingAction::new_scene ? "starting a new scene"
+                                                                : "opening another scene";
         ImGui::Text("Save the changes to %s before %s?", m_doc.display_name().c_str(), before);
         ImGui::TextColored(theme::dim_text, "Your changes are lost if you don't save them.");
         ImGui::Spacing();
         if (ImGui::Button("Save", ImVec2(fs * 7, 0))) {
             ImGui::CloseCurrentPopup();
-            if (m_doc.path().empty())
-                m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
-            else
-                guarded("Save failed", [&] { do_save({}); });
+            guarded("Save failed",
+                    [&] { carry_out(m_unsaved.answer_save(!m_doc.path().empty())); });
         }
         ImGui::SameLine();
         if (ImGui::Button("Don't save", ImVec2(fs * 7, 0))) {
             ImGui::CloseCurrentPopup();
-            continue_pending();
+            guarded("That command", [&] { carry_out(m_unsaved.answer_dont_save()); });
         }
         ImGui::SameLine();
         if (ImGui::Button("Cancel", ImVec2(fs * 7, 0)) ||
             ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
             ImGui::CloseCurrentPopup();
-            m_pending = Pending::none;
+            m_unsaved.answer_cancel();
         }
         ImGui::EndPopup();
     }
@@ -658,9 +664,7 @@ void Editor::draw_modals() {
     if (auto chosen = m_file_dialog.draw(m_recent))
         guarded("That file operation", [&] { on_file_chosen(*chosen); });
     // Closing the Save As dialog without saving abandons what was waiting for the save.
-    if (!m_file_dialog.is_open() && m_pending != Pending::none &&
-        !ImGui::IsPopupOpen("Unsaved changes"))
-        m_pending = Pending::none;
+    if (!m_file_dialog.is_open()) m_unsaved.dialog_closed();
 
     if (m_open_shortcuts) {
         ImGui::OpenPopup("Keyboard shortcuts");

@@ -17,6 +17,7 @@
 #include "menu_bar.hpp"
 #include "playback.hpp"
 #include "status_bar.hpp"
+#include "unsaved_changes.hpp"
 #include "velocity_plot.hpp"
 
 #include "core/motion.hpp"
@@ -105,12 +106,12 @@ public:
     bool asking_to_save() const { return m_confirm_visible; }
 
 private:
-    enum class Pending { none, new_scene, open, quit };
 
     void start_up();
     void run_action(EditorAction action);
-    void confirm_then(Pending pending);
-    void continue_pending();
+    // Carries out what the unsaved-changes flow says to do next.
+    void carry_out(UnsavedChanges::Step step);
+    void perform(PendingAction action);
     void do_new();
     void do_save(const std::filesystem::path& path);
     void on_file_chosen(const std::filesystem::path& path);
@@ -160,8 +161,8 @@ private:
     bool m_fit_pending = true;
     bool m_view_is_fit = false; // the view is a fit the user has not panned or zoomed since
     bool m_quit = false;
-    Pending m_pending = Pending::none;
-    bool m_open_confirm = false;
+    UnsavedChanges m_unsaved;
+    bool m_open_confirm = false; // the modal opens on the next draw
     bool m_confirm_visible = false;
     bool m_open_shortcuts = false;
     bool m_open_about = false;
