@@ -4,7 +4,8 @@
 //
 // Gestures (left button unless said otherwise):
 //   click empty canvas           append a point at the end (a drag before release positions it)
-//   click the curve              insert a point there (Bezier: exact de Casteljau split)
+//   click the curve              insert a point there, keeping the shape (Bezier: de Casteljau
+//                                split; Hermite: the exact split with in/out tangents)
 //   Ctrl+click                   always append, even over the curve
 //   drag a point                 move it (Bezier anchors carry their handles; Alt: the anchor
 //   alone;
