@@ -122,8 +122,9 @@ int insert_at(CurveSpec& spec, CurveParam at) {
     insert_at_index(p, index, s.position(u));
     if (with_tangents) {
         // Kept tangents of another kind: the default at the new point, for a later Hermite life.
-        insert_at_index(spec.tangents, index, 0.5 * (p[static_cast<std::size_t>(index + 1)] -
-                                                     p[static_cast<std::size_t>(index - 1)]));
+        insert_at_index(spec.tangents, index,
+                        0.5 * (p[static_cast<std::size_t>(index + 1)] -
+                               p[static_cast<std::size_t>(index - 1)]));
         if (spec.tangents_in.size() + 1 == p.size())
             insert_at_index(spec.tangents_in, index,
                             spec.tangents[static_cast<std::size_t>(index)]);
@@ -186,8 +187,7 @@ DragBase drag_base(const CurveSpec& spec, int index) {
     return base;
 }
 
-PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 target,
-                       bool alone) {
+PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 target, bool alone) {
     const int n = static_cast<int>(spec.points.size());
     const int k = base.index;
     assert(k >= 0 && k < n && "drag an existing point");
@@ -212,8 +212,8 @@ PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 t
 }
 
 void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent) {
-    assert(tangents_in_step(spec) && index >= 0 &&
-           index < static_cast<int>(spec.points.size()) && "a tangent that exists");
+    assert(tangents_in_step(spec) && index >= 0 && index < static_cast<int>(spec.points.size()) &&
+           "a tangent that exists");
     const auto i = static_cast<std::size_t>(index);
     if (spec.tangents_in.size() == spec.points.size()) {
         const double out = glm::length(spec.tangents[i]);

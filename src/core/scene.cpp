@@ -47,10 +47,10 @@ Status validate(const Scene& scene) {
                 " points but " + std::to_string(curve.tangents.size()) + " tangents"};
     if (Status s = check_vectors(curve.tangents_in, "/curve/tangents_in"); !s) return s;
     if (!curve.tangents_in.empty() && curve.tangents_in.size() != curve.points.size())
-        return Error{"", "/curve/tangents_in",
-                     "when given, one in tangent per point: " +
-                         std::to_string(curve.points.size()) + " points but " +
-                         std::to_string(curve.tangents_in.size()) + " in tangents"};
+        return Error{
+            "", "/curve/tangents_in",
+            "when given, one in tangent per point: " + std::to_string(curve.points.size()) +
+                " points but " + std::to_string(curve.tangents_in.size()) + " in tangents"};
     if (!std::isfinite(curve.alpha) || curve.alpha < 0.0 || curve.alpha > 1.0)
         return Error{"", "/curve/alpha",
                      "must be between 0 (uniform) and 1 (chordal), got " + num(curve.alpha)};

@@ -196,7 +196,10 @@ Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string&
 }
 
 Status read_curve(const Json& j, CurveSpec& curve) {
-    if (Status s = check_object(j, "/curve", {"kind", "points", "tangents", "tangents_in", "alpha"}); !s) return s;
+    if (Status s =
+            check_object(j, "/curve", {"kind", "points", "tangents", "tangents_in", "alpha"});
+        !s)
+        return s;
     const Json* kind = member(j, "kind");
     if (!kind) return at("/curve/kind", "missing (linear, catmull-rom, bezier or hermite)");
     Expected<std::string> kind_name = read_string(*kind, "/curve/kind");

@@ -301,7 +301,8 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
     const CurveSpec& c = doc.scene().curve;
     const double step = decimal_step(view);
     const glm::dvec2 at = tidy(view.to_scene(in.mouse), step);
-    CanvasHit hit = hit_test(doc.scene(), view, in.mouse, in.pixel_scale, in.ctrl ? nullptr : curve);
+    CanvasHit hit =
+        hit_test(doc.scene(), view, in.mouse, in.pixel_scale, in.ctrl ? nullptr : curve);
     if (in.ctrl && hit.kind == CanvasHit::Kind::curve) hit = {};
     const int selected_before = m_selected;
 
@@ -319,7 +320,11 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
         const std::string i = std::to_string(hit.index);
         m_selected = hit.index;
         m_gesture = gesture::PressOnPoint{
-            hit.index, in.mouse, hit.position - at, pull, selected_before,
+            hit.index,
+            in.mouse,
+            hit.position - at,
+            pull,
+            selected_before,
             Document::EditScope(doc, (pull ? "Set tangent of point " : "Move point ") + i)};
         return;
     }
@@ -333,9 +338,9 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
             "Inserted point " + std::to_string(index) + " on segment " + std::to_string(hit.index);
         m_selected = index;
         // The insert is the edit; any drag just positions the new point.
-        m_gesture = gesture::MovePoint{index,        drag_base(now, index), in.mouse, in.mouse,
-                                       hit.position - at, done,           false,    selected_before,
-                                       std::move(edit)};
+        m_gesture = gesture::MovePoint{index,    drag_base(now, index), in.mouse,
+                                       in.mouse, hit.position - at,     done,
+                                       false,    selected_before,       std::move(edit)};
         result.message = info_message(done);
         return;
     }
@@ -357,12 +362,14 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
     const std::string done = "Added point " + std::to_string(index) + " at " + fmt_point(at);
     if (pen) {
         // The pen waits for the drag threshold before it turns the click into a smooth anchor.
-        m_gesture = gesture::BezierPen{index, last, at, in.mouse, false, selected_before,
-                                       std::move(edit)};
+        m_gesture =
+            gesture::BezierPen{index, last, at, in.mouse, false, selected_before, std::move(edit)};
     } else {
         // The other kinds' new point simply follows the pointer.
-        m_gesture = gesture::MovePoint{index,  drag_base(doc.scene().curve, index), in.mouse,
-                                       in.mouse, glm::dvec2(0.0), done, false, selected_before,
+        m_gesture = gesture::MovePoint{index,           drag_base(doc.scene().curve, index),
+                                       in.mouse,        in.mouse,
+                                       glm::dvec2(0.0), done,
+                                       false,           selected_before,
                                        std::move(edit)};
     }
     result.message = info_message(done);
@@ -391,14 +398,18 @@ void CanvasTools::drag(Document& doc, ViewTransform& view, const CanvasInput& in
         const std::string i = std::to_string(p.index);
         if (p.hermite_pull) {
             // The arrow's tip follows the pointer from the point.
-            m_gesture = gesture::MoveTangent{p.index, glm::dvec2(0.0),
-                                             "Set the tangent of point " + i, p.selected_before,
-                                             std::move(p.edit)};
+            m_gesture =
+                gesture::MoveTangent{p.index, glm::dvec2(0.0), "Set the tangent of point " + i,
+                                     p.selected_before, std::move(p.edit)};
         } else {
-            m_gesture = gesture::MovePoint{p.index,         drag_base(doc.scene().curve, p.index),
-                                           p.press_px,      p.press_px,
-                                           p.grab_offset,   "Moved point " + i,
-                                           true,            p.selected_before,
+            m_gesture = gesture::MovePoint{p.index,
+                                           drag_base(doc.scene().curve, p.index),
+                                           p.press_px,
+                                           p.press_px,
+                                           p.grab_offset,
+                                           "Moved point " + i,
+                                           true,
+                                           p.selected_before,
                                            std::move(p.edit)};
         }
         drag(doc, view, in);
@@ -445,7 +456,8 @@ void CanvasTools::release(Document& doc, Result& result) {
         return changed;
     };
     if (auto* g = std::get_if<gesture::PressOnPoint>(&was)) {
-        if (!changed_by(g->edit)) result.message = info_message("Selected point " + std::to_string(g->index));
+        if (!changed_by(g->edit))
+            result.message = info_message("Selected point " + std::to_string(g->index));
         return;
     }
     if (auto* g = std::get_if<gesture::MovePoint>(&was)) {

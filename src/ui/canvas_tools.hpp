@@ -119,8 +119,8 @@ struct MoveTangent {
 };
 // Bezier pen: a click places the next control point, a drag turns it into a smooth anchor.
 struct BezierPen {
-    int base_count = 0;    // points before the press
-    glm::dvec2 last{0.0};  // the last of them as it was
+    int base_count = 0;   // points before the press
+    glm::dvec2 last{0.0}; // the last of them as it was
     glm::dvec2 anchor{0.0};
     glm::dvec2 press_px{0.0};
     bool moved = false;
@@ -184,7 +184,7 @@ private:
 
     double m_tangent_scale;
     Gesture m_gesture;
-    double m_step = 1e-2;      // decimal rounding of positions this gesture places (see tidy())
+    double m_step = 1e-2; // decimal rounding of positions this gesture places (see tidy())
     bool m_space_panned = false;
     int m_selected = -1;
     CanvasHit m_hover;

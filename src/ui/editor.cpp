@@ -361,7 +361,8 @@ void Editor::frame(double now) {
     // which the editor leaves off (Space is play/pause, not "activate"); without this a menu
     // stayed open after Escape and the next click on another menu title toggled that one shut.
     if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) &&
-        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) && ImGui::GetTopMostPopupModal() == nullptr)
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) &&
+        ImGui::GetTopMostPopupModal() == nullptr)
         ImGui::ClosePopupsExceptModals();
 
     MenuState ms;
@@ -395,8 +396,8 @@ void Editor::frame(double now) {
     draw_right_panel();
 
     m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
-    m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height, io.DisplaySize.x,
-                  m_status_height, m_now);
+    m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height,
+                          io.DisplaySize.x, m_status_height, m_now);
     draw_modals();
     m_model.rebuild(); // a modal may have opened or restored a scene
     if (m_fit_pending) fit_view();
@@ -472,8 +473,10 @@ void Editor::draw_left_panel() {
     ImGui::SetNextWindowPos(ImVec2(0.0f, m_menu_height));
     ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_canvas_size.y)));
     ImGui::Begin("##controls", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar);
-    PanelContext ctx{m_doc,    m_model.status(), m_tools, m_model.playback(), motion(),
-                     m_model.derived().continuity_summary(), m_now};
+    PanelContext ctx{m_doc,    m_model.status(),
+                     m_tools,  m_model.playback(),
+                     motion(), m_model.derived().continuity_summary(),
+                     m_now};
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
@@ -520,8 +523,7 @@ void Editor::draw_canvas_window() {
     in.pixel_scale = pixel_scale();
 
     // The curve for inserting on it only when it was built from the scene as it is now.
-    const Curve* curve =
-        motion() != nullptr && m_model.up_to_date() ? &motion()->curve() : nullptr;
+    const Curve* curve = motion() != nullptr && m_model.up_to_date() ? &motion()->curve() : nullptr;
     CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
     if (r.message) say(std::move(*r.message));
     if (r.edit_committed) on_edit_committed();
@@ -541,10 +543,9 @@ void Editor::draw_canvas_window() {
     }
     if (hovered) {
         const glm::dvec2 at = m_view.to_scene(in.mouse);
-        const std::string where = "x " + format_readable(at.x, 5) + "   y " +
-                                  format_readable(at.y, 5) + "   zoom " +
-                                  format_readable(m_view.pixels_per_unit / m_fb_scale, 3) +
-                                  " px/unit";
+        const std::string where =
+            "x " + format_readable(at.x, 5) + "   y " + format_readable(at.y, 5) + "   zoom " +
+            format_readable(m_view.pixels_per_unit / m_fb_scale, 3) + " px/unit";
         dl->AddText(ImVec2(lo.x + fs * 0.6f, hi.y - fs * 1.5f), theme::plot_text, where.c_str());
     }
     const int hp = m_tools.hovered_point();

@@ -106,7 +106,6 @@ public:
     bool asking_to_save() const { return m_confirm_visible; }
 
 private:
-
     void start_up();
     void run_action(EditorAction action);
     // Carries out what the unsaved-changes flow says to do next.

@@ -13,9 +13,9 @@ namespace mp {
 
 Status DerivedData::rebuild(const Scene& scene, const SceneChange& change) {
     const bool fresh = !m_motion;
-    const bool whole_curve = fresh || change.curve ||
-                             (change.motion && scene.motion.arc_length !=
-                                                   m_motion->arc_length().options());
+    const bool whole_curve =
+        fresh || change.curve ||
+        (change.motion && scene.motion.arc_length != m_motion->arc_length().options());
     if (whole_curve) {
         if (Status v = validate(scene); !v) {
             m_motion.reset();
@@ -63,8 +63,8 @@ void DerivedData::summarize() {
         const int count = m_joint_counts[static_cast<std::size_t>(i)];
         if (count == 0) continue;
         if (!m_summary.empty()) m_summary += ", ";
-        m_summary += std::to_string(count) + " x " +
-                     std::string(to_string(static_cast<Continuity>(i)));
+        m_summary +=
+            std::to_string(count) + " x " + std::string(to_string(static_cast<Continuity>(i)));
     }
 }
 

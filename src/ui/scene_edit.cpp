@@ -151,11 +151,12 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                     return Error{"", "/curve/points",
                                  "no point " + std::to_string(e.first) + " to replace from"};
                 for (std::size_t i = 0; i < e.points.size(); ++i)
-                    if (Status s = check_value(e.points[i], "/curve/points/" +
-                                                                std::to_string(e.first + i));
+                    if (Status s = check_value(e.points[i],
+                                               "/curve/points/" + std::to_string(e.first + i));
                         !s)
                         return s.error();
-                const bool with_tangents = !c.tangents.empty() && c.tangents.size() == c.points.size();
+                const bool with_tangents =
+                    !c.tangents.empty() && c.tangents.size() == c.points.size();
                 c.points.resize(static_cast<std::size_t>(e.first));
                 c.points.insert(c.points.end(), e.points.begin(), e.points.end());
                 if (with_tangents) c.tangents.resize(c.points.size(), glm::dvec2(0.0));

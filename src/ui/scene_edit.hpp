@@ -67,9 +67,9 @@ struct SetMotion {
     MotionSpec motion;
 };
 
-using SceneEdit = std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint,
-                               InsertPoint, DeletePoint, ReplaceTail, ClearPoints, SetCurveKind,
-                               SetAlpha, SetMotion>;
+using SceneEdit =
+    std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
+                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed

@@ -33,10 +33,10 @@ public:
     // What the editor does next.
     enum class Step {
         none,
-        run,          // carry out pending_run() now
-        ask,          // open the "Unsaved changes" modal
-        save,         // save to the document's file, then call saved()
-        choose_file,  // open the Save As dialog, then call saved() or dialog_closed()
+        run,         // carry out pending_run() now
+        ask,         // open the "Unsaved changes" modal
+        save,        // save to the document's file, then call saved()
+        choose_file, // open the Save As dialog, then call saved() or dialog_closed()
     };
 
     Step request(PendingAction action, bool dirty);

@@ -195,10 +195,10 @@ void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                   "   v = " + format_readable(cursor.v, 3));
     else
         ImGui::TextColored(theme::dim_text, "No motion: place at least two points");
-    text_line("Path length " + format_readable(data.length) + "   speed v L / T = " +
-              format_readable(cursor.valid && duration > 0.0 ? cursor.v * data.length / duration
-                                                             : 0.0) +
-              " units/s");
+    text_line(
+        "Path length " + format_readable(data.length) + "   speed v L / T = " +
+        format_readable(cursor.valid && duration > 0.0 ? cursor.v * data.length / duration : 0.0) +
+        " units/s");
     if (cursor.valid) {
         ImGui::PushStyleColor(ImGuiCol_Text,
                               data.max_deviation > 0.02 ? theme::warning_text : theme::dim_text);

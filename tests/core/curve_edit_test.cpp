@@ -150,7 +150,8 @@ TEST(CurveEdit, BezierDeleteTakesAnAnchorWithItsHandles) {
     CurveSpec last = test::random_walk(CurveKind::bezier, 3, 1);
     last.points.pop_back(); // 9 points: the last anchor is 6, 7 and 8 are pending handles
     last.tangents.pop_back();
-    EXPECT_EQ(deletion_range(last, 6), (PointRange{4, 6})) << "the last anchor takes the out handle before it";
+    EXPECT_EQ(deletion_range(last, 6), (PointRange{4, 6}))
+        << "the last anchor takes the out handle before it";
 }
 
 TEST(CurveEdit, DeleteKeepsInTangentsInStep) {

@@ -100,8 +100,8 @@ TEST(EditorModel, EveryEditRebuildsBitwiseLikeAFullBuild) {
         check_edit(kind, DeletePoint{kind == CurveKind::bezier ? 6 : 4}, "delete");
         check_edit(kind, ReplaceTail{static_cast<int>(p.size()) - 1, {p.back(), p.back() + 9.0}},
                    "replace the tail");
-        check_edit(kind, SetCurveKind{kind == CurveKind::linear ? CurveKind::hermite
-                                                                : CurveKind::linear},
+        check_edit(kind,
+                   SetCurveKind{kind == CurveKind::linear ? CurveKind::hermite : CurveKind::linear},
                    "switch kind");
         check_edit(kind, SetAlpha{0.8}, "alpha");
         check_edit(kind, ClearPoints{}, "clear");

@@ -439,7 +439,8 @@ TEST_F(EditorTest, EscapeCancelsAnInsertAndLeavesNoStaleSelection) {
     ui.button(0, false);
     ui.frames(e, 2);
     EXPECT_EQ(e.document().scene().curve.points.size(), 2u) << "the insert is undone";
-    EXPECT_EQ(e.tools().selected_point(), 0) << "the selection before the press, not the gone point";
+    EXPECT_EQ(e.tools().selected_point(), 0)
+        << "the selection before the press, not the gone point";
     EXPECT_FALSE(e.tools().dragging());
     EXPECT_FALSE(e.document().can_redo());
 }
