@@ -14,7 +14,13 @@ namespace mp {
 namespace {
 
 std::string fmt_point(glm::dvec2 p) {
-    return "(" + format_readable(p.x) + ", " + format_readable(p.y) + ")";
+    // Appended piece by piece: GCC 12 warns (-Wrestrict, a false positive) on "(" + string.
+    std::string out = "(";
+    out += format_readable(p.x);
+    out += ", ";
+    out += format_readable(p.y);
+    out += ")";
+    return out;
 }
 
 glm::dvec2 clamp_coordinates(glm::dvec2 p) {
