@@ -12,9 +12,7 @@
 
 namespace mp {
 
-namespace {
-
-const char* kind_label(CurveKind k) {
+const char* curve_kind_label(CurveKind k) {
     switch (k) {
     case CurveKind::linear:
         return "Linear";
@@ -27,6 +25,8 @@ const char* kind_label(CurveKind k) {
     }
     return "";
 }
+
+namespace {
 
 const char* kind_tooltip(CurveKind k) {
     switch (k) {
@@ -54,7 +54,7 @@ bool kind_button(CurveKind k, bool active, float width) {
                               ImVec4(theme::accent.x, theme::accent.y, theme::accent.z, 0.65f));
         ImGui::PushStyleColor(ImGuiCol_ButtonHovered, theme::accent);
     }
-    const bool pressed = ImGui::Button(kind_label(k), ImVec2(width, 0));
+    const bool pressed = ImGui::Button(curve_kind_label(k), ImVec2(width, 0));
     if (active) ImGui::PopStyleColor(2);
     tooltip(kind_tooltip(k));
     return pressed;
@@ -66,16 +66,20 @@ bool finite_coordinate(double v) {
 
 } // namespace
 
-StatusMessage switch_curve_kind(Document& doc, CurveKind kind) {
-    if (doc.scene().curve.kind == kind)
-        return info_message(std::string("Curve kind is already ") + kind_label(kind));
-    const CurveSpec& c = doc.scene().curve;
+void PanelContext::end_if_released(const char* label) {
+    if (ImGui::IsItemDeactivated()) edits.push_back({PanelEdit::Kind::end, label, std::nullopt});
+}
+
+StatusMessage curve_kind_message(const CurveSpec& c, CurveKind kind) {
+    if (c.kind == kind)
+        return info_message(std::string("Curve kind is already ") + curve_kind_label(kind));
     const bool made_tangents = kind == CurveKind::hermite && c.tangents.size() != c.points.size();
-    (void)doc.apply(std::string("Curve kind: ") + kind_label(kind), SetCurveKind{kind});
-    std::string text = std::string("Curve kind: ") + kind_label(kind) + " (points kept";
+    std::string text = std::string("Curve kind: ") + curve_kind_label(kind) + " (points kept";
     if (made_tangents) text += "; default tangents from neighbouring points";
     if (kind == CurveKind::bezier) {
-        const int pending = pending_point_count(doc.scene().curve);
+        // pending_point_count of the switched curve, from the count alone.
+        const int n = static_cast<int>(c.points.size());
+        const int pending = n >= 4 ? n - (3 * ((n - 1) / 3) + 1) : n;
         if (pending > 0) text += "; " + std::to_string(pending) + " pending";
     }
     text += ")";
@@ -83,7 +87,7 @@ StatusMessage switch_curve_kind(Document& doc, CurveKind kind) {
 }
 
 void draw_curve_panel(PanelContext& ctx) {
-    const CurveSpec& c = ctx.doc.scene().curve;
+    const CurveSpec& c = ctx.scene.curve;
     const float w = ImGui::GetContentRegionAvail().x;
     const float half = (w - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
 
@@ -92,13 +96,14 @@ void draw_curve_panel(PanelContext& ctx) {
          {CurveKind::linear, CurveKind::catmull_rom, CurveKind::bezier, CurveKind::hermite}) {
         if (column == 1) ImGui::SameLine();
         if (kind_button(k, c.kind == k, half)) {
-            ctx.say(switch_curve_kind(ctx.doc, k));
-            ctx.committed = true;
+            ctx.say(curve_kind_message(c, k));
+            if (c.kind != k)
+                ctx.apply(std::string("Curve kind: ") + curve_kind_label(k), SetCurveKind{k});
         }
         column = 1 - column;
     }
 
-    const CurveSpec& cur = ctx.doc.scene().curve;
+    const CurveSpec& cur = ctx.scene.curve;
     if (cur.kind == CurveKind::catmull_rom) {
         double alpha = cur.alpha;
         const double lo = 0.0, hi = 1.0;
@@ -108,7 +113,6 @@ void draw_curve_panel(PanelContext& ctx) {
         ImGui::SetNextItemWidth(-1.0f);
         const bool changed =
             ImGui::SliderScalar("##alpha", ImGuiDataType_Double, &alpha, &lo, &hi, "%.2f");
-        track_widget_edit(ctx.doc, "Catmull-Rom alpha");
         if (changed) {
             if (!std::isfinite(alpha)) {
                 ctx.say(error_message("alpha must be a number between 0 and 1"));
@@ -117,12 +121,10 @@ void draw_curve_panel(PanelContext& ctx) {
                 if (a != alpha)
                     ctx.say(warning_message("alpha must be between 0 (uniform) and 1 (chordal) — "
                                             "clamped"));
-                ctx.doc.begin_edit("Catmull-Rom alpha");
-                (void)ctx.doc.apply_in_edit(SetAlpha{a});
-                if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
+                ctx.live("Catmull-Rom alpha", SetAlpha{a}, ImGui::IsItemActive());
             }
         }
-        finish_widget_edit(ctx.doc, &ctx.committed);
+        ctx.end_if_released("Catmull-Rom alpha");
         tooltip("Knot spacing exponent: 0 uniform, 0.5 centripetal (no cusps or self-loops inside "
                 "a segment), 1 chordal. Ctrl+click to type a value.");
         const float third = (w - 2 * ImGui::GetStyle().ItemSpacing.x) / 3.0f;
@@ -138,9 +140,8 @@ void draw_curve_panel(PanelContext& ctx) {
         for (int i = 0; i < 3; ++i) {
             if (i > 0) ImGui::SameLine();
             if (ImGui::Button(presets[i].label, ImVec2(third, 0)) &&
-                ctx.doc.scene().curve.alpha != presets[i].value) {
-                (void)ctx.doc.apply("Catmull-Rom alpha", SetAlpha{presets[i].value});
-                ctx.committed = true;
+                cur.alpha != presets[i].value) {
+                ctx.apply("Catmull-Rom alpha", SetAlpha{presets[i].value});
                 ctx.say(info_message(std::string("Catmull-Rom: ") + presets[i].label + " (" +
                                      presets[i].tip + ")"));
             }
@@ -149,8 +150,7 @@ void draw_curve_panel(PanelContext& ctx) {
         ImGui::PopStyleVar();
     } else if (cur.kind == CurveKind::hermite) {
         if (ImGui::Button("Reset tangents", ImVec2(w, 0)) && !cur.points.empty()) {
-            (void)ctx.doc.apply("Reset tangents", ResetTangents{});
-            ctx.committed = true;
+            ctx.apply("Reset tangents", ResetTangents{});
             ctx.say(info_message("Tangents reset to finite differences of the neighbours"));
         }
         tooltip("Replace every tangent by the Catmull-Rom-like default (P[i+1] - P[i-1]) / 2.");
@@ -170,9 +170,8 @@ void draw_curve_panel(PanelContext& ctx) {
     ImGui::SameLine(w - ImGui::CalcTextSize("Clear").x - ImGui::GetStyle().FramePadding.x);
     ImGui::BeginDisabled(cur.points.empty());
     if (ImGui::SmallButton("Clear")) {
-        (void)ctx.doc.apply("Clear points", ClearPoints{});
+        ctx.apply("Clear points", ClearPoints{});
         ctx.tools.select(-1);
-        ctx.committed = true;
         ctx.say(info_message("Cleared all points (Ctrl+Z brings them back)"));
     }
     ImGui::EndDisabled();
@@ -206,8 +205,7 @@ void draw_curve_panel(PanelContext& ctx) {
     if (ImGui::InputScalarN("##pos", ImGuiDataType_Double, &p.x, 2, nullptr, nullptr, "%.3f",
                             enter)) {
         if (finite_coordinate(p.x) && finite_coordinate(p.y)) {
-            (void)ctx.doc.apply("Edit point " + std::to_string(sel), MovePoints{sel, {p}});
-            ctx.committed = true;
+            ctx.apply("Edit point " + std::to_string(sel), MovePoints{sel, {p}});
             ctx.say(info_message("Point " + std::to_string(sel) + " set"));
         } else {
             ctx.say(error_message("A coordinate must be a finite number within ±1e9 — refused"));
@@ -223,8 +221,7 @@ void draw_curve_panel(PanelContext& ctx) {
         if (ImGui::InputScalarN("##tan", ImGuiDataType_Double, &t.x, 2, nullptr, nullptr, "%.3f",
                                 enter)) {
             if (finite_coordinate(t.x) && finite_coordinate(t.y)) {
-                (void)ctx.doc.apply("Edit tangent " + std::to_string(sel), SetTangent{sel, t});
-                ctx.committed = true;
+                ctx.apply("Edit tangent " + std::to_string(sel), SetTangent{sel, t});
                 ctx.say(info_message("Tangent of point " + std::to_string(sel) + " set"));
             } else {
                 ctx.say(error_message("A tangent must be finite and within ±1e9 — refused"));

@@ -298,20 +298,16 @@ void Editor::run_action(EditorAction action) {
         say(info_message("Rewound to t = 0"));
         break;
     case A::kind_linear:
-        say(switch_curve_kind(m_doc, CurveKind::linear));
-        on_edit_committed();
+        switch_kind(CurveKind::linear);
         break;
     case A::kind_catmull_rom:
-        say(switch_curve_kind(m_doc, CurveKind::catmull_rom));
-        on_edit_committed();
+        switch_kind(CurveKind::catmull_rom);
         break;
     case A::kind_bezier:
-        say(switch_curve_kind(m_doc, CurveKind::bezier));
-        on_edit_committed();
+        switch_kind(CurveKind::bezier);
         break;
     case A::kind_hermite:
-        say(switch_curve_kind(m_doc, CurveKind::hermite));
-        on_edit_committed();
+        switch_kind(CurveKind::hermite);
         break;
     case A::show_shortcuts:
         m_open_shortcuts = true;
@@ -320,6 +316,15 @@ void Editor::run_action(EditorAction action) {
         m_open_about = true;
         break;
     }
+}
+
+void Editor::switch_kind(CurveKind kind) {
+    say(curve_kind_message(m_doc.scene().curve, kind));
+    if (m_doc.scene().curve.kind == kind) return;
+    if (Expected<bool> r =
+            m_doc.apply(std::string("Curve kind: ") + curve_kind_label(kind), SetCurveKind{kind});
+        r && *r)
+        on_edit_committed();
 }
 
 void Editor::on_edit_committed() {
@@ -473,18 +478,41 @@ void Editor::draw_left_panel() {
     ImGui::SetNextWindowPos(ImVec2(0.0f, m_menu_height));
     ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_canvas_size.y)));
     ImGui::Begin("##controls", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar);
-    PanelContext ctx{m_doc,    m_model.status(),
-                     m_tools,  m_model.playback(),
-                     motion(), m_model.derived().continuity_summary(),
-                     m_now};
+    PanelContext ctx{m_doc.scene(), m_model.status(),
+                     m_tools,       m_model.playback(),
+                     motion(),      m_model.derived().continuity_summary(),
+                     m_now,         {}};
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
     draw_motion_panel(ctx);
     section_header("PLAYBACK");
     draw_playback_panel(ctx, m_model.shown_time());
-    if (ctx.committed) on_edit_committed();
+    apply_panel_edits(ctx.edits);
     ImGui::End();
+}
+
+void Editor::apply_panel_edits(const std::vector<PanelEdit>& edits) {
+    bool committed = false;
+    for (const PanelEdit& e : edits) {
+        switch (e.kind) {
+        case PanelEdit::Kind::once:
+            if (Expected<bool> r = m_doc.apply(e.label, *e.edit); !r)
+                say(error_message(r.error().describe()));
+            else
+                committed = committed || *r;
+            break;
+        case PanelEdit::Kind::live:
+            if (!m_doc.editing()) m_doc.begin_edit(e.label);
+            if (Status s = m_doc.apply_in_edit(*e.edit); !s)
+                say(error_message(s.error().describe()));
+            break;
+        case PanelEdit::Kind::end:
+            if (m_doc.editing() && !m_tools.dragging()) committed = m_doc.end_edit() || committed;
+            break;
+        }
+    }
+    if (committed) on_edit_committed();
 }
 
 void Editor::draw_canvas_window() {

@@ -15,6 +15,7 @@
 #include "editor_model.hpp"
 #include "file_dialog.hpp"
 #include "menu_bar.hpp"
+#include "panels.hpp"
 #include "playback.hpp"
 #include "status_bar.hpp"
 #include "unsaved_changes.hpp"
@@ -115,6 +116,9 @@ private:
     void do_save(const std::filesystem::path& path);
     void on_file_chosen(const std::filesystem::path& path);
     void on_edit_committed();
+    void switch_kind(CurveKind kind);
+    // Applies what the panels returned this frame, in order.
+    void apply_panel_edits(const std::vector<PanelEdit>& edits);
     void fit_view();
 
     void layout(float menu_height);

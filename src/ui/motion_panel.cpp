@@ -44,15 +44,12 @@ const char* profile_tooltip(ProfileKind k) {
     return "";
 }
 
-// Applies a clamped/refused edit from a continuous widget (slider, drag); `label` names the undo
-// step. Call right after the widget and its track_widget_edit().
+// Returns a clamped/refused edit from a continuous widget (slider, drag) as a live edit; `label`
+// names the undo step. Call right after the widget.
 void apply_motion(PanelContext& ctx, const char* label, const MotionEdit& e) {
     if (e.message) ctx.say(*e.message);
-    if (!e.accepted || e.motion == ctx.doc.scene().motion) return;
-    ctx.doc.begin_edit(label);
-    if (Status s = ctx.doc.apply_in_edit(SetMotion{e.motion}); !s)
-        ctx.say(error_message(s.error().describe()));
-    if (!ImGui::IsItemActive()) ctx.committed = ctx.doc.end_edit() || ctx.committed;
+    if (!e.accepted || e.motion == ctx.scene.motion) return;
+    ctx.live(label, SetMotion{e.motion}, ImGui::IsItemActive());
 }
 
 float label_width() {
@@ -70,7 +67,7 @@ bool labelled_slider(const char* label, const char* id, double* value, double lo
 }
 
 void trapezoid_controls(PanelContext& ctx) {
-    const MotionSpec& m = ctx.doc.scene().motion;
+    const MotionSpec& m = ctx.scene.motion;
     const TrapezoidParameter derived = m.timing.derived;
 
     ImGui::AlignTextToFramePadding();
@@ -81,8 +78,7 @@ void trapezoid_controls(PanelContext& ctx) {
         const std::string name(to_string(p));
         if (ImGui::RadioButton(name.c_str(), derived == p) && derived != p) {
             const MotionSpec next = set_trapezoid_derived(m, p);
-            (void)ctx.doc.apply("Derive " + name, SetMotion{next});
-            ctx.committed = true;
+            ctx.apply("Derive " + name, SetMotion{next});
             ctx.say(info_message("Trapezoid: " + name + " is now derived from the other two"));
         }
         tooltip("Which of t1, t2, v is computed from the other two by eq. 15-17 (the constraint "
@@ -90,7 +86,7 @@ void trapezoid_controls(PanelContext& ctx) {
         if (p != TrapezoidParameter::v) ImGui::SameLine();
     }
 
-    const TrapezoidProfile& tp = ctx.doc.scene().motion.timing.trapezoid;
+    const TrapezoidProfile& tp = ctx.scene.motion.timing.trapezoid;
     const struct {
         TrapezoidParameter p;
         const char* label;
@@ -116,9 +112,8 @@ void trapezoid_controls(PanelContext& ctx) {
             continue;
         }
         const bool changed = labelled_slider(r.label, r.id, &value, r.lo, r.hi, "%.3f");
-        track_widget_edit(ctx.doc, r.label);
-        if (changed) apply_motion(ctx, r.label, edit_trapezoid(ctx.doc.scene().motion, r.p, value));
-        finish_widget_edit(ctx.doc, &ctx.committed);
+        if (changed) apply_motion(ctx, r.label, edit_trapezoid(ctx.scene.motion, r.p, value));
+        ctx.end_if_released(r.label);
         tooltip(r.tip);
     }
 }
@@ -126,7 +121,7 @@ void trapezoid_controls(PanelContext& ctx) {
 } // namespace
 
 void draw_motion_panel(PanelContext& ctx) {
-    const MotionSpec& m = ctx.doc.scene().motion;
+    const MotionSpec& m = ctx.scene.motion;
 
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Profile");
@@ -138,8 +133,7 @@ void draw_motion_panel(PanelContext& ctx) {
             if (ImGui::Selectable(profile_label(k), m.timing.kind == k) && m.timing.kind != k) {
                 MotionSpec next = m;
                 next.timing.kind = k;
-                (void)ctx.doc.apply(std::string("Profile: ") + profile_label(k), SetMotion{next});
-                ctx.committed = true;
+                ctx.apply(std::string("Profile: ") + profile_label(k), SetMotion{next});
                 ctx.say(info_message(std::string("Motion profile: ") + profile_label(k)));
             }
             tooltip(profile_tooltip(k));
@@ -148,17 +142,15 @@ void draw_motion_panel(PanelContext& ctx) {
     }
     tooltip(profile_tooltip(m.timing.kind));
 
-    const MotionSpec& now = ctx.doc.scene().motion;
+    const MotionSpec& now = ctx.scene.motion;
     if (now.timing.kind == ProfileKind::sine_constant) {
         for (bool k1 : {true, false}) {
             double value = k1 ? now.timing.sine_constant.k1 : now.timing.sine_constant.k2;
             const char* name = k1 ? "k1" : "k2";
             const bool changed =
                 labelled_slider(name, k1 ? "##k1" : "##k2", &value, 0.0, 1.0, "%.3f");
-            track_widget_edit(ctx.doc, name);
-            if (changed)
-                apply_motion(ctx, name, edit_sine_constant(ctx.doc.scene().motion, k1, value));
-            finish_widget_edit(ctx.doc, &ctx.committed);
+            if (changed) apply_motion(ctx, name, edit_sine_constant(ctx.scene.motion, k1, value));
+            ctx.end_if_released(name);
             tooltip(k1 ? "End of the sine ease-in (normalized time); 0 <= k1 <= k2."
                        : "Start of the sine ease-out (normalized time); k1 <= k2 <= 1.");
         }
@@ -166,7 +158,7 @@ void draw_motion_panel(PanelContext& ctx) {
         trapezoid_controls(ctx);
     }
 
-    double duration = ctx.doc.scene().motion.duration;
+    double duration = ctx.scene.motion.duration;
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Duration");
     ImGui::SameLine(label_width());
@@ -174,14 +166,13 @@ void draw_motion_panel(PanelContext& ctx) {
     const double dmin = 0.05, dmax = 600.0;
     const bool dchanged = ImGui::DragScalar("##duration", ImGuiDataType_Double, &duration, 0.01f,
                                             &dmin, &dmax, "%.2f s");
-    track_widget_edit(ctx.doc, "Duration");
-    if (dchanged) apply_motion(ctx, "Duration", edit_duration(ctx.doc.scene().motion, duration));
-    finish_widget_edit(ctx.doc, &ctx.committed);
+    if (dchanged) apply_motion(ctx, "Duration", edit_duration(ctx.scene.motion, duration));
+    ctx.end_if_released("Duration");
     tooltip("Seconds the ball takes from the first point to the last (t = 1). Drag, or "
             "Ctrl+click to type.");
 
     ImGui::Spacing();
-    const ArcLengthOptions& al = ctx.doc.scene().motion.arc_length;
+    const ArcLengthOptions& al = ctx.scene.motion.arc_length;
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Arc length");
     ImGui::SameLine(label_width());
@@ -191,23 +182,21 @@ void draw_motion_panel(PanelContext& ctx) {
     if (ImGui::Combo("##method", &method, method_labels, 2)) {
         const ArcLengthMethod next = method == 0 ? ArcLengthMethod::exact : ArcLengthMethod::table;
         if (next != al.method) {
-            MotionSpec spec = ctx.doc.scene().motion;
+            MotionSpec spec = ctx.scene.motion;
             spec.arc_length.method = next;
-            (void)ctx.doc.apply("Arc-length method", SetMotion{spec});
-            ctx.committed = true;
+            ctx.apply("Arc-length method", SetMotion{spec});
             ctx.say(info_message(std::string("Arc length: ") + method_labels[method]));
         }
     }
     tooltip("How distance along the curve is turned into the curve parameter (section 1.3). "
             "Exact: Gauss-Legendre quadrature and Newton polishing. Table: the paper's table of s "
             "at regular u steps with linear interpolation; its error shows in the velocity plot.");
-    if (ctx.doc.scene().motion.arc_length.method == ArcLengthMethod::table) {
-        double res = ctx.doc.scene().motion.arc_length.resolution;
+    if (ctx.scene.motion.arc_length.method == ArcLengthMethod::table) {
+        double res = ctx.scene.motion.arc_length.resolution;
         const bool changed = labelled_slider("Resolution", "##res", &res, 0.0001, 1.0, "%.4f",
                                              ImGuiSliderFlags_Logarithmic);
-        track_widget_edit(ctx.doc, "Resolution");
-        if (changed) apply_motion(ctx, "Resolution", edit_resolution(ctx.doc.scene().motion, res));
-        finish_widget_edit(ctx.doc, &ctx.committed);
+        if (changed) apply_motion(ctx, "Resolution", edit_resolution(ctx.scene.motion, res));
+        ctx.end_if_released("Resolution");
         tooltip("The table's u step per segment (the paper uses 0.05). Coarse steps make the "
                 "ball's on-screen speed wobble around v(t) and, as the paper found, stop short.");
     }

@@ -63,7 +63,7 @@ void draw_playback_panel(PanelContext& ctx, double shown_time) {
     tooltip("Playback rate (1 = real time). Changes how fast the clock runs, not the motion.");
 
     // The ball's own time on the motion (wrapped in loop and ping-pong), not the clock's.
-    const double duration = ctx.doc.scene().motion.duration;
+    const double duration = ctx.scene.motion.duration;
     const std::string readout =
         "Time " + format_readable(shown_time, 3) + " s of " + format_readable(duration) + " s";
     ImGui::PushStyleColor(ImGuiCol_Text, theme::dim_text);

@@ -1,7 +1,5 @@
-// Small helpers every panel uses: tooltips, and tying a widget's edit to one undo step.
+// Small helpers every panel uses: tooltips.
 #pragma once
-
-#include "document.hpp"
 
 #include <imgui.h>
 
@@ -15,17 +13,6 @@ inline void tooltip(const char* text) {
         ImGui::TextUnformatted(text);
         ImGui::PopTextWrapPos();
         ImGui::EndTooltip();
-    }
-}
-
-// Call right after a continuous widget (slider, drag, typed field): the document edit opens when
-// the widget becomes active and closes when it is released, so one drag is one undo step.
-inline void track_widget_edit(Document& doc, const char* label) {
-    if (ImGui::IsItemActivated()) doc.begin_edit(label);
-}
-inline void finish_widget_edit(Document& doc, bool* committed) {
-    if (ImGui::IsItemDeactivated() && doc.editing()) {
-        if (doc.end_edit() && committed != nullptr) *committed = true;
     }
 }
 
