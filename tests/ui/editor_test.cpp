@@ -473,3 +473,47 @@ TEST_F(EditorTest, AMenuOpensWithOneClickAfterEscapeClosedAnother) {
 
 } // namespace
 } // namespace mp
+
+#include <imgui_internal.h>
+
+namespace mp {
+namespace {
+
+// Where the widget `id` of the left panel is, found by hovering: ImGui keeps no item rectangles,
+// so the pointer walks down the panel until ImGui reports the item under it.
+std::optional<glm::dvec2> find_panel_widget(Editor& e, test::ImGuiHarness& ui, const char* id) {
+    ImGuiWindow* panel = ImGui::FindWindowByName("##controls");
+    if (panel == nullptr) return std::nullopt;
+    const ImGuiID wanted = panel->GetID(id);
+    const double x = panel->Pos.x + panel->Size.x * 0.7;
+    for (double y = panel->Pos.y + 4.0; y < panel->Pos.y + panel->Size.y; y += 5.0) {
+        ui.move({x, y});
+        ui.frames(e, 1);
+        if (ImGui::GetCurrentContext()->HoveredIdPreviousFrame == wanted) return glm::dvec2(x, y);
+    }
+    return std::nullopt;
+}
+
+TEST_F(EditorTest, ASliderDragIsOneUndoStepThroughThePanelsEdits) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    const double before = e.document().scene().motion.duration;
+    const std::optional<glm::dvec2> at = find_panel_widget(e, ui, "##duration");
+    ASSERT_TRUE(at) << "the Duration field is in the left panel";
+    ui.drag(e, *at, *at + glm::dvec2(60.0, 0.0), 12);
+    ui.frames(e, 2);
+    const double after = e.document().scene().motion.duration;
+    EXPECT_GT(after, before + 0.2) << "dragging right lengthens the motion";
+    EXPECT_EQ(e.document().undo_label(), "Duration") << "one step for the whole drag";
+    EXPECT_FALSE(e.document().editing());
+    ASSERT_TRUE(e.motion() != nullptr);
+    EXPECT_EQ(e.motion()->duration(), after) << "the motion follows (timing-only rebuild)";
+    ui.tap(e, 'Z', true);
+    EXPECT_EQ(e.document().scene().motion.duration, before);
+    EXPECT_EQ(e.document().undo_label(), "Add point") << "undo took the whole drag back at once";
+}
+
+} // namespace
+} // namespace mp
