@@ -4,12 +4,14 @@
 #include "theme.hpp"
 #include "widgets.hpp"
 
+#include "core/format_number.hpp"
 #include "core/motion_plot.hpp"
 #include "core/scene_json.hpp"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <imgui.h>
+#include <imgui_internal.h> // ClosePopupsExceptModals, GetTopMostPopupModal
 
 #include <algorithm>
 #include <cmath>
@@ -24,25 +26,6 @@ namespace {
 // The editor opens what it saves, and it saves curves still being built (one point, a Bezier
 // short of its first segment); everything else the reader checks still applies.
 constexpr SceneReadOptions editor_read_options{false};
-
-// How many displayed-frame speed samples the plot keeps (about 20 s at 60 fps).
-constexpr std::size_t max_live_samples = 1200;
-
-std::string continuity_summary(const Curve& curve) {
-    if (curve.segment_count() < 2) return {};
-    int counts[4] = {0, 0, 0, 0};
-    for (Continuity c : curve.joint_continuity())
-        ++counts[static_cast<int>(c)];
-    std::string out;
-    // Strongest first: a smooth curve reads "9 x C2", a kinked one "7 x C2, 2 x C0".
-    for (int i = 3; i >= 0; --i) {
-        if (counts[i] == 0) continue;
-        if (!out.empty()) out += ", ";
-        out +=
-            std::to_string(counts[i]) + " x " + std::string(to_string(static_cast<Continuity>(i)));
-    }
-    return out;
-}
 
 std::filesystem::path with_extension(const std::filesystem::path& p, const char* ext,
                                      const char* fallback) {
@@ -63,7 +46,7 @@ glm::dvec2 Editor::scene_to_window(glm::dvec2 scene) const {
 }
 
 bool Editor::modal_open() const {
-    return m_file_dialog.is_open() || m_pending != Pending::none || m_recovery.has_value() ||
+    return m_file_dialog.is_open() || !m_unsaved.idle() || m_recovery.has_value() ||
            ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
 }
 
@@ -123,8 +106,8 @@ void Editor::do_new() {
     m_autosave.clear();
     m_tools.on_document_changed(m_doc);
     m_tools.select(-1);
-    m_playback.pause(m_now);
-    m_playback.rewind(m_now);
+    m_model.playback().pause(m_now);
+    m_model.playback().rewind(m_now);
     m_fit_pending = true;
     say(info_message("New scene"));
 }
@@ -142,7 +125,7 @@ void Editor::open_file(const std::filesystem::path& path) {
     m_autosave.clear();
     m_tools.on_document_changed(m_doc);
     m_tools.select(-1);
-    m_playback.rewind(m_now);
+    m_model.playback().rewind(m_now);
     m_fit_pending = true;
     say(info_message("Opened " + path.string()));
 }
@@ -151,7 +134,7 @@ void Editor::do_save(const std::filesystem::path& path) {
     if (Status s = m_doc.save(path); !s) {
         say(error_message("Save failed: " + s.error().describe(),
                           "Pick another place with File > Save As"));
-        m_pending = Pending::none;
+        carry_out(m_unsaved.saved(false));
         return;
     }
     m_recent.add(m_doc.path());
@@ -162,7 +145,7 @@ void Editor::do_save(const std::filesystem::path& path) {
                              " before the command-line tools can play it"));
     else
         say(info_message("Saved " + m_doc.path().string()));
-    if (m_pending != Pending::none) continue_pending();
+    carry_out(m_unsaved.saved(true));
 }
 
 void Editor::export_samples_csv(const std::filesystem::path& path) {
@@ -207,38 +190,45 @@ void Editor::on_file_chosen(const std::filesystem::path& path) {
     }
 }
 
-void Editor::confirm_then(Pending pending) {
-    m_pending = pending;
-    if (m_doc.dirty()) {
+void Editor::carry_out(UnsavedChanges::Step step) {
+    using Step = UnsavedChanges::Step;
+    switch (step) {
+    case Step::none:
+        break;
+    case Step::run:
+        if (auto action = m_unsaved.pending_run()) perform(*action);
+        break;
+    case Step::ask:
         m_open_confirm = true;
-        return;
+        break;
+    case Step::save:
+        do_save({});
+        break;
+    case Step::choose_file:
+        m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
+        break;
     }
-    continue_pending();
 }
 
-void Editor::continue_pending() {
-    const Pending p = m_pending;
-    m_pending = Pending::none;
-    switch (p) {
-    case Pending::new_scene:
+void Editor::perform(PendingAction action) {
+    switch (action) {
+    case PendingAction::new_scene:
         do_new();
         break;
-    case Pending::open:
+    case PendingAction::open:
         m_file_dialog.open(FileDialog::Purpose::open, m_doc.path());
         break;
-    case Pending::quit:
+    case PendingAction::quit:
         // Quitting clean or discarding on purpose: no recovery copy should be offered next time.
         m_autosave.clear();
         m_quit = true;
-        break;
-    case Pending::none:
         break;
     }
 }
 
 void Editor::request_quit() {
     if (m_quit) return;
-    confirm_then(Pending::quit);
+    carry_out(m_unsaved.request(PendingAction::quit, m_doc.dirty()));
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -248,10 +238,10 @@ void Editor::run_action(EditorAction action) {
     using A = EditorAction;
     switch (action) {
     case A::new_scene:
-        confirm_then(Pending::new_scene);
+        carry_out(m_unsaved.request(PendingAction::new_scene, m_doc.dirty()));
         break;
     case A::open:
-        confirm_then(Pending::open);
+        carry_out(m_unsaved.request(PendingAction::open, m_doc.dirty()));
         break;
     case A::save:
         if (m_doc.path().empty())
@@ -299,29 +289,25 @@ void Editor::run_action(EditorAction action) {
         say(info_message("View reset to fit the curve"));
         break;
     case A::toggle_play:
-        m_playback.toggle(m_now);
-        say(info_message(m_playback.playing() ? "Playing" : "Paused"));
+        m_model.playback().toggle(m_now);
+        say(info_message(m_model.playback().playing() ? "Playing" : "Paused"));
         break;
     case A::rewind:
-        m_playback.rewind(m_now);
-        m_prev_valid = false;
+        m_model.playback().rewind(m_now);
+        m_model.restart_measurement();
         say(info_message("Rewound to t = 0"));
         break;
     case A::kind_linear:
-        say(switch_curve_kind(m_doc, CurveKind::linear));
-        on_edit_committed();
+        switch_kind(CurveKind::linear);
         break;
     case A::kind_catmull_rom:
-        say(switch_curve_kind(m_doc, CurveKind::catmull_rom));
-        on_edit_committed();
+        switch_kind(CurveKind::catmull_rom);
         break;
     case A::kind_bezier:
-        say(switch_curve_kind(m_doc, CurveKind::bezier));
-        on_edit_committed();
+        switch_kind(CurveKind::bezier);
         break;
     case A::kind_hermite:
-        say(switch_curve_kind(m_doc, CurveKind::hermite));
-        on_edit_committed();
+        switch_kind(CurveKind::hermite);
         break;
     case A::show_shortcuts:
         m_open_shortcuts = true;
@@ -332,20 +318,26 @@ void Editor::run_action(EditorAction action) {
     }
 }
 
+void Editor::switch_kind(CurveKind kind) {
+    say(curve_kind_message(m_doc.scene().curve, kind));
+    if (m_doc.scene().curve.kind == kind) return;
+    if (Expected<bool> r =
+            m_doc.apply(std::string("Curve kind: ") + curve_kind_label(kind), SetCurveKind{kind});
+        r && *r)
+        on_edit_committed();
+}
+
 void Editor::on_edit_committed() {
-    // The curve or motion changed: a playing ball starts over on the new path instead of jumping
-    // to where the same t happens to be on it.
-    if (m_playback.playing()) m_playback.rewind(m_now);
-    m_live_v.clear();
-    m_prev_valid = false;
+    // The curve or motion changed: playback goes on from the current time, on the new path.
+    m_model.on_edit_committed();
 }
 
 void Editor::fit_view() {
     // The curve's own box (it can leave the points' box) when it is built for this scene.
     SceneBounds b;
     const Scene& scene = m_doc.scene();
-    if (m_motion && m_built_revision == m_doc.revision()) {
-        b = scene_bounds(scene, m_motion->curve(), m_style.tangent_scale);
+    if (motion() != nullptr && m_model.up_to_date()) {
+        b = scene_bounds(scene, motion()->curve(), m_style.tangent_scale);
     } else if (!scene.curve.points.empty()) {
         b.lo = b.hi = scene.curve.points.front();
         for (const glm::dvec2& p : scene.curve.points)
@@ -360,67 +352,6 @@ void Editor::fit_view() {
 // -------------------------------------------------------------------------------------------------
 // Derived data
 
-void Editor::rebuild_if_needed() {
-    if (m_built_revision == m_doc.revision()) return;
-    const DocumentChange change = m_doc.take_change();
-    m_built_revision = m_doc.revision();
-    m_live_v.clear();
-    m_prev_valid = false;
-    const Scene& scene = m_doc.scene();
-    if (Status v = validate(scene); !v) {
-        // Only a loaded file could get here (edits are clamped); keep drawing the points.
-        m_motion.reset();
-        m_plot = {};
-        m_continuity.clear();
-        say(error_message("The scene is invalid: " + v.error().describe()));
-        return;
-    }
-    // What the change touched decides what else is redone: the profile's series depend on the
-    // timing alone, the continuity report on the curve alone, and one moved point only rebuilds
-    // the segments it touches.
-    const bool fresh = !m_motion;
-    const bool curve_changed = fresh || change.structural || change.moved_point >= 0;
-    const bool timing_changed = fresh || change.motion;
-    if (!fresh && !change.structural && !change.motion && change.moved_point >= 0)
-        m_motion->update_point(scene, change.moved_point);
-    else
-        m_motion.emplace(scene);
-    refresh_motion_plot_data(m_plot, *m_motion, timing_changed);
-    if (curve_changed) m_continuity = continuity_summary(m_motion->curve());
-}
-
-void Editor::update_sample() {
-    m_playback.update(m_now, m_doc.scene().motion.duration);
-    m_motion_time = m_playback.time(m_now);
-    const Motion* m = motion();
-    m_has_sample = m != nullptr && !m_doc.scene().curve.points.empty();
-    if (!m_has_sample) {
-        m_sample = {};
-        m_prev_valid = false;
-        return;
-    }
-    m_sample = m->at_time(m_motion_time, m_playback.mode());
-
-    // The speed the ball shows on screen, from the positions drawn in consecutive frames. Pairs
-    // across a loop wrap or a ping-pong turn are skipped: there the chord is not the path.
-    const double duration = m->duration();
-    if (m_prev_valid && m->length() > 0.0 && duration > 0.0) {
-        const double dt = std::abs(m_sample.t - m_prev_sample.t);
-        const double expected = std::abs(m_motion_time - m_prev_time) / duration;
-        if (dt > 1e-9 && std::abs(dt - expected) <= 1e-9 + 1e-6 * expected) {
-            const double v =
-                glm::length(m_sample.position - m_prev_sample.position) / (m->length() * dt);
-            if (std::isfinite(v)) {
-                if (m_live_v.size() >= max_live_samples) m_live_v.erase(m_live_v.begin());
-                m_live_v.emplace_back(0.5 * (m_sample.t + m_prev_sample.t), v);
-            }
-        }
-    }
-    m_prev_sample = m_sample;
-    m_prev_time = m_motion_time;
-    m_prev_valid = true;
-}
-
 // -------------------------------------------------------------------------------------------------
 // Frame
 
@@ -428,8 +359,16 @@ void Editor::frame(double now) {
     m_now = now;
     ImGuiIO& io = ImGui::GetIO();
     m_fb_scale = io.DisplayFramebufferScale.x > 0.0f ? io.DisplayFramebufferScale.x : 1.0f;
-    if (!m_started) start_up();
+    if (!m_started) guarded("Start-up", [&] { start_up(); });
     if (m_screenshot_delay > 0) --m_screenshot_delay;
+
+    // Escape closes an open menu. ImGui closes popups on Escape only with keyboard navigation,
+    // which the editor leaves off (Space is play/pause, not "activate"); without this a menu
+    // stayed open after Escape and the next click on another menu title toggled that one shut.
+    if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false) &&
+        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId) &&
+        ImGui::GetTopMostPopupModal() == nullptr)
+        ImGui::ClosePopupsExceptModals();
 
     MenuState ms;
     ms.can_undo = m_doc.can_undo() && !m_doc.editing();
@@ -437,7 +376,7 @@ void Editor::frame(double now) {
     ms.undo_label = m_doc.undo_label();
     ms.redo_label = m_doc.redo_label();
     ms.has_selection = m_tools.selected_point() >= 0;
-    ms.playing = m_playback.playing();
+    ms.playing = m_model.playback().playing();
     ms.style = &m_style;
     float menu_h = 0.0f;
     std::vector<EditorAction> actions = draw_menu_bar(ms, &menu_h);
@@ -455,17 +394,17 @@ void Editor::frame(double now) {
     draw_left_panel();
     draw_canvas_window();
     for (EditorAction a : actions)
-        run_action(a);
-    rebuild_if_needed();
+        guarded("That command", [&] { run_action(a); });
+    m_model.rebuild();
     if (m_fit_pending) fit_view();
-    update_sample();
+    m_model.advance(m_now);
     draw_right_panel();
 
-    m_status.set_advice(next_step_advice(m_doc.scene().curve));
-    m_status.draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height, io.DisplaySize.x,
-                  m_status_height, m_now);
+    m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
+    m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height,
+                          io.DisplaySize.x, m_status_height, m_now);
     draw_modals();
-    rebuild_if_needed(); // a modal may have opened or restored a scene
+    m_model.rebuild(); // a modal may have opened or restored a scene
     if (m_fit_pending) fit_view();
 
     // A continuous edit is closed by the widget or gesture that opened it; should one be missed
@@ -474,8 +413,10 @@ void Editor::frame(double now) {
         if (m_doc.end_edit()) on_edit_committed();
     }
 
-    if (auto written = m_autosave.tick(m_now, m_doc); written && !*written)
-        say(warning_message("Autosave failed: " + written->error().describe()));
+    guarded("Autosave failed", [&] {
+        if (auto written = m_autosave.tick(m_now, m_doc); written && !*written)
+            say(warning_message("Autosave failed: " + written->error().describe()));
+    });
 }
 
 void Editor::layout(float menu_height) {
@@ -504,7 +445,7 @@ void Editor::layout(float menu_height) {
     const glm::dvec2 fb_size = m_canvas_size * m_fb_scale;
     // A pending fit waits for the motion of the new scene (rebuilt later this frame) unless it
     // is already current, so the curve's own box is what gets framed.
-    if (m_fit_pending && m_built_revision == m_doc.revision()) {
+    if (m_fit_pending && m_model.up_to_date()) {
         fit_view();
     } else if (fb_size != m_view.canvas_size) {
         // Until the user pans or zooms, the view follows the window and keeps the curve framed;
@@ -537,15 +478,41 @@ void Editor::draw_left_panel() {
     ImGui::SetNextWindowPos(ImVec2(0.0f, m_menu_height));
     ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_canvas_size.y)));
     ImGui::Begin("##controls", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar);
-    PanelContext ctx{m_doc, m_status, m_tools, m_playback, motion(), m_continuity, m_now};
+    PanelContext ctx{m_doc.scene(), m_model.status(),
+                     m_tools,       m_model.playback(),
+                     motion(),      m_model.derived().continuity_summary(),
+                     m_now,         {}};
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
     draw_motion_panel(ctx);
     section_header("PLAYBACK");
-    draw_playback_panel(ctx, m_motion_time);
-    if (ctx.committed) on_edit_committed();
+    draw_playback_panel(ctx, m_model.shown_time());
+    apply_panel_edits(ctx.edits);
     ImGui::End();
+}
+
+void Editor::apply_panel_edits(const std::vector<PanelEdit>& edits) {
+    bool committed = false;
+    for (const PanelEdit& e : edits) {
+        switch (e.kind) {
+        case PanelEdit::Kind::once:
+            if (Expected<bool> r = m_doc.apply(e.label, *e.edit); !r)
+                say(error_message(r.error().describe()));
+            else
+                committed = committed || *r;
+            break;
+        case PanelEdit::Kind::live:
+            if (!m_doc.editing()) m_doc.begin_edit(e.label);
+            if (Status s = m_doc.apply_in_edit(*e.edit); !s)
+                say(error_message(s.error().describe()));
+            break;
+        case PanelEdit::Kind::end:
+            if (m_doc.editing() && !m_tools.dragging()) committed = m_doc.end_edit() || committed;
+            break;
+        }
+    }
+    if (committed) on_edit_committed();
 }
 
 void Editor::draw_canvas_window() {
@@ -584,8 +551,7 @@ void Editor::draw_canvas_window() {
     in.pixel_scale = pixel_scale();
 
     // The curve for inserting on it only when it was built from the scene as it is now.
-    const Curve* curve =
-        m_motion && m_built_revision == m_doc.revision() ? &m_motion->curve() : nullptr;
+    const Curve* curve = motion() != nullptr && m_model.up_to_date() ? &motion()->curve() : nullptr;
     CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
     if (r.message) say(std::move(*r.message));
     if (r.edit_committed) on_edit_committed();
@@ -603,21 +569,21 @@ void Editor::draw_canvas_window() {
         dl->AddText(ImVec2((lo.x + hi.x - ts.x) * 0.5f, (lo.y + hi.y - ts.y) * 0.5f),
                     theme::plot_text, hint);
     }
-    char buf[128];
     if (hovered) {
         const glm::dvec2 at = m_view.to_scene(in.mouse);
-        std::snprintf(buf, sizeof buf, "x %.2f   y %.2f   zoom %.3g px/unit", at.x, at.y,
-                      m_view.pixels_per_unit / m_fb_scale);
-        dl->AddText(ImVec2(lo.x + fs * 0.6f, hi.y - fs * 1.5f), theme::plot_text, buf);
+        const std::string where =
+            "x " + format_readable(at.x, 5) + "   y " + format_readable(at.y, 5) + "   zoom " +
+            format_readable(m_view.pixels_per_unit / m_fb_scale, 3) + " px/unit";
+        dl->AddText(ImVec2(lo.x + fs * 0.6f, hi.y - fs * 1.5f), theme::plot_text, where.c_str());
     }
     const int hp = m_tools.hovered_point();
     if (hp >= 0 && hp < static_cast<int>(m_doc.scene().curve.points.size())) {
         const glm::dvec2 p =
             scene_to_window(m_doc.scene().curve.points[static_cast<std::size_t>(hp)]);
-        std::snprintf(buf, sizeof buf, "%d", hp);
+        const std::string label = std::to_string(hp);
         dl->AddText(
             ImVec2(static_cast<float>(p.x) + fs * 0.6f, static_cast<float>(p.y) - fs * 1.3f),
-            ImGui::GetColorU32(ImGuiCol_Text), buf);
+            ImGui::GetColorU32(ImGuiCol_Text), label.c_str());
         ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     }
     if (m_tools.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
@@ -631,14 +597,16 @@ void Editor::draw_right_panel() {
                  fixed_window | ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar);
     PlotCursor cursor;
     const Motion* m = motion();
-    if (m != nullptr && m->curve().segment_count() > 0 && m_has_sample) {
+    if (m != nullptr && m->curve().segment_count() > 0 && m_model.has_sample()) {
+        const MotionSample& sample = m_model.sample();
         cursor.valid = true;
-        cursor.t = m_sample.t;
-        cursor.s = m_sample.s;
-        cursor.v = m_sample.v;
+        cursor.t = sample.t;
+        cursor.s = sample.s;
+        cursor.v = sample.v;
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    draw_motion_plots(m_plot, cursor, m_live_v, m_doc.scene().motion.duration, avail.x, avail.y);
+    draw_motion_plots(m_model.derived().plot(), cursor, m_model.live_velocity(),
+                      m_doc.scene().motion.duration, avail.x, avail.y);
     ImGui::End();
 }
 
@@ -696,38 +664,36 @@ void Editor::draw_modals() {
                                ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoSavedSettings)) {
         m_confirm_visible = true;
-        const char* before = m_pending == Pending::quit        ? "quitting"
-                             : m_pending == Pending::new_scene ? "starting a new scene"
-                                                               : "opening another scene";
+        const std::optional<PendingAction> then = m_unsaved.waiting();
+        const char* before = then == PendingAction::quit        ? "quitting"
+                             : then == PendingAction::new_scene ? "starting a new scene"
+                                                                : "opening another scene";
         ImGui::Text("Save the changes to %s before %s?", m_doc.display_name().c_str(), before);
         ImGui::TextColored(theme::dim_text, "Your changes are lost if you don't save them.");
         ImGui::Spacing();
         if (ImGui::Button("Save", ImVec2(fs * 7, 0))) {
             ImGui::CloseCurrentPopup();
-            if (m_doc.path().empty())
-                m_file_dialog.open(FileDialog::Purpose::save_as, "scene.json");
-            else
-                do_save({});
+            guarded("Save failed",
+                    [&] { carry_out(m_unsaved.answer_save(!m_doc.path().empty())); });
         }
         ImGui::SameLine();
         if (ImGui::Button("Don't save", ImVec2(fs * 7, 0))) {
             ImGui::CloseCurrentPopup();
-            continue_pending();
+            guarded("That command", [&] { carry_out(m_unsaved.answer_dont_save()); });
         }
         ImGui::SameLine();
         if (ImGui::Button("Cancel", ImVec2(fs * 7, 0)) ||
             ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
             ImGui::CloseCurrentPopup();
-            m_pending = Pending::none;
+            m_unsaved.answer_cancel();
         }
         ImGui::EndPopup();
     }
 
-    if (auto chosen = m_file_dialog.draw(m_recent)) on_file_chosen(*chosen);
+    if (auto chosen = m_file_dialog.draw(m_recent))
+        guarded("That file operation", [&] { on_file_chosen(*chosen); });
     // Closing the Save As dialog without saving abandons what was waiting for the save.
-    if (!m_file_dialog.is_open() && m_pending != Pending::none &&
-        !ImGui::IsPopupOpen("Unsaved changes"))
-        m_pending = Pending::none;
+    if (!m_file_dialog.is_open()) m_unsaved.dialog_closed();
 
     if (m_open_shortcuts) {
         ImGui::OpenPopup("Keyboard shortcuts");
@@ -789,7 +755,9 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     frame.scene = &m_doc.scene();
     const Motion* m = motion();
     frame.motion = m != nullptr && !m_doc.scene().curve.points.empty() ? m : nullptr;
-    frame.t = m_sample.t;
+    // The sample the model computed this frame: the ball is evaluated once, not again here.
+    frame.t = m_model.sample().t;
+    frame.sample = &m_model.sample();
     frame.show_ball = frame.motion != nullptr;
     frame.selected_point = m_tools.selected_point();
     frame.hovered_point = m_tools.hovered_point();

@@ -158,7 +158,7 @@ TEST_F(EditorTest, SpacePlaysAndTheBallMoves) {
     EXPECT_LT(e.ball_t(), 0.05) << "Home rewinds";
 }
 
-TEST_F(EditorTest, EditingDuringPlaybackRestartsTheMotion) {
+TEST_F(EditorTest, EditingDuringPlaybackKeepsPlayingFromTheCurrentTime) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
     ui.click(e, canvas_at(e, 0.2, 0.5));
@@ -167,9 +167,13 @@ TEST_F(EditorTest, EditingDuringPlaybackRestartsTheMotion) {
     ui.advance(1.5);
     ui.frames(e, 2);
     ASSERT_GT(e.ball_t(), 0.3);
+    const double before = e.ball_t();
     ui.click(e, canvas_at(e, 0.8, 0.8)); // a third point
-    EXPECT_LT(e.ball_t(), 0.05);
+    // The clock goes on: the ball is at (about) the same t on the new path, not back at 0.
+    EXPECT_GE(e.ball_t(), before);
+    EXPECT_LT(e.ball_t(), before + 0.1);
     EXPECT_TRUE(e.playback().playing());
+    EXPECT_EQ(e.document().scene().curve.points.size(), 3u);
 }
 
 TEST_F(EditorTest, MissingSceneOnTheCommandLineBecomesTheSaveTarget) {
@@ -343,20 +347,22 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
     ui.click(e, canvas_at(e, 0.2, 0.6));
     ui.click(e, canvas_at(e, 0.8, 0.4));
     const Motion fresh(e.document().scene());
-    const MotionPlotData expected = build_motion_plot_data(fresh);
-    EXPECT_EQ(e.plot_data().profile_v, expected.profile_v);
-    EXPECT_EQ(e.plot_data().measured_v, expected.measured_v);
+    const PlotSeries expected = PlotSeries::compute(fresh);
+    EXPECT_EQ(e.plot_data().profile_velocity, expected.profile_velocity);
+    EXPECT_EQ(e.plot_data().measured_velocity, expected.measured_velocity);
     // A point moved: the measured series follow it (the profile cannot change).
     const glm::dvec2 p = e.scene_to_window(e.document().scene().curve.points[1]);
     ui.drag(e, p, p + glm::dvec2(0.0, 120.0));
-    const MotionPlotData moved = build_motion_plot_data(Motion(e.document().scene()));
-    EXPECT_EQ(e.plot_data().profile_v, moved.profile_v);
-    EXPECT_EQ(e.plot_data().measured_v, moved.measured_v);
+    const PlotSeries moved = PlotSeries::compute(Motion(e.document().scene()));
+    EXPECT_EQ(e.plot_data().profile_velocity, moved.profile_velocity);
+    EXPECT_EQ(e.plot_data().measured_velocity, moved.measured_velocity);
     EXPECT_DOUBLE_EQ(e.plot_data().length, moved.length);
     // The profile changed: its series follow.
-    e.document().apply("profile", [](Scene& s) { s.motion.timing.kind = ProfileKind::linear; });
+    MotionSpec linear = e.document().scene().motion;
+    linear.timing.kind = ProfileKind::linear;
+    (void)e.document().apply("profile", SetMotion{linear});
     ui.frames(e, 1);
-    for (const glm::dvec2& q : e.plot_data().profile_v)
+    for (const glm::dvec2& q : e.plot_data().profile_velocity)
         EXPECT_DOUBLE_EQ(q.y, 1.0);
 }
 
@@ -377,10 +383,136 @@ TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
             if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
         return true;
     };
-    EXPECT_TRUE(finite(e.plot_data().profile_v));
-    EXPECT_TRUE(finite(e.plot_data().measured_v));
+    EXPECT_TRUE(finite(e.plot_data().profile_velocity));
+    EXPECT_TRUE(finite(e.plot_data().measured_velocity));
     EXPECT_TRUE(finite(e.live_velocity()));
     EXPECT_TRUE(std::isfinite(e.ball_position().x) && std::isfinite(e.ball_position().y));
+}
+
+} // namespace
+} // namespace mp
+
+namespace mp {
+namespace {
+
+TEST_F(EditorTest, AFileSystemErrorBecomesAStatusMessageNotAnExit) {
+    // A working directory deleted under the editor makes std::filesystem::absolute() throw;
+    // autosave asks it for the absolute path of a scene given by a relative path.
+    const std::filesystem::path home = std::filesystem::current_path();
+    const std::filesystem::path gone = dir / "gone";
+    std::filesystem::create_directories(gone);
+    EditorOptions o = test::test_options(dir / "state", "relative.json");
+    o.autosave_interval = 0.5;
+    Editor e(o);
+    std::filesystem::current_path(gone);
+    std::filesystem::remove(gone);
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.3, 0.5)); // dirty
+    ui.advance(1.0);                     // past the autosave interval: it runs this frame
+    ui.frames(e, 2);
+    std::filesystem::current_path(home);
+    EXPECT_EQ(e.status().message().severity, Severity::error) << e.status().message().text;
+    EXPECT_NE(e.status().message().text.find("Autosave failed"), std::string::npos)
+        << e.status().message().text;
+    EXPECT_EQ(e.document().scene().curve.points.size(), 1u) << "the scene is kept";
+    ui.frames(e, 1); // and the editor goes on
+}
+
+TEST_F(EditorTest, EscapeCancelsAnInsertAndLeavesNoStaleSelection) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    ui.click(e, canvas_at(e, 0.2, 0.5)); // select point 0
+    ASSERT_EQ(e.tools().selected_point(), 0);
+    // Press on the curve (an insert selects the new point 1), then Escape before releasing.
+    const glm::dvec2 mid = canvas_at(e, 0.5, 0.5);
+    ui.move(mid);
+    ui.frames(e, 1);
+    ui.button(0, true);
+    ui.frames(e, 1);
+    ASSERT_EQ(e.document().scene().curve.points.size(), 3u) << "inserted while pressed";
+    ASSERT_EQ(e.tools().selected_point(), 1);
+    ui.key(test::key_escape, true);
+    ui.frames(e, 1);
+    ui.key(test::key_escape, false);
+    ui.button(0, false);
+    ui.frames(e, 2);
+    EXPECT_EQ(e.document().scene().curve.points.size(), 2u) << "the insert is undone";
+    EXPECT_EQ(e.tools().selected_point(), 0)
+        << "the selection before the press, not the gone point";
+    EXPECT_FALSE(e.tools().dragging());
+    EXPECT_FALSE(e.document().can_redo());
+}
+
+} // namespace
+} // namespace mp
+
+namespace mp {
+namespace {
+
+bool any_popup_open() {
+    return ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId);
+}
+
+TEST_F(EditorTest, AMenuOpensWithOneClickAfterEscapeClosedAnother) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    const float fs = ImGui::GetFontSize();
+    const glm::dvec2 file_menu(fs * 1.0, fs * 0.6), edit_menu(fs * 3.6, fs * 0.6);
+    ui.click(e, file_menu);
+    ui.frames(e, 1);
+    ASSERT_TRUE(any_popup_open()) << "File opens";
+    ui.tap(e, test::key_escape);
+    ui.frames(e, 1);
+    ASSERT_FALSE(any_popup_open()) << "Escape closes it";
+    ui.click(e, edit_menu);
+    ui.frames(e, 1);
+    EXPECT_TRUE(any_popup_open()) << "one click on Edit opens it";
+}
+
+} // namespace
+} // namespace mp
+
+#include <imgui_internal.h>
+
+namespace mp {
+namespace {
+
+// Where the widget `id` of the left panel is, found by hovering: ImGui keeps no item rectangles,
+// so the pointer walks down the panel until ImGui reports the item under it.
+std::optional<glm::dvec2> find_panel_widget(Editor& e, test::ImGuiHarness& ui, const char* id) {
+    ImGuiWindow* panel = ImGui::FindWindowByName("##controls");
+    if (panel == nullptr) return std::nullopt;
+    const ImGuiID wanted = panel->GetID(id);
+    const double x = panel->Pos.x + panel->Size.x * 0.7;
+    for (double y = panel->Pos.y + 4.0; y < panel->Pos.y + panel->Size.y; y += 5.0) {
+        ui.move({x, y});
+        ui.frames(e, 1);
+        if (ImGui::GetCurrentContext()->HoveredIdPreviousFrame == wanted) return glm::dvec2(x, y);
+    }
+    return std::nullopt;
+}
+
+TEST_F(EditorTest, ASliderDragIsOneUndoStepThroughThePanelsEdits) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.5));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    const double before = e.document().scene().motion.duration;
+    const std::optional<glm::dvec2> at = find_panel_widget(e, ui, "##duration");
+    ASSERT_TRUE(at) << "the Duration field is in the left panel";
+    ui.drag(e, *at, *at + glm::dvec2(60.0, 0.0), 12);
+    ui.frames(e, 2);
+    const double after = e.document().scene().motion.duration;
+    EXPECT_GT(after, before + 0.2) << "dragging right lengthens the motion";
+    EXPECT_EQ(e.document().undo_label(), "Duration") << "one step for the whole drag";
+    EXPECT_FALSE(e.document().editing());
+    ASSERT_TRUE(e.motion() != nullptr);
+    EXPECT_EQ(e.motion()->duration(), after) << "the motion follows (timing-only rebuild)";
+    ui.tap(e, 'Z', true);
+    EXPECT_EQ(e.document().scene().motion.duration, before);
+    EXPECT_EQ(e.document().undo_label(), "Add point") << "undo took the whole drag back at once";
 }
 
 } // namespace
