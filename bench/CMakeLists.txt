@@ -6,6 +6,8 @@ foreach(source IN LISTS bench_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE motion_core benchmark::benchmark benchmark::benchmark_main
                         motionpath_warnings)
+  # The repository, for benchmarks that read assets (__FILE__ may be relative under ccache).
+  target_compile_definitions(${name} PRIVATE MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(MOTIONPATH_BUILD_APP)
     target_link_libraries(${name} PRIVATE motion_cli)
   endif()

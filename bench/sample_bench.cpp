@@ -33,8 +33,7 @@ protected:
 };
 
 mp::Scene demo(mp::ArcLengthMethod method) {
-    // The build passes sources by absolute path, so the repository is found from this file.
-    const std::filesystem::path repo = std::filesystem::path(__FILE__).parent_path().parent_path();
+    const std::filesystem::path repo = MOTIONPATH_SOURCE_DIR;
     mp::Scene scene = mp::read_scene_file(repo / "assets" / "scenes" / "demo.json").value();
     scene.motion.arc_length.method = method;
     return scene;
