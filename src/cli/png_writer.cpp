@@ -1,11 +1,8 @@
 #include "png_writer.hpp"
 
-// The one definition of stb_image_write in the program. STATIC keeps its symbols and its
-// configuration globals private to this file.
-#define STB_IMAGE_WRITE_STATIC
-#define STB_IMAGE_WRITE_IMPLEMENTATION
-#include <stb_image_write.h>
+#include <zlib.h>
 
+#include <array>
 #include <atomic>
 #include <cassert>
 #include <cerrno>
@@ -21,20 +18,77 @@ namespace mp::cli {
 
 namespace {
 
-void configure_stb() {
-    // Measured at 800 x 600 frames of the canvas: forcing filter 0 ("none") skips stb's per-row
-    // trial of all five filters, which cost more than the whole deflate, and on flat-coloured
-    // drawings the files come out no larger than with the adaptive choice. stb's own deflate treats
-    // every level below 5 as 5, so 1 here just asks for its fastest setting.
-    stbi_write_png_compression_level = 1;
-    stbi_write_force_png_filter = 0;
+// zlib's fastest level, its largest window and hash (memLevel 9), and PNG filter "up" on every
+// row (each byte minus the one above it). Measured on 800 x 600 canvas frames (large flat areas,
+// anti-aliased strokes): "up" turns the flat areas into runs of zeros, which makes the files a
+// quarter smaller than filter "none" and the deflate faster; smaller windows were slower; Z_RLE
+// made the files 1.7 times larger for no gain in speed. A per-row filter trial (what libpng and
+// stb do by default) costs more than the deflate itself here.
+constexpr int deflate_level = Z_BEST_SPEED;
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+    out.push_back(static_cast<std::uint8_t>(v >> 24));
+    out.push_back(static_cast<std::uint8_t>(v >> 16));
+    out.push_back(static_cast<std::uint8_t>(v >> 8));
+    out.push_back(static_cast<std::uint8_t>(v));
 }
 
-void append_bytes(void* context, void* data, int size) {
-    auto* out = static_cast<std::vector<std::uint8_t>*>(context);
-    const auto* bytes = static_cast<const std::uint8_t*>(data);
-    out->insert(out->end(), bytes, bytes + size);
+// A PNG chunk: length, type, data, CRC-32 of type and data (PNG spec, section 5.3). The data is
+// already in `out` from `data_start` on, after 8 reserved bytes for the length and type.
+void close_chunk(std::vector<std::uint8_t>& out, std::size_t chunk_start) {
+    const std::size_t length = out.size() - chunk_start - 8;
+    for (int i = 0; i < 4; ++i)
+        out[chunk_start + static_cast<std::size_t>(i)] =
+            static_cast<std::uint8_t>(length >> (24 - 8 * i));
+    const std::uint8_t* type = out.data() + chunk_start + 4;
+    const uLong crc = ::crc32(::crc32(0L, Z_NULL, 0), type, static_cast<uInt>(length + 4));
+    put_u32(out, static_cast<std::uint32_t>(crc));
 }
+
+std::size_t open_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
+    const std::size_t start = out.size();
+    out.insert(out.end(), 4, 0);
+    out.insert(out.end(), type, type + 4);
+    return start;
+}
+
+// One deflate state per encoding thread, reset between frames instead of re-allocated.
+class Deflater {
+public:
+    Deflater() {
+        m_ok = ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, 15, 9, Z_DEFAULT_STRATEGY) ==
+               Z_OK;
+    }
+    ~Deflater() {
+        if (m_ok) ::deflateEnd(&m_stream);
+    }
+    Deflater(const Deflater&) = delete;
+    Deflater& operator=(const Deflater&) = delete;
+
+    // Appends the zlib stream of `data` to `out`; false on failure.
+    bool compress(const std::vector<std::uint8_t>& data, std::vector<std::uint8_t>& out) {
+        if (!m_ok || ::deflateReset(&m_stream) != Z_OK) return false;
+        // Deflated into a scratch buffer of the worst-case size that is kept between frames
+        // (zero-filling 1.4 MB per frame showed in the profile), then copied: frames compress
+        // about 30:1.
+        const std::size_t bound = ::deflateBound(&m_stream, static_cast<uLong>(data.size()));
+        if (m_scratch.size() < bound) m_scratch.resize(bound);
+        m_stream.next_in = const_cast<Bytef*>(data.data());
+        m_stream.avail_in = static_cast<uInt>(data.size());
+        m_stream.next_out = m_scratch.data();
+        m_stream.avail_out = static_cast<uInt>(bound);
+        // deflateBound guarantees room for the whole stream in one call.
+        if (::deflate(&m_stream, Z_FINISH) != Z_STREAM_END) return false;
+        out.insert(out.end(), m_scratch.begin(),
+                   m_scratch.begin() + static_cast<std::ptrdiff_t>(m_stream.total_out));
+        return true;
+    }
+
+private:
+    z_stream m_stream{};
+    std::vector<std::uint8_t> m_scratch;
+    bool m_ok = false;
+};
 
 std::string system_message(int error) {
     return std::error_code(error, std::generic_category()).message();
@@ -47,25 +101,51 @@ std::vector<std::uint8_t> encode_png(RgbaView image) {
     assert(image.pixels.size() ==
                static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4 &&
            "encode_png: pixel buffer size does not match width * height * 4");
-    // Set once, before any encoding, and never again: the encoders on several threads only read.
-    static const bool configured = (configure_stb(), true);
-    (void)configured;
-
-    // One scratch buffer per encoding thread, kept between frames: no 1.4 MB allocation (and its
-    // page faults) per frame.
-    thread_local std::vector<std::uint8_t> rgb;
-    rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+    const auto width = static_cast<std::size_t>(image.width);
+    const auto height = static_cast<std::size_t>(image.height);
+    // The filtered scanlines (filter type byte 2 "up", then RGB minus the row above; the first
+    // row's "above" is zero), in one scratch buffer per encoding thread kept between frames: no
+    // 1.4 MB allocation (and its page faults) per frame.
+    thread_local std::vector<std::uint8_t> raw;
+    thread_local Deflater deflater;
+    const std::size_t row = 1 + 3 * width;
+    raw.resize(row * height);
     const std::uint8_t* src = image.pixels.data();
-    for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) {
-        rgb[3 * i + 0] = src[4 * i + 0];
-        rgb[3 * i + 1] = src[4 * i + 1];
-        rgb[3 * i + 2] = src[4 * i + 2];
+    const std::size_t stride = 4 * width;
+    for (std::size_t y = 0; y < height; ++y) {
+        std::uint8_t* dst = raw.data() + y * row;
+        *dst++ = 2;
+        const std::uint8_t* line = src + y * stride;
+        if (y == 0) {
+            for (std::size_t x = 0; x < width; ++x, dst += 3) {
+                dst[0] = line[4 * x + 0];
+                dst[1] = line[4 * x + 1];
+                dst[2] = line[4 * x + 2];
+            }
+            continue;
+        }
+        const std::uint8_t* above = line - stride;
+        for (std::size_t x = 0; x < width; ++x, dst += 3) {
+            // Modulo 256, as the filter is defined.
+            dst[0] = static_cast<std::uint8_t>(line[4 * x + 0] - above[4 * x + 0]);
+            dst[1] = static_cast<std::uint8_t>(line[4 * x + 1] - above[4 * x + 1]);
+            dst[2] = static_cast<std::uint8_t>(line[4 * x + 2] - above[4 * x + 2]);
+        }
     }
     std::vector<std::uint8_t> png;
-    png.reserve(rgb.size() / 16);
-    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, rgb.data(),
-                                image.width * 3))
-        return {};
+    png.reserve(raw.size() / 16 + 1024);
+    static constexpr std::array<std::uint8_t, 8> signature{137, 80, 78, 71, 13, 10, 26, 10};
+    png.insert(png.end(), signature.begin(), signature.end());
+    // IHDR: size, bit depth 8, colour type 2 (RGB), deflate, adaptive filtering, no interlace.
+    const std::size_t ihdr = open_chunk(png, "IHDR");
+    put_u32(png, static_cast<std::uint32_t>(width));
+    put_u32(png, static_cast<std::uint32_t>(height));
+    png.insert(png.end(), {8, 2, 0, 0, 0});
+    close_chunk(png, ihdr);
+    const std::size_t idat = open_chunk(png, "IDAT");
+    if (!deflater.compress(raw, png)) return {};
+    close_chunk(png, idat);
+    close_chunk(png, open_chunk(png, "IEND"));
     return png;
 }
 

@@ -1,5 +1,4 @@
-// PNG files for the render command (and the editor's screenshot export): stb_image_write with
-// settings picked for speed, written atomically so a reader never sees half a file.
+// PNG files for the render command: encoded with zlib at its fastest level, written atomically so a reader never sees half a file.
 #pragma once
 
 #include <core/expected.hpp>
@@ -18,10 +17,10 @@ struct RgbaView {
     std::span<const std::uint8_t> pixels; // width * height * 4 bytes
 };
 
-// Encodes as an 8-bit RGB PNG: alpha is dropped (frames are opaque; a third less data to
-// compress), filter "none" on every row and stb's fastest compression. Precondition:
-// pixels.size() == width * height * 4, width and height >= 1 (asserted). Empty on failure
-// (out of memory). Cost at 800 x 600: about 10-15 ms on one llvmpipe-era core.
+// Encodes as an 8-bit RGB PNG: alpha is dropped (frames are opaque; a quarter less data to
+// compress), filter "up" on every row, zlib level 1. Precondition: pixels.size() == width *
+// height * 4, width and height >= 1 (asserted). Empty on failure (out of memory). Cost at
+// 800 x 600 canvas frames: about 1-2 ms on one core (stb's deflate took about 8 ms).
 std::vector<std::uint8_t> encode_png(RgbaView image);
 
 // Writes encode_png(image) to a temporary file in the directory of `path` and renames it over

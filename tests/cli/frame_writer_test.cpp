@@ -77,6 +77,26 @@ TEST_F(FrameWriterTest, PngRoundTripsLosslessly) {
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
+// A canvas-like frame: flat background, a bright stroke, and rows where a channel drops from 255
+// to 0 (filter "up" subtracts modulo 256). It decodes exactly and compresses well.
+TEST_F(FrameWriterTest, FlatFrameWithStrokesRoundTripsAndCompresses) {
+    const int w = 800, h = 600;
+    std::vector<std::uint8_t> px(static_cast<std::size_t>(w) * h * 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            std::uint8_t* p = &px[(static_cast<std::size_t>(y) * w + x) * 4];
+            const bool stroke = std::abs(x - 4 * y / 3) < 3;
+            p[0] = stroke ? 250 : 30;
+            p[1] = (y / 50) % 2 == 0 ? 255 : 0;
+            p[2] = static_cast<std::uint8_t>(stroke ? 40 + x % 7 : 33);
+            p[3] = 255;
+        }
+    const fs::path file = dir / "canvas.png";
+    ASSERT_TRUE(write_png_atomically(file, {w, h, px}));
+    expect_decodes_to(file, w, h, px);
+    EXPECT_LT(fs::file_size(file), static_cast<std::uintmax_t>(w) * h * 3 / 20);
+}
+
 TEST_F(FrameWriterTest, WritesEveryFrameOnWorkerThreads) {
     std::vector<std::vector<std::uint8_t>> images;
     {
