@@ -1,14 +1,18 @@
 // `motionpath sample` rows per second, through the function the command uses (write_sample_csv:
-// stepper, timing, arc-length lookup, position, %.17g formatting), writing to a stream that
-// discards its bytes, so the figure is the command's own cost without the terminal or disk.
+// stepper, timing, arc-length lookup, position, shortest round-trip formatting), writing to a
+// stream that discards its bytes, so the figure is the command's own cost without the terminal or
+// disk; and the whole command on 10^7 rows into /dev/null and a pipe, with its peak memory.
 //   build/<dir>/bench/sample_bench --benchmark_min_time=0.5
-#include "cli/cli.hpp"
+#include "core/format_number.hpp"
 #include "core/motion.hpp"
+#include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <ostream>
 #include <streambuf>
@@ -52,7 +56,7 @@ void sample_rows(benchmark::State& state) {
     NullBuffer sink;
     std::ostream out(&sink);
     for (auto _ : state)
-        mp::cli::write_sample_csv(motion, steps, out);
+        mp::write_sample_csv(motion, steps, out);
     state.SetItemsProcessed(state.iterations() * (steps + 1));
     state.SetBytesProcessed(static_cast<std::int64_t>(sink.bytes));
     state.SetLabel(label(method));
@@ -72,7 +76,84 @@ void sample_positions(benchmark::State& state) {
     state.SetLabel(label(method));
 }
 
+// The formatting alone: six numbers of a typical row (the demo's values) per item.
+void format_row(benchmark::State& state) {
+    const double values[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
+                              266.76949439872135,  454.10706460348399,  1.2220309407033145};
+    char buffer[6 * (mp::format_number_max_chars + 1)];
+    for (auto _ : state) {
+        char* p = buffer;
+        for (double v : values) {
+            p = mp::format_number_to(p, v);
+            *p++ = ',';
+        }
+        benchmark::DoNotOptimize(p);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// Threads: the command's default (every core) against one thread, same rows.
+void sample_rows_threads(benchmark::State& state) {
+    const mp::Motion motion(demo(mp::ArcLengthMethod::exact));
+    const int steps = 1000000;
+    const auto threads = static_cast<int>(state.range(0));
+    NullBuffer sink;
+    std::ostream out(&sink);
+    for (auto _ : state)
+        mp::write_sample_csv(motion, steps, out, threads);
+    state.SetItemsProcessed(state.iterations() * (steps + 1));
+    state.SetLabel("demo.json, exact, threads " + std::to_string(threads));
+}
+
+// The command itself, `motionpath sample demo.json --steps 10000000`, as a child process with its
+// output to /dev/null (a file) or through a pipe into `cat > /dev/null`; rows per second of wall
+// time and the child's peak resident memory (which must not grow with the row count: compare
+// --steps 100000).
+void sample_command(benchmark::State& state) {
+    const auto steps = state.range(0);
+    const bool pipe = state.range(1) != 0;
+    const std::string binary = MOTIONPATH_BINARY;
+    const std::string scene = std::string(MOTIONPATH_SOURCE_DIR) + "/assets/scenes/demo.json";
+    // /usr/bin/time -f %M prints the peak RSS in KiB on stderr; the shell's own is not included.
+    const std::string rss_file = "/tmp/motionpath-sample-bench-rss";
+    const std::string command = "/usr/bin/time -f %M -o " + rss_file + " " + binary + " sample " +
+                                scene + " --steps " + std::to_string(steps) +
+                                (pipe ? " | cat > /dev/null" : " > /dev/null");
+    long peak_kib = 0;
+    for (auto _ : state) {
+        FILE* p = ::popen(command.c_str(), "r");
+        if (p == nullptr) {
+            state.SkipWithError("popen failed");
+            return;
+        }
+        if (::pclose(p) != 0) {
+            state.SkipWithError("motionpath sample failed");
+            return;
+        }
+        if (FILE* f = std::fopen(rss_file.c_str(), "r")) {
+            char line[64] = {};
+            if (std::fgets(line, sizeof line, f) != nullptr) peak_kib = std::atol(line);
+            std::fclose(f);
+        }
+    }
+    state.SetItemsProcessed(state.iterations() * (steps + 1));
+    state.counters["peak_rss_MiB"] = static_cast<double>(peak_kib) / 1024.0;
+    state.SetLabel(pipe ? "demo.json, exact, through a pipe" : "demo.json, exact, to /dev/null");
+}
+
 } // namespace
 
 BENCHMARK(sample_rows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(sample_positions)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(format_row);
+BENCHMARK(sample_rows_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+#ifdef MOTIONPATH_BINARY
+BENCHMARK(sample_command)
+    ->Args({100000, 0})
+    ->Args({10000000, 0})
+    ->Args({10000000, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(1);
+#endif

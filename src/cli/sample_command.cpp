@@ -4,12 +4,14 @@
 #include "command_args.hpp"
 
 #include "core/motion.hpp"
+#include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
 
+#include <algorithm>
 #include <array>
-#include <charconv>
 #include <ostream>
 #include <string>
+#include <thread>
 
 namespace mp::cli {
 
@@ -18,7 +20,8 @@ namespace {
 constexpr std::string_view usage =
     R"(usage: motionpath sample SCENE [--steps N] [--method exact|table] [--resolution R]
   Prints CSV "t,s,u,x,y,v": N + 1 rows at t = i / N (t normalized time, s normalized distance,
-  u the curve parameter U in [0, segments], (x, y) the position, v = ds/dt), %.17g precision.
+  u the curve parameter U in [0, segments], (x, y) the position, v = ds/dt), each number in
+  the shortest form that reads back as the same double.
   --steps N        number of time steps, 1 to 10000000 (default 100)
   --method M       arc-length method, exact or table (default: the scene's)
   --resolution R   table method u step, 0.0001 to 1 (default: the scene's)
@@ -26,34 +29,7 @@ constexpr std::string_view usage =
 
 constexpr long long max_steps = 10'000'000;
 
-// One number as %.17g would print it (to_chars with a precision is specified to match printf),
-// followed by `separator`.
-char* put(char* p, char* end, double x, char separator) {
-    p = std::to_chars(p, end, x, std::chars_format::general, 17).ptr;
-    *p++ = separator;
-    return p;
-}
-
 } // namespace
-
-void write_sample_csv(const Motion& motion, int steps, std::ostream& out) {
-    out << "t,s,u,x,y,v\n";
-    // Six numbers of at most 24 characters (sign, 17 digits, point, "e-308") and separators.
-    std::array<char, 6 * 26> row;
-    MotionStepper stepper(motion, steps);
-    while (!stepper.done()) {
-        const MotionSample m = stepper.next();
-        char* const end = row.data() + row.size();
-        char* p = row.data();
-        p = put(p, end, m.t, ',');
-        p = put(p, end, m.s, ',');
-        p = put(p, end, m.param.global(), ',');
-        p = put(p, end, m.position.x, ',');
-        p = put(p, end, m.position.y, ',');
-        p = put(p, end, m.v, '\n');
-        out.write(row.data(), p - row.data());
-    }
-}
 
 int sample_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     static constexpr std::array<OptionSpec, 4> options{
@@ -84,7 +60,9 @@ int sample_command(std::span<const std::string_view> args, std::ostream& out, st
     s.motion.arc_length = overrides->applied_to(s.motion.arc_length);
 
     const Motion motion(s);
-    write_sample_csv(motion, static_cast<int>(steps), out);
+    // Rows are computed and formatted on every core; the text is the same as on one.
+    const int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    write_sample_csv(motion, static_cast<int>(steps), out, threads);
     out.flush();
     if (!out) {
         err << "motionpath sample: cannot write the output\n";

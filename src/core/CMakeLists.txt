@@ -4,4 +4,5 @@ file(GLOB motion_core_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cp
 add_library(motion_core STATIC ${motion_core_sources})
 add_library(motionpath::core ALIAS motion_core)
 target_include_directories(motion_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(motion_core PUBLIC glm::glm PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)
+find_package(Threads REQUIRED) # sample_csv.cpp formats rows on worker threads
+target_link_libraries(motion_core PUBLIC glm::glm Threads::Threads PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)

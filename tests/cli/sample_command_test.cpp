@@ -1,4 +1,4 @@
-// `motionpath sample` through the real binary: the CSV layout and precision, agreement with the
+// `motionpath sample` through the real binary: the CSV layout and shortest round-trip numbers, agreement with the
 // library bit for bit, the options, and the exit codes and messages of bad input and usage.
 #include "process_support.hpp"
 
@@ -35,14 +35,40 @@ std::vector<std::string> fields(const std::string& line) {
     return out;
 }
 
-std::string g17(double x) {
+// The field must read back as exactly `x` and be no longer than the shortest %.<p>g text that
+// does (the shortest round-trip form; fixed and exponent notation may differ in length by a few
+// characters, so the bound is the %g text's length, which is at most that of the exponent form).
+void expect_shortest_round_trip(const std::string& field, double x, int row) {
+    EXPECT_EQ(std::strtod(field.c_str(), nullptr), x) << "row " << row << ": " << field;
     char buffer[40];
-    std::snprintf(buffer, sizeof buffer, "%.17g", x);
-    return buffer;
+    int p = 1;
+    for (; p < 17; ++p) {
+        std::snprintf(buffer, sizeof buffer, "%.*g", p, x);
+        if (std::strtod(buffer, nullptr) == x) break;
+    }
+    std::snprintf(buffer, sizeof buffer, "%.*g", p, x);
+    // Significant digits of the field: its digits without leading zeros (and the exponent).
+    std::string mantissa = field.substr(0, field.find('e'));
+    std::size_t digits = 0;
+    bool leading = true;
+    for (char c : mantissa) {
+        if (c < '0' || c > '9') continue;
+        if (leading && c == '0') continue;
+        leading = false;
+        ++digits;
+    }
+    // Trailing zeros of an integer written in full ("1000") are not significant either.
+    if (mantissa.find('.') == std::string::npos)
+        while (digits > 1 && mantissa.size() > 1 && mantissa.back() == '0') {
+            mantissa.pop_back();
+            --digits;
+        }
+    EXPECT_LE(digits, static_cast<std::size_t>(p)) << "row " << row << ": " << field << " vs "
+                                                    << buffer;
 }
 
-// Every row against the library's own motion, number by number: the text must be exactly %.17g
-// of the library's double (so it also reads back bitwise).
+// Every row against the library's own motion, number by number: the text must read back as the
+// library's double bitwise, in the shortest form that does.
 void expect_rows_match(const std::string& csv, const Motion& motion, int steps) {
     const std::vector<std::string> rows = lines(csv);
     ASSERT_EQ(rows.size(), static_cast<std::size_t>(steps) + 2);
@@ -52,12 +78,12 @@ void expect_rows_match(const std::string& csv, const Motion& motion, int steps) 
         const MotionSample m = stepper.next();
         const std::vector<std::string> f = fields(rows[static_cast<std::size_t>(i) + 1]);
         ASSERT_EQ(f.size(), 6u) << rows[static_cast<std::size_t>(i) + 1];
-        EXPECT_EQ(f[0], g17(m.t)) << "row " << i;
-        EXPECT_EQ(f[1], g17(m.s)) << "row " << i;
-        EXPECT_EQ(f[2], g17(m.param.global())) << "row " << i;
-        EXPECT_EQ(f[3], g17(m.position.x)) << "row " << i;
-        EXPECT_EQ(f[4], g17(m.position.y)) << "row " << i;
-        EXPECT_EQ(f[5], g17(m.v)) << "row " << i;
+        expect_shortest_round_trip(f[0], m.t, i);
+        expect_shortest_round_trip(f[1], m.s, i);
+        expect_shortest_round_trip(f[2], m.param.global(), i);
+        expect_shortest_round_trip(f[3], m.position.x, i);
+        expect_shortest_round_trip(f[4], m.position.y, i);
+        expect_shortest_round_trip(f[5], m.v, i);
     }
 }
 

@@ -1,0 +1,164 @@
+#include "sample_csv.hpp"
+
+#include "motion.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <condition_variable>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+
+namespace mp {
+
+namespace {
+
+constexpr std::size_t block_size = std::size_t{1} << 16;
+
+} // namespace
+
+CsvWriter::CsvWriter(std::ostream& out) : m_out(&out) {
+    // Room for one more full row beyond a block, so a row never has to check for space mid-way.
+    m_buffer.resize(block_size + max_columns * (format_number_max_chars + 1));
+}
+
+CsvWriter::~CsvWriter() {
+    flush();
+}
+
+void CsvWriter::flush() {
+    if (m_used > 0) m_out->write(m_buffer.data(), static_cast<std::streamsize>(m_used));
+    m_used = 0;
+}
+
+void CsvWriter::line(std::string_view text) {
+    flush();
+    m_out->write(text.data(), static_cast<std::streamsize>(text.size()));
+    m_out->put('\n');
+}
+
+void CsvWriter::row(std::span<const double> values) {
+    assert(values.size() <= max_columns && "CsvWriter::row: too many columns");
+    char* p = m_buffer.data() + m_used;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        p = format_number_to(p, values[i]);
+        *p++ = i + 1 < values.size() ? ',' : '\n';
+    }
+    if (values.empty()) *p++ = '\n';
+    m_used = static_cast<std::size_t>(p - m_buffer.data());
+    if (m_used >= block_size) flush();
+}
+
+namespace {
+
+constexpr std::string_view sample_header = "t,s,u,x,y,v";
+
+// Rows first .. last - 1 of the sample table, as text appended to `text`. Row i is at
+// t = i / steps, the last exactly at 1 (MotionStepper's rule).
+void append_sample_rows(const Motion& motion, int steps, int first, int last,
+                        std::string& text) {
+    char row[6 * (format_number_max_chars + 1)];
+    for (int i = first; i < last; ++i) {
+        const double t = i == steps ? 1.0 : static_cast<double>(i) / steps;
+        const MotionSample m = motion.at(t);
+        const double values[6] = {m.t,          m.s,          m.param.global(),
+                                  m.position.x, m.position.y, m.v};
+        char* p = row;
+        for (double v : values) {
+            p = format_number_to(p, v);
+            *p++ = ',';
+        }
+        p[-1] = '\n';
+        text.append(row, p);
+    }
+}
+
+// Blocks of rows computed by `workers` threads, block b by worker b % workers, each into one of
+// its own two buffers, and written in order by the caller's thread.
+class ParallelSampleWriter {
+public:
+    static constexpr int rows_per_block = 4096;
+
+    ParallelSampleWriter(const Motion& motion, int steps, int workers)
+        : m_motion(motion), m_steps(steps), m_workers(workers),
+          m_blocks((steps + 1 + rows_per_block - 1) / rows_per_block),
+          m_slots(static_cast<std::size_t>(2 * workers)) {}
+
+    void run(std::ostream& out) {
+        std::vector<std::thread> threads;
+        threads.reserve(static_cast<std::size_t>(m_workers));
+        for (int w = 0; w < m_workers; ++w)
+            threads.emplace_back([this, w] { work(w); });
+        for (int b = 0; b < m_blocks; ++b) {
+            Slot& slot = slot_of(b);
+            std::unique_lock lock(m_mutex);
+            m_changed.wait(lock, [&] { return slot.ready_block == b; });
+            lock.unlock();
+            // Once the stream fails, the rest is still drained (the workers must finish) but
+            // not written.
+            if (out) out.write(slot.text.data(), static_cast<std::streamsize>(slot.text.size()));
+            lock.lock();
+            slot.ready_block = -1;
+            slot.text.clear();
+            lock.unlock();
+            m_changed.notify_all();
+        }
+        for (std::thread& t : threads)
+            t.join();
+    }
+
+private:
+    struct Slot {
+        std::string text;
+        int ready_block = -1; // the block whose rows `text` holds, -1 while free
+    };
+    Slot& slot_of(int block) { return m_slots[static_cast<std::size_t>(block % (2 * m_workers))]; }
+
+    void work(int worker) {
+        std::string text;
+        for (int b = worker; b < m_blocks; b += m_workers) {
+            text.clear();
+            const int first = b * rows_per_block;
+            const int last = std::min(first + rows_per_block, m_steps + 1);
+            append_sample_rows(m_motion, m_steps, first, last, text);
+            Slot& slot = slot_of(b);
+            std::unique_lock lock(m_mutex);
+            // Slot b % (2 workers) last held block b - 2 workers, which must be written first.
+            m_changed.wait(lock, [&] { return slot.ready_block == -1; });
+            slot.text.swap(text);
+            slot.ready_block = b;
+            lock.unlock();
+            m_changed.notify_all();
+        }
+    }
+
+    const Motion& m_motion;
+    int m_steps;
+    int m_workers;
+    int m_blocks;
+    std::vector<Slot> m_slots;
+    std::mutex m_mutex;
+    std::condition_variable m_changed;
+};
+
+} // namespace
+
+void write_sample_csv(const Motion& motion, int steps, std::ostream& out, int threads) {
+    assert(steps >= 1 && "write_sample_csv needs at least one step");
+    out.write(sample_header.data(), static_cast<std::streamsize>(sample_header.size()));
+    out.put('\n');
+    if (threads > 1 && steps >= ParallelSampleWriter::rows_per_block) {
+        ParallelSampleWriter(motion, steps, threads).run(out);
+        return;
+    }
+    std::string text;
+    for (int first = 0; first <= steps; first += ParallelSampleWriter::rows_per_block) {
+        text.clear();
+        append_sample_rows(motion, steps, first,
+                           std::min(first + ParallelSampleWriter::rows_per_block, steps + 1), text);
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    }
+}
+
+} // namespace mp
