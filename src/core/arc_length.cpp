@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <cstdint>
 #include <cassert>
 #include <cmath>
 #include <complex>
@@ -204,6 +206,27 @@ bool outside_ellipse(Complex z, double lo, double hi) {
     return x * x + y * y >= 1.0;
 }
 
+// The largest u in [lo, hi] (lo >= 0) with L(lo .. u) < target, to the last bit, or lo. The
+// midpoint is taken in the bit patterns of the doubles (ordered like the values for u >= 0), so
+// it takes at most 64 halvings however close to 0 the answer lies. For s1 < s2 every halving
+// that sends s1 right sends s2 right too (the residual L - target is smaller for s2 at the same
+// point), so the result is monotone in target. Cost: one 8-point quadrature per halving.
+double bisect_monotone(const Speed& f, double lo, double hi, double target) {
+    const double start = lo;
+    auto lo_bits = std::bit_cast<std::uint64_t>(lo);
+    auto hi_bits = std::bit_cast<std::uint64_t>(hi);
+    while (hi_bits - lo_bits > 1) {
+        const std::uint64_t mid_bits = lo_bits + (hi_bits - lo_bits) / 2;
+        const double mid = std::bit_cast<double>(mid_bits);
+        if (integrate(f, gl8, start, mid) < target) {
+            lo_bits = mid_bits;
+        } else {
+            hi_bits = mid_bits;
+        }
+    }
+    return std::bit_cast<double>(lo_bits);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Building
 
@@ -221,13 +244,9 @@ double inverse_speed(double speed) {
 
 // du/ds = 1 / f and d2u/ds2 = -f_u / f^3 at a knot, with f_u = (P' . P'') / f.
 void set_guess_slopes(const Derivative& d, Knot& knot) {
-    const double u = knot.u;
-    const glm::dvec2 v = (d.da * u + d.db) * u + d.dc;
-    const glm::dvec2 w = 2.0 * d.da * u + d.db;
-    const double speed = std::sqrt(v.x * v.x + v.y * v.y);
-    knot.inv_speed = inverse_speed(speed);
-    const double inv2 = knot.inv_speed * knot.inv_speed;
-    knot.bend = speed > 1e-300 ? -(v.x * w.x + v.y * w.y) * inv2 * inv2 : 0.0;
+    const Knot slopes = detail::exact_knot_at(d, knot.u);
+    knot.inv_speed = slopes.inv_speed;
+    knot.bend = slopes.bend;
 }
 
 // Appends knots u = 0 .. 1 of one segment for the exact method; returns the segment's length.
@@ -326,6 +345,27 @@ Derivative derivative_of(const CubicSegment& seg) {
 }
 
 } // namespace
+
+// ---------------------------------------------------------------------------------------------
+// First-guess data at a knot
+
+detail::ArcLengthKnot detail::exact_knot_at(const ArcLengthDerivative& d, double u) {
+    const glm::dvec2 v = (d.da * u + d.db) * u + d.dc;
+    const glm::dvec2 w = 2.0 * d.da * u + d.db;
+    const double speed = std::sqrt(v.x * v.x + v.y * v.y);
+    ArcLengthKnot knot;
+    knot.u = u;
+    knot.inv_speed = speed > 1e-300 ? 1.0 / speed : 1e300;
+    // -f_u / f^3 = -(P' . P'') / f^4. Below 1e-70 the fourth power of 1 / f would overflow (it did
+    // for speeds under 1e-77: the bend became infinite or NaN); there the guess drops the
+    // curvature anyway (solve_exact caps the slope), so 0 is stored as where the speed vanishes.
+    // Above it |P' . P''| / f^4 <= |P''| / f^3 <= 2e210 |P''|: finite.
+    if (speed > 1e-70) {
+        const double inv = knot.inv_speed;
+        knot.bend = -(v.x * w.x + v.y * w.y) * (inv * inv) * (inv * inv);
+    }
+    return knot;
+}
 
 // ---------------------------------------------------------------------------------------------
 // ArcLengthTable
@@ -480,19 +520,18 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     const double tolerance = 0x1p-56 * next.s;
 
     // First guess: the quintic Hermite interpolant of u(s) on the interval, in sigma in [0, 1]
-    // (the fraction of ds), from u' = ds / f and u'' = ds^2 (-f_u / f^3) at both ends. Where the
-    // speed (nearly) vanishes the slope is limited to 3 widths and the curvature dropped: the
-    // guess is then poor but finite, and the safeguarded loop below takes over.
+    // (the fraction of ds), from u' = ds / f and u'' = ds^2 (-f_u / f^3) at both ends.
     const double sigma = target * k.inv_ds;
-    double m0 = ds * k.inv_speed;
-    double m1 = ds * next.inv_speed;
-    double c0 = ds * ds * k.bend;
-    double c1 = ds * ds * next.bend;
+    const double m0 = ds * k.inv_speed;
+    const double m1 = ds * next.inv_speed;
+    const double c0 = ds * ds * k.bend;
+    const double c1 = ds * ds * next.bend;
     if (!(m0 <= 3.0 * width && m1 <= 3.0 * width)) {
-        m0 = std::min(m0, 3.0 * width);
-        m1 = std::min(m1, 3.0 * width);
-        c0 = 0.0;
-        c1 = 0.0;
+        // The speed (nearly) vanishes at an end of this interval: there a distance within the
+        // tolerance leaves u uncertain by far more than its rounding, and Newton's answers for
+        // nearby s could step back by up to 2.4e-10 in u. Bisection on the sign of the residual,
+        // over the same bracket for every s, is monotone by construction.
+        return bisect_monotone(f, k.u, next.u, target);
     }
     const double h = width;
     const double g3 = 10.0 * h - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;

@@ -54,6 +54,11 @@ struct ArcLengthKnot {
     double bend = 0.0;      // -f_u / f^3, 0 where the speed vanishes
 };
 
+// The first-guess data of the exact method at local parameter u of a segment with derivative d
+// (u, inv_speed and bend set; s and inv_ds 0). Finite for every finite d (tested down to speeds
+// of 1e-300).
+ArcLengthKnot exact_knot_at(const ArcLengthDerivative& d, double u);
+
 } // namespace detail
 
 class ArcLengthTable {

@@ -113,6 +113,74 @@ TEST(ArcLengthDegenerate, InversionLengthMonotonicityAndEnds) {
     }
 }
 
+// Where the speed vanishes at a knot (zero-length handles, cusps, repeated points), a distance
+// of 1e-12 L pins u only to about 1e-9 of the interval: the lookup must still be monotone there,
+// over geometric sweeps of s from 1e-300 L up, toward every segment start and end, and over runs
+// of consecutive doubles (docs/reliability.md recorded decreases of up to 2.4e-10 in u here).
+TEST(ArcLengthDegenerate, MonotoneWhereTheSpeedVanishes) {
+    std::vector<Case> cases = degenerate_cases();
+    cases.push_back({"zero first handle (reliability finding 4)",
+                     make(CurveKind::bezier, {{1, 1}, {1, 1}, {5, 5}, {3, 3}})});
+    for (const Case& test_case : cases) {
+        SCOPED_TRACE(test_case.name);
+        const Curve curve(test_case.spec);
+        const ArcLengthTable table(curve, {});
+        const double length = table.total_length();
+        std::vector<double> s;
+        for (int i = 0; i < table.segment_count(); ++i) {
+            const double start = table.segment_start(i);
+            const double end = i + 1 < table.segment_count() ? table.segment_start(i + 1) : length;
+            for (double f = 1e-300; f < 1e-3; f *= 1.37) {
+                s.push_back(start + f * length);
+                s.push_back(end - f * length);
+            }
+            double v = start + 1e-13 * length;
+            for (int k = 0; k < 300; ++k, v = std::nextafter(v, length))
+                s.push_back(v);
+        }
+        std::sort(s.begin(), s.end());
+        CurveParam previous{0, 0.0};
+        int decreases = 0;
+        for (double v : s) {
+            const CurveParam p = table.param_at_distance(v);
+            ASSERT_TRUE(std::isfinite(p.u)) << "s = " << v;
+            if (!(previous.segment < p.segment ||
+                  (previous.segment == p.segment && previous.u <= p.u))) {
+                ++decreases;
+                if (decreases <= 3)
+                    ADD_FAILURE() << "not monotone at s = " << v << ": u " << previous.u << " -> "
+                                  << p.u;
+            }
+            previous = p;
+        }
+        EXPECT_EQ(decreases, 0);
+    }
+}
+
+// Speeds of 1e-100 at a knot (a handle 1e-100 long): the knot's first-guess data must stay finite
+// (the fourth power of 1 / speed overflowed) and lookups there accurate.
+TEST(ArcLengthDegenerate, TinySpeedAtAKnotStaysFinite) {
+    for (double handle : {1e-100, 1e-200, 1e-300}) {
+        SCOPED_TRACE(handle);
+        detail::ArcLengthDerivative d;
+        d.da = {1.0, -1.5};
+        d.db = {-0.5, 1.0};
+        d.dc = {handle, 0.5 * handle};
+        const detail::ArcLengthKnot knot = detail::exact_knot_at(d, 0.0);
+        EXPECT_TRUE(std::isfinite(knot.inv_speed));
+        EXPECT_TRUE(std::isfinite(knot.bend));
+        const Curve curve(make(CurveKind::bezier, {{0, 0}, {handle, 0}, {1, 1}, {2, 0}}));
+        const ArcLengthTable table(curve, {});
+        const std::vector<long double> starts = test::reference_segment_starts(curve);
+        for (double f : {1e-12, 1e-6, 0.01, 0.5}) {
+            const double v = f * table.total_length();
+            const CurveParam p = table.param_at_distance(v);
+            const long double reached = test::reference_distance(curve, starts, p);
+            EXPECT_LE(std::fabs(reached - v) / starts.back(), degenerate_tolerance) << f;
+        }
+    }
+}
+
 TEST(ArcLengthDegenerate, ZeroLengthSegmentsAreSkipped) {
     // Segments 0, 2 and 3 have zero length: distances land on the others, and the distance at a
     // segment start is reached on the non-empty segment after it.
