@@ -206,13 +206,13 @@ bool outside_ellipse(Complex z, double lo, double hi) {
     return x * x + y * y >= 1.0;
 }
 
-// The largest u in [lo, hi] (lo >= 0) with L(lo .. u) < target, to the last bit, or lo. The
-// midpoint is taken in the bit patterns of the doubles (ordered like the values for u >= 0), so
-// it takes at most 64 halvings however close to 0 the answer lies. For s1 < s2 every halving
-// that sends s1 right sends s2 right too (the residual L - target is smaller for s2 at the same
-// point), so the result is monotone in target. Cost: one 8-point quadrature per halving.
-double bisect_monotone(const Speed& f, double lo, double hi, double target) {
-    const double start = lo;
+// The largest u in [lo, hi] (0 <= start <= lo) with L(start .. u) < target, to the last bit, or
+// lo. The midpoint is taken in the bit patterns of the doubles (ordered like the values for
+// u >= 0), so it takes at most 64 halvings however close to 0 the answer lies. For s1 < s2 every
+// halving that sends s1 right sends s2 right too (the residual L - target is smaller for s2 at
+// the same point), so over a fixed bracket the result is monotone in target. Cost: one 8-point
+// quadrature per halving.
+double bisect_monotone(const Speed& f, double start, double lo, double hi, double target) {
     auto lo_bits = std::bit_cast<std::uint64_t>(lo);
     auto hi_bits = std::bit_cast<std::uint64_t>(hi);
     while (hi_bits - lo_bits > 1) {
@@ -226,6 +226,10 @@ double bisect_monotone(const Speed& f, double lo, double hi, double target) {
     }
     return std::bit_cast<double>(lo_bits);
 }
+
+// The part of a degenerate interval next to an end where the speed vanishes that is solved by
+// bisection (bisect_monotone), as a fraction of the interval's width.
+constexpr double vanishing_end_fraction = 0x1p-20;
 
 // ---------------------------------------------------------------------------------------------
 // Building
@@ -522,16 +526,40 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     // First guess: the quintic Hermite interpolant of u(s) on the interval, in sigma in [0, 1]
     // (the fraction of ds), from u' = ds / f and u'' = ds^2 (-f_u / f^3) at both ends.
     const double sigma = target * k.inv_ds;
-    const double m0 = ds * k.inv_speed;
-    const double m1 = ds * next.inv_speed;
-    const double c0 = ds * ds * k.bend;
-    const double c1 = ds * ds * next.bend;
+    double m0 = ds * k.inv_speed;
+    double m1 = ds * next.inv_speed;
+    double c0 = ds * ds * k.bend;
+    double c1 = ds * ds * next.bend;
+    // Where the result must land when an end's sliver is split off below.
+    double floor_u = k.u;
+    double ceiling_u = next.u;
     if (!(m0 <= 3.0 * width && m1 <= 3.0 * width)) {
-        // The speed (nearly) vanishes at an end of this interval: there a distance within the
-        // tolerance leaves u uncertain by far more than its rounding, and Newton's answers for
-        // nearby s could step back by up to 2.4e-10 in u. Bisection on the sign of the residual,
-        // over the same bracket for every s, is monotone by construction.
-        return bisect_monotone(f, k.u, next.u, target);
+        // The speed (nearly) vanishes at an end of this interval. Next to that end s grows like
+        // (u - end)^2, so the tolerance on s leaves u uncertain by tolerance / f, far more than
+        // its rounding: answers for nearby s stepped back by up to 2.4e-10 in u. So the sliver
+        // of 2^-20 of the width at such an end is split off at a point that does not depend on
+        // s, and s inside it is solved by bisection on the residual's sign, monotone by
+        // construction; the rest (speed at least ~2^-20 of its scale) goes to the loop below,
+        // its result kept on its side of the split.
+        const double sliver = vanishing_end_fraction * width;
+        if (m0 > 3.0 * width) {
+            const double split = k.u + sliver;
+            if (target <= integrate(f, gl8, k.u, split))
+                return bisect_monotone(f, k.u, k.u, split, target);
+            floor_u = split;
+        }
+        if (m1 > 3.0 * width) {
+            const double split = next.u - sliver;
+            if (target >= integrate(f, gl8, k.u, split))
+                return bisect_monotone(f, k.u, split, next.u, target);
+            ceiling_u = split;
+        }
+        // The guess is poor but finite here (slope limited to 3 widths, no curvature), and the
+        // safeguarded loop below takes over.
+        m0 = std::min(m0, 3.0 * width);
+        m1 = std::min(m1, 3.0 * width);
+        c0 = 0.0;
+        c1 = 0.0;
     }
     const double h = width;
     const double g3 = 10.0 * h - 6.0 * m0 - 4.0 * m1 - 1.5 * c0 + 0.5 * c1;
@@ -539,7 +567,7 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     const double g5 = 6.0 * h - 3.0 * m0 - 3.0 * m1 - 0.5 * c0 + 0.5 * c1;
     const double guess =
         k.u + sigma * (m0 + sigma * (0.5 * c0 + sigma * (g3 + sigma * (g4 + sigma * g5))));
-    double u = std::clamp(guess, k.u, next.u);
+    double u = std::clamp(guess, floor_u, ceiling_u);
     // residual = L(k.u .. u) - target, increasing in u.
     double residual = integrate(f, gl8, k.u, u) - target;
 
@@ -552,8 +580,8 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     // lookups on smooth curves. Otherwise (degenerate intervals, where the speed vanishes at a
     // knot) the iteration is safeguarded: L is increasing, so the sign of the residual keeps [lo,
     // hi] a bracket, and a step that would leave it is replaced by bisection.
-    double lo = k.u;
-    double hi = next.u;
+    double lo = floor_u;
+    double hi = ceiling_u;
     for (int iteration = 0; iteration < 100; ++iteration) {
         const glm::dvec2 v = (d.da * u + d.db) * u + d.dc; // dP/du
         const double speed = std::sqrt(v.x * v.x + v.y * v.y);
@@ -570,7 +598,7 @@ double ArcLengthTable::solve_exact(int i, double r) const {
             const double step =
                 gt < 1.0 ? t * (1.0 - (0.5 * p) * t + (0.5 * p * p - q / 6.0) * t * t) : t;
             if (gt * gt * gt * std::abs(t) * speed <= tolerance) {
-                return std::clamp(u + step, k.u, next.u);
+                return std::clamp(u + step, floor_u, ceiling_u);
             }
             next_u = u + step;
         }
@@ -579,7 +607,7 @@ double ArcLengthTable::solve_exact(int i, double r) const {
         } else if (residual < 0.0) {
             lo = u;
         } else {
-            return u;
+            return std::clamp(u, floor_u, ceiling_u);
         }
         if (next_u > lo && next_u < hi) {
             // A short step only needs the length of [u, next_u]: 2 points are exact to rounding
@@ -592,11 +620,11 @@ double ArcLengthTable::solve_exact(int i, double r) const {
         }
         // The step left the bracket (or the speed vanished): bisect.
         const double mid = 0.5 * (lo + hi);
-        if (mid <= lo || mid >= hi) return mid;
+        if (mid <= lo || mid >= hi) return std::clamp(mid, floor_u, ceiling_u);
         residual = integrate(f, gl8, k.u, mid) - target;
         u = mid;
     }
-    return u;
+    return std::clamp(u, floor_u, ceiling_u);
 }
 
 CurveParam ArcLengthTable::param_at_distance(double s) const {

@@ -81,7 +81,10 @@ public:
     double segment_start(int i) const; // distance at the start of segment i
 
     // s in absolute length units. s <= 0 -> {0, 0}; s >= L -> {n - 1, 1} exactly; NaN -> {0, 0}.
-    // Monotone in s. A zero-length curve maps everything to {0, 0}; zero-length segments are
+    // Monotone in s to the rounding of u: for s1 < s2 the result never goes to an earlier
+    // segment, nor back by more than 2 ulps of u within one (Newton's last step rounds either
+    // way); next to a knot where the speed vanishes, where s pins u only loosely, the answer is
+    // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0}; zero-length segments are
     // skipped (s at their distance lands at u = 0 of the next non-empty segment).
     // Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
     // third-order correction; degenerate intervals fall back to safeguarded Newton + bisection.

@@ -114,7 +114,8 @@ TEST(ArcLengthDegenerate, InversionLengthMonotonicityAndEnds) {
 }
 
 // Where the speed vanishes at a knot (zero-length handles, cusps, repeated points), a distance
-// of 1e-12 L pins u only to about 1e-9 of the interval: the lookup must still be monotone there,
+// of 1e-12 L pins u only to about 1e-9 of the interval: the lookup must still be monotone there
+// (to the rounding of u),
 // over geometric sweeps of s from 1e-300 L up, toward every segment start and end, and over runs
 // of consecutive doubles (docs/reliability.md recorded decreases of up to 2.4e-10 in u here).
 TEST(ArcLengthDegenerate, MonotoneWhereTheSpeedVanishes) {
@@ -139,19 +140,22 @@ TEST(ArcLengthDegenerate, MonotoneWhereTheSpeedVanishes) {
                 s.push_back(v);
         }
         std::sort(s.begin(), s.end());
+        // The promise (arc_length.hpp): never back by more than 2 roundings of u, never into an
+        // earlier segment.
         CurveParam previous{0, 0.0};
         int decreases = 0;
         for (double v : s) {
             const CurveParam p = table.param_at_distance(v);
             ASSERT_TRUE(std::isfinite(p.u)) << "s = " << v;
+            const double allowed = 2.0 * (std::nextafter(previous.u, 2.0) - previous.u);
             if (!(previous.segment < p.segment ||
-                  (previous.segment == p.segment && previous.u <= p.u))) {
+                  (previous.segment == p.segment && previous.u - allowed <= p.u))) {
                 ++decreases;
                 if (decreases <= 3)
                     ADD_FAILURE() << "not monotone at s = " << v << ": u " << previous.u << " -> "
                                   << p.u;
             }
-            previous = p;
+            if (previous.segment < p.segment || previous.u < p.u) previous = p;
         }
         EXPECT_EQ(decreases, 0);
     }
