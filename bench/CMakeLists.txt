@@ -1,4 +1,7 @@
-# Google Benchmark programs: they report, they do not assert (not registered with ctest).
+# Google Benchmark programs: they report, they do not assert. Each is registered with ctest under
+# the label "bench" (a short run, so the suite shows the figures and catches a benchmark that
+# crashes); `ctest -L bench` runs only them, `-LE bench` leaves them out. Figures for the docs come
+# from longer runs by hand (the commands are in each file's header and in docs/).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source IN LISTS bench_sources)
@@ -12,5 +15,10 @@ foreach(source IN LISTS bench_sources)
     target_link_libraries(${name} PRIVATE motion_cli)
     target_compile_definitions(${name} PRIVATE MOTIONPATH_BINARY="$<TARGET_FILE:motionpath>")
     add_dependencies(${name} motionpath)
+  endif()
+  if(MOTIONPATH_BUILD_TESTS)
+    add_test(NAME bench.${name} COMMAND ${name} --benchmark_min_time=0.05)
+    # Alone on the machine: a benchmark beside other tests measures the others.
+    set_tests_properties(bench.${name} PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 600)
   endif()
 endforeach()
