@@ -95,14 +95,16 @@ public:
             std::unique_lock lock(m_mutex);
             m_changed.wait(lock, [&] { return slot.ready_block == b; });
             lock.unlock();
-            // Once the stream fails, the rest is still drained (the workers must finish) but
-            // not written.
             if (out) out.write(slot.text.data(), static_cast<std::streamsize>(slot.text.size()));
             lock.lock();
             slot.ready_block = -1;
             slot.text.clear();
+            // Once the stream fails (a closed pipe, a full disk) the workers stop at their next
+            // block; the caller sees the failure on the stream.
+            if (!out) m_stopped = true;
             lock.unlock();
             m_changed.notify_all();
+            if (!out) break;
         }
         for (std::thread& t : threads)
             t.join();
@@ -118,6 +120,10 @@ private:
     void work(int worker) {
         std::string text;
         for (int b = worker; b < m_blocks; b += m_workers) {
+            {
+                std::lock_guard lock(m_mutex);
+                if (m_stopped) return;
+            }
             text.clear();
             const int first = b * rows_per_block;
             const int last = std::min(first + rows_per_block, m_steps + 1);
@@ -125,7 +131,8 @@ private:
             Slot& slot = slot_of(b);
             std::unique_lock lock(m_mutex);
             // Slot b % (2 workers) last held block b - 2 workers, which must be written first.
-            m_changed.wait(lock, [&] { return slot.ready_block == -1; });
+            m_changed.wait(lock, [&] { return slot.ready_block == -1 || m_stopped; });
+            if (m_stopped) return;
             slot.text.swap(text);
             slot.ready_block = b;
             lock.unlock();
@@ -140,6 +147,7 @@ private:
     std::vector<Slot> m_slots;
     std::mutex m_mutex;
     std::condition_variable m_changed;
+    bool m_stopped = false;
 };
 
 } // namespace
@@ -153,7 +161,7 @@ void write_sample_csv(const Motion& motion, int steps, std::ostream& out, int th
         return;
     }
     std::string text;
-    for (int first = 0; first <= steps; first += ParallelSampleWriter::rows_per_block) {
+    for (int first = 0; first <= steps && out; first += ParallelSampleWriter::rows_per_block) {
         text.clear();
         append_sample_rows(motion, steps, first,
                            std::min(first + ParallelSampleWriter::rows_per_block, steps + 1), text);

@@ -142,6 +142,39 @@ TEST(SampleCsv, RowsAreTheStepperSamplesForAnyThreadCount) {
     }
 }
 
+// A stream that fails after `limit` bytes, like a pipe whose reader went away.
+class FailingBuffer : public std::streambuf {
+public:
+    explicit FailingBuffer(std::size_t limit) : m_limit(limit) {}
+    std::size_t written = 0;
+
+protected:
+    std::streamsize xsputn(const char*, std::streamsize n) override {
+        if (written + static_cast<std::size_t>(n) > m_limit) return 0;
+        written += static_cast<std::size_t>(n);
+        return n;
+    }
+    int_type overflow(int_type c) override {
+        if (written + 1 > m_limit) return traits_type::eof();
+        ++written;
+        return traits_type::not_eof(c);
+    }
+
+private:
+    std::size_t m_limit;
+};
+
+TEST(SampleCsv, StopsWhenTheStreamFails) {
+    const Motion motion(demo_scene());
+    for (int threads : {1, 2}) {
+        FailingBuffer sink(100000);
+        std::ostream out(&sink);
+        write_sample_csv(motion, 1000000, out, threads); // returns: no worker waits forever
+        EXPECT_FALSE(out) << threads << " threads";
+        EXPECT_LE(sink.written, 100000u);
+    }
+}
+
 TEST(SampleCsv, OneStepIsTheTwoEnds) {
     const Motion motion(demo_scene());
     std::ostringstream out;
