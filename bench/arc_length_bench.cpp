@@ -254,8 +254,9 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
             i = (i + 1) & (s.size() - 1);
         }
     } else {
-        const mp::ArcLengthOptions options{
-            lookup == Lookup::exact ? mp::ArcLengthMethod::exact : mp::ArcLengthMethod::table, 0.05};
+        const mp::ArcLengthOptions options{lookup == Lookup::exact ? mp::ArcLengthMethod::exact
+                                                                   : mp::ArcLengthMethod::table,
+                                           0.05};
         const mp::ArcLengthTable table(curve, options);
         const std::vector<double> s = requests(table.total_length(), kind);
         std::size_t i = 0;
@@ -267,18 +268,18 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
     state.SetItemsProcessed(state.iterations());
 }
 
-#define MP_ISSUE13_CASE(curve, spec, requests_kind)                                               \
-    void BM_##curve##_##requests_kind##_Exact(benchmark::State& state) {                         \
-        issue13_case(state, spec(), Requests::requests_kind, Lookup::exact);                      \
-    }                                                                                             \
-    void BM_##curve##_##requests_kind##_Table(benchmark::State& state) {                         \
-        issue13_case(state, spec(), Requests::requests_kind, Lookup::table);                      \
-    }                                                                                             \
-    void BM_##curve##_##requests_kind##_ThreeJs(benchmark::State& state) {                       \
-        issue13_case(state, spec(), Requests::requests_kind, Lookup::three_js);                   \
-    }                                                                                             \
-    BENCHMARK(BM_##curve##_##requests_kind##_Exact);                                             \
-    BENCHMARK(BM_##curve##_##requests_kind##_Table);                                             \
+#define MP_ISSUE13_CASE(curve, spec, requests_kind)                                                \
+    void BM_##curve##_##requests_kind##_Exact(benchmark::State& state) {                           \
+        issue13_case(state, spec(), Requests::requests_kind, Lookup::exact);                       \
+    }                                                                                              \
+    void BM_##curve##_##requests_kind##_Table(benchmark::State& state) {                           \
+        issue13_case(state, spec(), Requests::requests_kind, Lookup::table);                       \
+    }                                                                                              \
+    void BM_##curve##_##requests_kind##_ThreeJs(benchmark::State& state) {                         \
+        issue13_case(state, spec(), Requests::requests_kind, Lookup::three_js);                    \
+    }                                                                                              \
+    BENCHMARK(BM_##curve##_##requests_kind##_Exact);                                               \
+    BENCHMARK(BM_##curve##_##requests_kind##_Table);                                               \
     BENCHMARK(BM_##curve##_##requests_kind##_ThreeJs)
 
 MP_ISSUE13_CASE(SBezier, s_bezier_spec, random);

@@ -1,4 +1,5 @@
-// PNG files for the render command: encoded with zlib at its fastest level, written atomically so a reader never sees half a file.
+// PNG files for the render command: encoded with zlib at its fastest level, written atomically so a
+// reader never sees half a file.
 #pragma once
 
 #include <core/expected.hpp>

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <cstdint>
 #include <cassert>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <utility>
 
 #if defined(__SSE2__)

@@ -84,9 +84,9 @@ public:
     // Monotone in s to the rounding of u: for s1 < s2 the result never goes to an earlier
     // segment, nor back by more than 2 ulps of u within one (Newton's last step rounds either
     // way); next to a knot where the speed vanishes, where s pins u only loosely, the answer is
-    // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0}; zero-length segments are
-    // skipped (s at their distance lands at u = 0 of the next non-empty segment).
-    // Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
+    // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0};
+    // zero-length segments are skipped (s at their distance lands at u = 0 of the next non-empty
+    // segment). Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
     // third-order correction; degenerate intervals fall back to safeguarded Newton + bisection.
     CurveParam param_at_distance(double s) const;
     // L(U): distance from the start to `p` by this table's method (p.u clamped to [0, 1]; p.segment

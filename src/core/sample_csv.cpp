@@ -56,14 +56,12 @@ constexpr std::string_view sample_header = "t,s,u,x,y,v";
 
 // Rows first .. last - 1 of the sample table, as text appended to `text`. Row i is at
 // t = i / steps, the last exactly at 1 (MotionStepper's rule).
-void append_sample_rows(const Motion& motion, int steps, int first, int last,
-                        std::string& text) {
+void append_sample_rows(const Motion& motion, int steps, int first, int last, std::string& text) {
     char row[6 * (format_number_max_chars + 1)];
     for (int i = first; i < last; ++i) {
         const double t = i == steps ? 1.0 : static_cast<double>(i) / steps;
         const MotionSample m = motion.at(t);
-        const double values[6] = {m.t,          m.s,          m.param.global(),
-                                  m.position.x, m.position.y, m.v};
+        const double values[6] = {m.t, m.s, m.param.global(), m.position.x, m.position.y, m.v};
         char* p = row;
         for (double v : values) {
             p = format_number_to(p, v);

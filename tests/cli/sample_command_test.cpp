@@ -1,5 +1,6 @@
-// `motionpath sample` through the real binary: the CSV layout and shortest round-trip numbers, agreement with the
-// library bit for bit, the options, and the exit codes and messages of bad input and usage.
+// `motionpath sample` through the real binary: the CSV layout and shortest round-trip numbers,
+// agreement with the library bit for bit, the options, and the exit codes and messages of bad input
+// and usage.
 #include "process_support.hpp"
 
 #include "core/motion.hpp"
@@ -63,8 +64,8 @@ void expect_shortest_round_trip(const std::string& field, double x, int row) {
             mantissa.pop_back();
             --digits;
         }
-    EXPECT_LE(digits, static_cast<std::size_t>(p)) << "row " << row << ": " << field << " vs "
-                                                    << buffer;
+    EXPECT_LE(digits, static_cast<std::size_t>(p))
+        << "row " << row << ": " << field << " vs " << buffer;
 }
 
 // Every row against the library's own motion, number by number: the text must read back as the

@@ -41,8 +41,13 @@ TEST(FormatNumberTo, MatchesTheDocumentedForms) {
 }
 
 TEST(FormatNumberTo, AgreesWithFormatNumberAndRoundTrips) {
-    std::vector<double> values{5e-324, 1.5e-7, 1.2345678901234567e-7, 123456789012345678.0,
-                               12345678901234567890.0, 1e21, 266.76949439872135};
+    std::vector<double> values{5e-324,
+                               1.5e-7,
+                               1.2345678901234567e-7,
+                               123456789012345678.0,
+                               12345678901234567890.0,
+                               1e21,
+                               266.76949439872135};
     for (int k = -30; k <= 30; ++k)
         values.push_back(std::ldexp(0.7391, k) * (k % 2 == 0 ? 1.0 : -1.0));
     for (double x : values) {
