@@ -16,11 +16,23 @@ namespace {
 
 constexpr std::size_t block_size = std::size_t{1} << 16;
 
+// One CSV row at `p`: the values in the shortest round-trip form, separated by commas, then a
+// newline. Needs values.size() * (format_number_max_chars + 1) + 1 characters of room.
+char* put_row(char* p, std::span<const double> values) {
+    for (const double v : values) {
+        p = format_number_to(p, v);
+        *p++ = ',';
+    }
+    if (values.empty()) ++p;
+    p[-1] = '\n';
+    return p;
+}
+
 } // namespace
 
 CsvWriter::CsvWriter(std::ostream& out) : m_out(&out) {
     // Room for one more full row beyond a block, so a row never has to check for space mid-way.
-    m_buffer.resize(block_size + max_columns * (format_number_max_chars + 1));
+    m_buffer.resize(block_size + max_columns * (format_number_max_chars + 1) + 1);
 }
 
 CsvWriter::~CsvWriter() {
@@ -40,12 +52,7 @@ void CsvWriter::line(std::string_view text) {
 
 void CsvWriter::row(std::span<const double> values) {
     assert(values.size() <= max_columns && "CsvWriter::row: too many columns");
-    char* p = m_buffer.data() + m_used;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        p = format_number_to(p, values[i]);
-        *p++ = i + 1 < values.size() ? ',' : '\n';
-    }
-    if (values.empty()) *p++ = '\n';
+    char* const p = put_row(m_buffer.data() + m_used, values);
     m_used = static_cast<std::size_t>(p - m_buffer.data());
     if (m_used >= block_size) flush();
 }
@@ -57,17 +64,12 @@ constexpr std::string_view sample_header = "t,s,u,x,y,v";
 // Rows first .. last - 1 of the sample table, as text appended to `text`. Row i is at
 // t = i / steps, the last exactly at 1 (MotionStepper's rule).
 void append_sample_rows(const Motion& motion, int steps, int first, int last, std::string& text) {
-    char row[6 * (format_number_max_chars + 1)];
+    char row[6 * (format_number_max_chars + 1) + 1];
     for (int i = first; i < last; ++i) {
         const double t = i == steps ? 1.0 : static_cast<double>(i) / steps;
         const MotionSample m = motion.at(t);
         const double values[6] = {m.t, m.s, m.param.global(), m.position.x, m.position.y, m.v};
-        char* p = row;
-        for (double v : values) {
-            p = format_number_to(p, v);
-            *p++ = ',';
-        }
-        p[-1] = '\n';
+        char* const p = put_row(row, values);
         text.append(row, p);
     }
 }
