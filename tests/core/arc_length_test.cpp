@@ -203,6 +203,28 @@ TEST(ArcLength, InversionErrorOnRandomCurvesOfEveryKind) {
     }
 }
 
+// Issue 13's two benchmark curves (bench/arc_length_bench.cpp), exactly as benchmarked: the
+// accuracy the speed figures are quoted at, and the end point bitwise.
+TEST(ArcLength, IssueThirteenBenchmarkCurves) {
+    CurveSpec bezier;
+    bezier.kind = CurveKind::bezier;
+    bezier.points = {{0.0, 0.0}, {0.1, 1.0}, {0.9, -1.0}, {1.0, 0.0}};
+    CurveSpec catmull_rom;
+    catmull_rom.kind = CurveKind::catmull_rom;
+    catmull_rom.alpha = 0.0;
+    catmull_rom.points = {{0.0, 0.0}, {1.0, 2.0}, {2.0, -1.0}, {3.0, 1.5}, {4.0, -0.5}, {5.0, 0.0}};
+    for (const CurveSpec& spec : {bezier, catmull_rom}) {
+        SCOPED_TRACE(to_string(spec.kind));
+        const Curve curve(spec);
+        const ArcLengthTable table(curve, {});
+        EXPECT_LE(relative_length_error(curve, table), length_tolerance);
+        const InversionError e = inversion_error(curve, table, 4000, 13);
+        EXPECT_LE(e.max_error, smooth_tolerance) << "at s = " << e.at_s;
+        EXPECT_EQ(curve.position(table.param_at_distance(table.total_length())),
+                  curve.last_point());
+    }
+}
+
 TEST(ArcLength, InversionErrorForEveryCatmullRomAlpha) {
     for (double alpha : {0.0, 0.5, 1.0}) {
         const Curve curve(test::random_walk(CurveKind::catmull_rom, 24, 8, alpha));
