@@ -1,4 +1,7 @@
-# Google Benchmark programs: they report, they do not assert (not registered with ctest).
+# Google Benchmark programs: they report, they do not assert. Each is registered with ctest under
+# the label "bench" (a short run, so the suite shows the figures and catches a benchmark that
+# crashes); `ctest -L bench` runs only them, `-LE bench` leaves them out. Figures for the docs come
+# from longer runs by hand (the commands are in each file's header and in docs/).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(source IN LISTS bench_sources)
@@ -6,8 +9,17 @@ foreach(source IN LISTS bench_sources)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE motion_core benchmark::benchmark benchmark::benchmark_main
                         motionpath_warnings)
+  # The repository, for benchmarks that read assets (__FILE__ may be relative under ccache).
+  target_compile_definitions(${name} PRIVATE MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(MOTIONPATH_BUILD_APP)
     target_link_libraries(${name} PRIVATE motion_cli)
+    target_compile_definitions(${name} PRIVATE MOTIONPATH_BINARY="$<TARGET_FILE:motionpath>")
+    add_dependencies(${name} motionpath)
+  endif()
+  if(MOTIONPATH_BUILD_TESTS)
+    add_test(NAME bench.${name} COMMAND ${name} --benchmark_min_time=0.05)
+    # Alone on the machine: a benchmark beside other tests measures the others.
+    set_tests_properties(bench.${name} PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 600)
   endif()
   # The editor model (no window, no ImGui calls) lives in motion_ui.
   if(name STREQUAL "model_bench")

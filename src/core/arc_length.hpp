@@ -54,6 +54,11 @@ struct ArcLengthKnot {
     double bend = 0.0;      // -f_u / f^3, 0 where the speed vanishes
 };
 
+// The first-guess data of the exact method at local parameter u of a segment with derivative d
+// (u, inv_speed and bend set; s and inv_ds 0). Finite for every finite d (tested down to speeds
+// of 1e-300).
+ArcLengthKnot exact_knot_at(const ArcLengthDerivative& d, double u);
+
 } // namespace detail
 
 class ArcLengthTable {
@@ -76,9 +81,12 @@ public:
     double segment_start(int i) const; // distance at the start of segment i
 
     // s in absolute length units. s <= 0 -> {0, 0}; s >= L -> {n - 1, 1} exactly; NaN -> {0, 0}.
-    // Monotone in s. A zero-length curve maps everything to {0, 0}; zero-length segments are
-    // skipped (s at their distance lands at u = 0 of the next non-empty segment).
-    // Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
+    // Monotone in s to the rounding of u: for s1 < s2 the result never goes to an earlier
+    // segment, nor back by more than 2 ulps of u within one (Newton's last step rounds either
+    // way); next to a knot where the speed vanishes, where s pins u only loosely, the answer is
+    // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0};
+    // zero-length segments are skipped (s at their distance lands at u = 0 of the next non-empty
+    // segment). Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
     // third-order correction; degenerate intervals fall back to safeguarded Newton + bisection.
     CurveParam param_at_distance(double s) const;
     // L(U): distance from the start to `p` by this table's method (p.u clamped to [0, 1]; p.segment

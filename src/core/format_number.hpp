@@ -1,11 +1,12 @@
 // Numbers as text, in two forms and only these two:
 //   format_number   for files and error messages: the shortest text that reads back as the same
 //                   double ("0.3", not "0.29999999999999999"), so an error shows exactly the value
-//                   the user wrote;
+//                   the user wrote, and a file holds exactly the value computed;
 //   format_readable for the editor's read-outs (status bar, panels, plots): a fixed number of
 //                   significant digits, so nothing on screen is 17 digits long.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 namespace mp {
@@ -20,5 +21,10 @@ std::string format_number(double x);
 // to zero reads "0" (never "-0"); "inf", "-inf", "nan" when not finite. Not for files: it does
 // not round-trip.
 std::string format_readable(double x, int significant = 4);
+
+// The same text written to `out`, which must have room for format_number_max_chars; returns the
+// end of what was written (no terminating NUL). No allocation: for CSV rows (sample_csv.hpp).
+inline constexpr std::size_t format_number_max_chars = 24; // "-2.2250738585072014e-308"
+char* format_number_to(char* out, double x);
 
 } // namespace mp
