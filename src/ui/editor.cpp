@@ -6,6 +6,7 @@
 
 #include "core/format_number.hpp"
 #include "core/motion_plot.hpp"
+#include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
 
 #include <glm/common.hpp>
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 #include <string>
 #include <system_error>
 
@@ -154,17 +156,11 @@ void Editor::export_samples_csv(const std::filesystem::path& path) {
         say(error_message("Nothing to export: the scene has no valid motion"));
         return;
     }
-    // The paper's loop (steps 1-5) at 200 steps, the last sample exactly at t = 1, in the format
-    // of `motionpath sample` (header t,s,u,x,y,v; %.17g), so both exports read the same.
-    std::string csv = "t,s,u,x,y,v\n";
-    MotionStepper stepper(*m, 200);
-    char line[256];
-    while (!stepper.done()) {
-        const MotionSample s = stepper.next();
-        std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", s.t, s.s,
-                      s.param.global(), s.position.x, s.position.y, s.v);
-        csv += line;
-    }
+    // The paper's loop (steps 1-5) at 200 steps, the last sample exactly at t = 1, through the one
+    // CSV writer `motionpath sample` uses, so both exports read the same.
+    std::ostringstream out;
+    write_sample_csv(*m, 200, out);
+    const std::string csv = std::move(out).str();
     if (Status st = write_file_atomically(path, csv); !st)
         say(error_message("Export failed: " + st.error().describe()));
     else

@@ -4,6 +4,7 @@
 
 #include "ui_test_support.hpp"
 
+#include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace mp {
@@ -248,6 +250,14 @@ TEST_F(EditorTest, ExportsTheMotionAsSamplesFromFirstToLastPoint) {
     EXPECT_EQ(rows.back()[4], pts.back().y);
     for (std::size_t i = 1; i < rows.size(); ++i)
         EXPECT_GE(rows[i][1], rows[i - 1][1]) << i;
+
+    // One CSV writer: the file is, byte for byte, what `motionpath sample --steps 200` writes.
+    std::ostringstream cli;
+    ASSERT_NE(e.motion(), nullptr);
+    write_sample_csv(*e.motion(), 200, cli);
+    std::ifstream whole(dir / "samples.csv");
+    const std::string written((std::istreambuf_iterator<char>(whole)), {});
+    EXPECT_EQ(written, cli.str());
 }
 
 TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
