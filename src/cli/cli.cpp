@@ -17,6 +17,8 @@ constexpr std::array commands{
     Command{"sample", sample_command},
     Command{"info", info_command},
     Command{"render", render_command},
+    Command{"export", export_command},
+    Command{"import", import_command},
 };
 
 } // namespace
@@ -29,7 +31,7 @@ bool is_command(std::string_view name) {
 
 int run(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     if (args.empty()) {
-        err << "usage: motionpath [SCENE] | motionpath sample|info|render SCENE [options]\n";
+        err << "usage: motionpath [SCENE] | motionpath sample|info|render|export SCENE [options] | motionpath import SVG --out SCENE\n";
         return exit_bad_input;
     }
     for (const Command& c : commands) {
@@ -42,7 +44,7 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
             return exit_internal_error;
         }
     }
-    err << "motionpath: unknown command '" << args[0] << "' (expected sample, info or render)\n";
+    err << "motionpath: unknown command '" << args[0] << "' (expected sample, info, render, export or import)\n";
     return exit_bad_input;
 }
 

@@ -27,6 +27,8 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
 int sample_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int info_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int render_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int export_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+int import_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
 // The body of `sample`: the CSV header "t,s,u,x,y,v" and steps + 1 rows at t = i / steps (the last
 // exactly 1), every number as printf's %.17g. steps >= 1. Exposed for bench/sample_bench.cpp.

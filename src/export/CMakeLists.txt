@@ -1,0 +1,10 @@
+# motion_export: the motion written into other tools' formats (Lottie, CSS, SVG, After Effects
+# keys, CSV), our own evaluators of those formats (to state each export's error), and SVG path
+# import. Knows core and the renderer's GL-free view maths (ViewTransform, scene_bounds), which
+# live in motion_render today; nlohmann-json privately.
+file(GLOB motion_export_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(motion_export STATIC ${motion_export_sources})
+add_library(motionpath::export ALIAS motion_export)
+target_include_directories(motion_export PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(motion_export PUBLIC motion_core motion_render
+                      PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)
