@@ -26,5 +26,14 @@ if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME render_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/render
                        LIBS motion_render motion_offscreen LABELS gl)
   motionpath_add_suite(NAME ui_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/ui LIBS motion_ui LABELS ui)
+  motionpath_add_suite(NAME export_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/export
+                       LIBS motion_export nlohmann_json::nlohmann_json LABELS export)
+  # rlottie is the real Lottie player of the export tests; without it they report skipped.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(RLOTTIE IMPORTED_TARGET rlottie)
+  if(TARGET export_tests AND RLOTTIE_FOUND)
+    target_link_libraries(export_tests PRIVATE PkgConfig::RLOTTIE)
+    target_compile_definitions(export_tests PRIVATE MOTIONPATH_HAVE_RLOTTIE=1)
+  endif()
   add_subdirectory(e2e)
 endif()

@@ -10,7 +10,9 @@ namespace mp::exporting {
 
 namespace {
 
-using json = nlohmann::json;
+// Insertion order kept, "ty" first: rlottie's streaming parser reads an object's type before its
+// other members and ignores shapes whose "ty" comes later (nlohmann::json would sort the keys).
+using json = nlohmann::ordered_json;
 
 json fixed(json value) {
     return json{{"a", 0}, {"k", std::move(value)}};
@@ -37,7 +39,7 @@ json layer_transform(json position) {
 }
 
 json shape_layer(int index, std::string_view name, json transform, json shapes, double out_point) {
-    return json{{"ddd", 0},  {"ind", index}, {"ty", 4},          {"nm", name},
+    return json{{"ty", 4},  {"ddd", 0}, {"ind", index},          {"nm", name},
                 {"sr", 1},   {"ks", std::move(transform)},       {"ao", 0},
                 {"shapes", std::move(shapes)},                   {"ip", 0},
                 {"op", out_point}, {"st", 0}, {"bm", 0}};

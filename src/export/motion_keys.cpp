@@ -21,14 +21,15 @@ double hermite_progress(double m0, double m1, double x) {
 
 struct Fitter {
     const Motion& motion;
+    const TimingSource& timing;
     const ExportFraming& framing;
     const KeyFitOptions& options;
     MotionKeys out;
 
-    double s_at(double t) const { return motion.at(t).s; }
+    double s_at(double t) const { return timing(t).s; }
     double v_inside(double t, double toward) const {
         const double d = toward > t ? one_side : -one_side;
-        return motion.at(std::abs(toward - t) > 4.0 * one_side ? t + d : t).v;
+        return timing(std::abs(toward - t) > 4.0 * one_side ? t + d : t).v;
     }
 
     // Local u of distance fraction s on segment j (the lookup may land on a neighbour at a joint).
@@ -147,7 +148,17 @@ std::vector<double> timing_breakpoints(const TimingFunction& timing) {
 
 MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
                            std::span<const double> breakpoints, const KeyFitOptions& options) {
-    Fitter fitter{motion, framing, options, {}};
+    const TimingSource timing = [&motion](double t) {
+        const MotionSample m = motion.at(t);
+        return TimingSample{m.s, m.v, 0.0};
+    };
+    return fit_motion_keys(motion, timing, framing, breakpoints, options);
+}
+
+MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
+                           const ExportFraming& framing, std::span<const double> breakpoints,
+                           const KeyFitOptions& options) {
+    Fitter fitter{motion, timing, framing, options, {}};
     std::vector<double> cuts{0.0, 1.0};
     for (double t : breakpoints)
         if (t > 0.0 && t < 1.0) cuts.push_back(t);
@@ -158,7 +169,7 @@ MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
     std::vector<double> monotone{0.0};
     for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
         const double a = cuts[i], b = cuts[i + 1];
-        auto v = [&](double t) { return motion.at(t).v; };
+        auto v = [&](double t) { return timing(t).v; };
         double prev_t = a + (b - a) * 1e-9, prev_v = v(prev_t);
         for (int k = 1; k <= speed_samples; ++k) {
             const double t = k == speed_samples ? b - (b - a) * 1e-9 : a + (b - a) * k / speed_samples;

@@ -16,6 +16,7 @@
 
 #include <core/motion.hpp>
 
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -61,6 +62,14 @@ std::vector<double> timing_breakpoints(const TimingFunction& timing);
 // Cost: O(keys x 20) motion evaluations.
 MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
                            std::span<const double> breakpoints, const KeyFitOptions& options);
+
+// The same with the timing s(t), v(t) given separately (t normalized, s a fraction of the path
+// length); the motion supplies only the curve and its arc length. For timings the Motion does
+// not hold (tests of holds and reversals, or keyed timing before Motion carries it).
+using TimingSource = std::function<TimingSample(double t)>;
+MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
+                           const ExportFraming& framing, std::span<const double> breakpoints,
+                           const KeyFitOptions& options);
 
 // The whole curve in export pixels, one Bezier per segment (power basis converted exactly).
 BezierPath curve_in_pixels(const Curve& curve, const ExportFraming& framing);

@@ -1,0 +1,90 @@
+#include "export_test_support.hpp"
+
+#include <core/scene_json.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mp::test {
+
+Scene asset_scene(const std::string& name) {
+    const auto scene =
+        read_scene_file(std::string(MOTIONPATH_SOURCE_DIR) + "/assets/scenes/" + name + ".json");
+    EXPECT_TRUE(scene.has_value()) << (scene ? "" : scene.error().describe());
+    return scene ? *scene : Scene{};
+}
+
+std::vector<NamedScene> export_test_scenes() {
+    std::vector<NamedScene> out;
+    const std::array<std::string, 4> curves{"linear", "catmull-rom", "bezier", "hermite"};
+    const std::array<ProfileKind, 4> profiles{ProfileKind::linear, ProfileKind::sine,
+                                              ProfileKind::sine_constant, ProfileKind::trapezoid};
+    for (std::size_t c = 0; c < curves.size(); ++c)
+        for (std::size_t p = 0; p < profiles.size(); ++p) {
+            Scene s = asset_scene(curves[c]);
+            s.motion.timing.kind = profiles[p];
+            s.motion.timing.sine_constant = {0.3, 0.65};
+            s.motion.timing.trapezoid = {0.25, 0.7, 2.0 / (1.0 + 0.7 - 0.25)};
+            s.motion.duration = 2.0 + 0.5 * static_cast<double>((c + p) % 5);
+            out.push_back({curves[c] + "/" + std::string(to_string(profiles[p])), s});
+        }
+    return out;
+}
+
+TempDir::TempDir() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "motionpath-export-XXXXXX").string();
+    const char* made = ::mkdtemp(pattern.data());
+    EXPECT_NE(made, nullptr);
+    m_path = pattern;
+}
+
+TempDir::~TempDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(m_path, ec);
+}
+
+std::optional<std::string> find_program(const std::string& name) {
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "/usr/bin:/bin");
+    std::string dir;
+    while (std::getline(dirs, dir, ':')) {
+        const std::string full = dir + "/" + name;
+        if (!dir.empty() && ::access(full.c_str(), X_OK) == 0) return full;
+    }
+    return {};
+}
+
+std::string run_shell(const std::string& command, int& exit_code) {
+    std::string out;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    if (!pipe) {
+        exit_code = -1;
+        return out;
+    }
+    std::array<char, 65536> buf;
+    std::size_t n = 0;
+    while ((n = std::fread(buf.data(), 1, buf.size(), pipe)) > 0)
+        out.append(buf.data(), n);
+    const int status = ::pclose(pipe);
+    exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128;
+    return out;
+}
+
+double max_distance(const exporting::Positions& a, const exporting::Positions& b) {
+    EXPECT_EQ(a.size(), b.size());
+    double worst = 0.0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+        worst = std::max(worst, glm::length(a[i] - b[i]));
+    return worst;
+}
+
+} // namespace mp::test

@@ -1,0 +1,45 @@
+// Shared by the export tests: the test scene set, temporary directories, and running the real
+// consumers (chromium, ffmpeg) as child processes.
+#pragma once
+
+#include <core/scene.hpp>
+#include <export/format_evaluators.hpp>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mp::test {
+
+struct NamedScene {
+    std::string name;
+    Scene scene;
+};
+
+// assets/scenes/NAME.json from the source tree (asserts it reads).
+Scene asset_scene(const std::string& name);
+// Every curve kind (the four asset scenes) with every profile: 16 scenes, durations 2-4 s.
+std::vector<NamedScene> export_test_scenes();
+
+// A fresh empty directory under the system temp dir, removed by the destructor.
+class TempDir {
+public:
+    TempDir();
+    ~TempDir();
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const std::filesystem::path& path() const { return m_path; }
+
+private:
+    std::filesystem::path m_path;
+};
+
+// The program's full path when it is on PATH.
+std::optional<std::string> find_program(const std::string& name);
+// Runs `command` with /bin/sh, returns its stdout; exit_code receives the exit status.
+std::string run_shell(const std::string& command, int& exit_code);
+
+double max_distance(const exporting::Positions& a, const exporting::Positions& b);
+
+} // namespace mp::test
