@@ -34,8 +34,10 @@ struct ExportOptions {
     double fps = 60.0;
     int width = 800, height = 600;
     double tolerance = 1e-5; // key fit, fraction of the path length (motion_keys.hpp)
-    // Lottie only: longest key path piece in pixels (rlottie's arc-length approximation).
-    double lottie_max_piece_px = 48.0;
+    // Lottie only: longest key path piece in pixels. rlottie's own arc-length approximation of
+    // a key's spatial Bezier errs more on longer pieces: on the test set its ball was up to
+    // 0.7 px off with 48 px pieces, 0.2 px with 16 px and 0.05 px with 4 px (docs/export.md).
+    double lottie_max_piece_px = 16.0;
 };
 // Checks fps in (0, 1000], size 1..16384, the frame count, tolerance in (0, 0.01]. Error field
 // "--fps", "--size" or "tolerance" (the CLI's option names).
