@@ -9,6 +9,7 @@
 #include "cli.hpp"
 #include "frame_writer.hpp"
 #include "png_writer.hpp"
+#include "video_writer.hpp"
 
 #include <core/motion.hpp>
 #include <core/scene_json.hpp>
@@ -40,9 +41,12 @@ namespace fs = std::filesystem;
 constexpr std::string_view usage =
     "usage: motionpath render SCENE --out FILE.png [--t T] [--size WxH] [--plot]\n"
     "       motionpath render SCENE --out-dir DIR --fps F [--size WxH] [--plot]\n"
+    "       motionpath render SCENE --out FILE.mp4|FILE.gif [--fps F] [--size WxH] [--plot]\n"
     "  --out FILE     one frame at normalized time T (default 0) as a PNG\n"
     "  --out-dir DIR  the whole motion as DIR/frame_0000.png ..., round(duration x F) frames\n"
     "                 (at least 1), the last at t = 1; DIR is created when missing\n"
+    "  --out FILE.mp4|.gif  a video preview through ffmpeg (H.264 yuv420p, or a palette GIF):\n"
+    "                 frame n at n / F seconds (F default 30), n = 0 .. floor(duration x F)\n"
     "  --size WxH     image size in pixels, 1..8192 each (default 800x600)\n"
     "  --plot         velocity-time and distance-time plots beside the canvas (35% of the width)\n";
 
@@ -156,7 +160,10 @@ std::optional<UsageError> parse(std::span<const std::string_view> args, Options&
     if (o.out.has_value() == o.out_dir.has_value())
         return UsageError{"give exactly one of --out FILE.png or --out-dir DIR"};
     if (o.out_dir && !o.fps) return UsageError{"--out-dir needs --fps F"};
-    if (o.out && o.fps) return UsageError{"--fps is for --out-dir; --out renders one frame"};
+    const bool video = o.out && video_format_for(*o.out).has_value();
+    if (o.out && o.fps && !video)
+        return UsageError{"--fps is for --out-dir or a video; --out FILE.png renders one frame"};
+    if (video && o.t_given) return UsageError{"--t is for --out FILE.png; a video renders every t"};
     if (o.out_dir && o.t_given) return UsageError{"--t is for --out; --out-dir renders every t"};
     if (o.plot && (o.width < min_plot_width || o.height < min_plot_height))
         return UsageError{"--plot needs a size of at least " + std::to_string(min_plot_width) +
@@ -384,6 +391,49 @@ int render_sequence(const Scene& scene, const Options& o, std::ostream& err) {
     return exit_ok;
 }
 
+// A video through ffmpeg (video_writer.hpp): frame n at n / fps seconds, n = 0 .. floor(d fps).
+int render_video(const Scene& scene, const Options& o, std::ostream& err) {
+    if (auto why = check_out_file(*o.out)) {
+        err << "motionpath render: --out " << o.out->string() << ": " << *why << "\n";
+        return exit_bad_input;
+    }
+    const double fps = o.fps.value_or(30.0), d = scene.motion.duration;
+    const double exact = d * fps;
+    if (!(exact < static_cast<double>(max_frames))) {
+        err << "motionpath render: duration " << d << " s x " << fps << " fps is more than "
+            << max_frames << " frames\n";
+        return exit_bad_input;
+    }
+    const long last = std::abs(exact - std::round(exact)) <= 1e-9 ? std::lround(exact)
+                                                                   : static_cast<long>(exact);
+    auto video = VideoWriter::open(*o.out, *video_format_for(*o.out), o.width, o.height, fps);
+    if (!video) {
+        err << "motionpath render: " << video.error().describe() << "\n";
+        return exit_bad_input;
+    }
+    std::string error;
+    auto renderer = FrameRenderer::create(scene, o, error);
+    if (!renderer) {
+        err << "motionpath render: " << error << "\n";
+        return exit_internal_error;
+    }
+    std::vector<std::uint8_t> rgba;
+    for (long n = 0; n <= last; ++n) {
+        renderer->render(std::min(1.0, static_cast<double>(n) / fps / d), rgba);
+        if (Status s = (*video)->write_frame(rgba); !s) {
+            err << "motionpath render: " << s.error().describe() << "\n";
+            return exit_bad_input;
+        }
+    }
+    if (Status s = (*video)->finish(); !s) {
+        err << "motionpath render: " << s.error().describe() << "\n";
+        return exit_bad_input;
+    }
+    err << "render: wrote " << o.out->string() << " (" << (last + 1) << " frames, " << o.width
+        << "x" << o.height << ", " << fps << " fps)\n";
+    return exit_ok;
+}
+
 } // namespace
 
 int render_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -401,6 +451,7 @@ int render_command(std::span<const std::string_view> args, std::ostream& out, st
         err << "motionpath render: " << scene.error().describe() << "\n";
         return exit_bad_input;
     }
+    if (o.out && video_format_for(*o.out)) return render_video(*scene, o, err);
     return o.out ? render_one(*scene, o, err) : render_sequence(*scene, o, err);
 }
 

@@ -212,10 +212,9 @@ Expected<std::vector<SvgSubpath>> parse_path_data(std::string_view d, std::size_
         const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(command)));
         const bool relative = command != upper;
         if (paths.empty() && upper != 'M')
-            return fail(command_at, "a path must start with M or m, found '" +
-                                              std::string(1, command) + "'");
+            return fail(command_at, "a path must start with M or m, found " + quoted(command));
         if (std::string_view("MLHVCSQTAZ").find(upper) == std::string_view::npos)
-            return fail(command_at, "unknown path command '" + std::string(1, command) + "'");
+            return fail(command_at, "unknown path command " + quoted(command));
 
         auto num = [&](std::optional<double>& v) -> std::optional<Error> {
             s.skip_separator();
