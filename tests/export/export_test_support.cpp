@@ -16,6 +16,10 @@
 
 namespace mp::test {
 
+std::string source_path_of(const std::string& relative) {
+    return std::string(MOTIONPATH_SOURCE_DIR) + "/" + relative;
+}
+
 Scene asset_scene(const std::string& name) {
     const auto scene =
         read_scene_file(std::string(MOTIONPATH_SOURCE_DIR) + "/assets/scenes/" + name + ".json");

@@ -17,6 +17,8 @@ struct NamedScene {
     Scene scene;
 };
 
+// A path in the source tree (MOTIONPATH_SOURCE_DIR).
+std::string source_path_of(const std::string& relative);
 // assets/scenes/NAME.json from the source tree (asserts it reads).
 Scene asset_scene(const std::string& name);
 // Every curve kind (the four asset scenes) with every profile: 16 scenes, durations 2-4 s.
