@@ -26,6 +26,16 @@ double length_between(const Bezier& b, double w0, double w1) {
     return sum * half;
 }
 
+// Adaptive: halves an interval until the two halves agree with the whole to 1e-13 of it, so
+// near-cusps (a speed close to zero, where a fixed rule converges slowly) stay accurate.
+double adaptive_length(const Bezier& b, double w0, double w1, double whole, int depth) {
+    const double mid = 0.5 * (w0 + w1);
+    const double left = length_between(b, w0, mid), right = length_between(b, mid, w1);
+    if (depth >= 24 || std::abs(left + right - whole) <= 1e-13 * std::max(whole, 1e-300))
+        return left + right;
+    return adaptive_length(b, w0, mid, left, depth + 1) + adaptive_length(b, mid, w1, right, depth + 1);
+}
+
 } // namespace
 
 glm::dvec2 Bezier::position(double w) const {
@@ -45,7 +55,8 @@ double arc_length(const Bezier& b, double w) {
     for (int k = 0; k < length_intervals; ++k) {
         const double a = k * step;
         if (a >= w) break;
-        sum += length_between(b, a, std::min(a + step, w));
+        const double e = std::min(a + step, w);
+        sum += adaptive_length(b, a, e, length_between(b, a, e), 0);
     }
     return sum;
 }

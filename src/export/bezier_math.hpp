@@ -16,8 +16,8 @@ struct Bezier {
     glm::dvec2 derivative(double w) const; // dB/dw
 };
 
-// Arc length of b over [0, w], w in [0, 1]. 16 sub-intervals of an 8-point Gauss-Legendre rule:
-// relative error below 1e-12 for curves without a cusp (a cusp costs accuracy, not correctness).
+// Arc length of b over [0, w], w in [0, 1]: 16 sub-intervals of an 8-point Gauss-Legendre rule,
+// each halved until its halves agree to 1e-13 of it (near-cusps included).
 double arc_length(const Bezier& b, double w = 1.0);
 // The w in [0, 1] where arc_length(b, w) = f arc_length(b) (f clamped to [0, 1]); a zero-length
 // curve gives w = f. Bisection safeguarded Newton, to 1e-13 of the length.
