@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mp::exporting {
 
@@ -21,6 +22,7 @@ double hermite_progress(double m0, double m1, double x) {
 
 struct Fitter {
     const Motion& motion;
+    const ArcLengthTable& exact; // true arc length (the motion's own when it is exact)
     const TimingSource& timing;
     const ExportFraming& framing;
     const KeyFitOptions& options;
@@ -36,7 +38,7 @@ struct Fitter {
     double local_u(double s, int j) const {
         const int n = motion.curve().segment_count();
         const CurveParam p = s >= 1.0 ? CurveParam{n - 1, 1.0}
-                                      : motion.arc_length().param_at_distance(s * motion.length());
+                                      : exact.param_at_distance(s * exact.total_length());
         if (p.segment == j) return p.u;
         return p.segment < j ? 0.0 : 1.0;
     }
@@ -55,7 +57,7 @@ struct Fitter {
         }
         const double mid = 0.5 * (s0 + s1);
         k.segment = mid >= 1.0 ? curve.segment_count() - 1
-                               : motion.arc_length().param_at_distance(mid * motion.length()).segment;
+                               : exact.param_at_distance(mid * exact.total_length()).segment;
         const CubicSegment& seg = curve.segment(k.segment);
         const double u0 = local_u(s0, k.segment), u1 = local_u(s1, k.segment);
         const double h = u1 - u0;
@@ -88,7 +90,7 @@ struct Fitter {
             bool ok = m0 >= -1e-12 && m1 >= -1e-12 && m0 <= options.max_slope &&
                       m1 <= options.max_slope;
             if (options.max_piece_px > 0.0 &&
-                framing.length_to_pixels(std::abs(ds) * motion.length()) > options.max_piece_px)
+                framing.length_to_pixels(std::abs(ds) * exact.total_length()) > options.max_piece_px)
                 ok = false;
             for (int i = 1; ok && i <= check_points; ++i) {
                 const double x = i / (check_points + 1.0);
@@ -148,9 +150,25 @@ std::vector<double> timing_breakpoints(const TimingFunction& timing) {
 
 MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
                            std::span<const double> breakpoints, const KeyFitOptions& options) {
-    const TimingSource timing = [&motion](double t) {
-        const MotionSample m = motion.at(t);
-        return TimingSample{m.s, m.v, 0.0};
+    if (motion.arc_length().options().method == ArcLengthMethod::exact) {
+        const TimingSource timing = [&motion](double t) {
+            const MotionSample m = motion.at(t);
+            return TimingSample{m.s, m.v, 0.0};
+        };
+        return fit_motion_keys(motion, timing, framing, breakpoints, options);
+    }
+    // The paper's chord table places the ball at P(U_table(s L)), which is not at the fraction
+    // s of the true length; the formats move by true arc length, so fit what the ball does: the
+    // true-length fraction sigma(t) of the core's position, its speed by a one-sided difference.
+    const ArcLengthTable exact(motion.curve(), {});
+    const double length = exact.total_length();
+    auto sigma = [&motion, &exact, length](double t) {
+        return length > 0.0 ? exact.distance_at_param(motion.at(t).param) / length : 0.0;
+    };
+    const TimingSource timing = [sigma](double t) {
+        constexpr double h = 1e-7;
+        const double a = t + h <= 1.0 ? t : t - h;
+        return TimingSample{sigma(t), (sigma(a + h) - sigma(a)) / h, 0.0};
     };
     return fit_motion_keys(motion, timing, framing, breakpoints, options);
 }
@@ -158,7 +176,11 @@ MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
 MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
                            const ExportFraming& framing, std::span<const double> breakpoints,
                            const KeyFitOptions& options) {
-    Fitter fitter{motion, timing, framing, options, {}};
+    std::optional<ArcLengthTable> own;
+    if (motion.arc_length().options().method != ArcLengthMethod::exact)
+        own.emplace(motion.curve(), ArcLengthOptions{});
+    const ArcLengthTable& exact = own ? *own : motion.arc_length();
+    Fitter fitter{motion, exact, timing, framing, options, {}};
     std::vector<double> cuts{0.0, 1.0};
     for (double t : breakpoints)
         if (t > 0.0 && t < 1.0) cuts.push_back(t);
@@ -185,8 +207,8 @@ MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
     }
 
     // Where s crosses a joint of the curve: each key's path is a piece of one segment.
-    const ArcLengthTable& table = motion.arc_length();
-    const double length = motion.length();
+    const ArcLengthTable& table = exact;
+    const double length = exact.total_length();
     std::vector<double> joints;
     if (length > 0.0)
         for (int j = 1; j < table.segment_count(); ++j)

@@ -58,13 +58,16 @@ std::vector<double> timing_breakpoints(const TimingFunction& timing);
 
 // Cuts [0, 1] at the breakpoints, where the speed changes sign, and where s(t) crosses a joint
 // of the curve's segments, then fits each interval as above. Uses only motion.at(t) (s and v),
-// the curve's segments and the arc-length table, so any timing the motion holds works.
+// the curve's segments and the arc-length table, so any timing the motion holds works. Key
+// distances are fractions of the true arc length: a motion on the paper's chord table
+// (ArcLengthMethod::table) is fitted by where its ball really is, the true-length fraction of
+// P(U_table(s L)), so the export follows the core's positions whatever the method.
 // Cost: O(keys x 20) motion evaluations.
 MotionKeys fit_motion_keys(const Motion& motion, const ExportFraming& framing,
                            std::span<const double> breakpoints, const KeyFitOptions& options);
 
-// The same with the timing s(t), v(t) given separately (t normalized, s a fraction of the path
-// length); the motion supplies only the curve and its arc length. For timings the Motion does
+// The same with the timing s(t), v(t) given separately (t normalized, s a fraction of the true
+// path length); the motion supplies only the curve. For timings the Motion does
 // not hold (tests of holds and reversals, or keyed timing before Motion carries it).
 using TimingSource = std::function<TimingSample(double t)>;
 MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
