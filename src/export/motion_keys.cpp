@@ -181,6 +181,13 @@ MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
         own.emplace(motion.curve(), ArcLengthOptions{});
     const ArcLengthTable& exact = own ? *own : motion.arc_length();
     Fitter fitter{motion, exact, timing, framing, options, {}};
+    if (!(exact.total_length() > 0.0)) { // no path to move along: one hold on the first point
+        MotionKey k = fitter.make_key(0.0, 1.0, 0.0, 0.0);
+        k.hold = true;
+        k.slope0 = k.slope1 = 0.0;
+        fitter.out.keys.push_back(k);
+        return std::move(fitter.out);
+    }
     std::vector<double> cuts{0.0, 1.0};
     for (double t : breakpoints)
         if (t > 0.0 && t < 1.0) cuts.push_back(t);
