@@ -32,8 +32,9 @@ constexpr std::string_view usage =
 Expected<std::pair<int, int>> parse_size(std::string_view text) {
     const std::size_t x = text.find_first_of("xX");
     if (x == std::string_view::npos)
-        return Error{"", "--size", "expected WIDTHxHEIGHT in pixels (e.g. 800x600), got '" +
-                                       std::string(text) + "'"};
+        return Error{"", "--size",
+                     "expected WIDTHxHEIGHT in pixels (e.g. 800x600), got '" + std::string(text) +
+                         "'"};
     const auto w = parse_integer("--size", text.substr(0, x), 1, exporting::max_export_size);
     if (!w) return w.error();
     const auto h = parse_integer("--size", text.substr(x + 1), 1, exporting::max_export_size);
@@ -58,12 +59,15 @@ int export_command(std::span<const std::string_view> args, std::ostream& out, st
     exporting::ExportOptions o;
     const auto format_text = parsed->value("--format");
     if (!format_text)
-        return usage_error(err, "export", Error{"", "--format", "missing (lottie, css, svg, ae-keys or csv)"}, usage);
+        return usage_error(err, "export",
+                           Error{"", "--format", "missing (lottie, css, svg, ae-keys or csv)"},
+                           usage);
     const auto format = exporting::export_format_from_string(*format_text);
     if (!format)
         return usage_error(err, "export",
-                           Error{"", "--format", "unknown format '" + std::string(*format_text) +
-                                                     "' (expected lottie, css, svg, ae-keys or csv)"},
+                           Error{"", "--format",
+                                 "unknown format '" + std::string(*format_text) +
+                                     "' (expected lottie, css, svg, ae-keys or csv)"},
                            usage);
     o.format = *format;
     const auto out_path = parsed->value("--out");

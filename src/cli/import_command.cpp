@@ -34,10 +34,11 @@ int import_command(std::span<const std::string_view> args, std::ostream& out, st
         return exit_ok;
     }
     if (parsed->positional.size() != 1)
-        return usage_error(err, "import",
-                           Error{"", "", parsed->positional.empty() ? "missing SVGFILE"
-                                                                    : "only one SVGFILE is read"},
-                           usage);
+        return usage_error(
+            err, "import",
+            Error{"", "",
+                  parsed->positional.empty() ? "missing SVGFILE" : "only one SVGFILE is read"},
+            usage);
     const auto out_path = parsed->value("--out");
     if (!out_path) return usage_error(err, "import", Error{"", "--out", "missing"}, usage);
     const Expected<Scene> scene =

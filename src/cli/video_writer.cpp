@@ -33,8 +33,10 @@ std::optional<std::string> find_on_path(const std::string& name) {
 std::string shell_quote(const std::string& s) {
     std::string q = "'";
     for (char c : s) {
-        if (c == '\'') q += "'\\''";
-        else q += c;
+        if (c == '\'')
+            q += "'\\''";
+        else
+            q += c;
     }
     q += '\'';
     return q;
@@ -72,7 +74,8 @@ Expected<std::unique_ptr<VideoWriter>> VideoWriter::open(const fs::path& out, Vi
     std::unique_ptr<VideoWriter> w(new VideoWriter());
     w->m_out = out;
     const fs::path dir = out.has_parent_path() ? out.parent_path() : fs::path(".");
-    w->m_temp = dir / (std::string(".") + out.filename().string() + ".tmp-" + std::to_string(::getpid()));
+    w->m_temp =
+        dir / (std::string(".") + out.filename().string() + ".tmp-" + std::to_string(::getpid()));
     w->m_frame_bytes = static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4;
     char rate[64];
     std::snprintf(rate, sizeof rate, "%.17g", fps);
@@ -84,8 +87,9 @@ Expected<std::unique_ptr<VideoWriter>> VideoWriter::open(const fs::path& out, Vi
         cmd += " -vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -preset veryfast -crf 18"
                " -pix_fmt yuv420p -movflags +faststart -f mp4 ";
     else
-        cmd += " -vf 'split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a'"
-               " -f gif ";
+        cmd +=
+            " -vf 'split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a'"
+            " -f gif ";
     cmd += shell_quote(w->m_temp.string());
     w->m_pipe = ::popen(cmd.c_str(), "w");
     if (!w->m_pipe)
@@ -108,8 +112,9 @@ void VideoWriter::abandon() {
 Status VideoWriter::write_frame(std::span<const std::uint8_t> rgba) {
     if (!m_pipe) return Error{m_out.string(), "", "the video stream is closed"};
     if (rgba.size() != m_frame_bytes)
-        return Error{m_out.string(), "", "frame of " + std::to_string(rgba.size()) +
-                                             " bytes, expected " + std::to_string(m_frame_bytes)};
+        return Error{m_out.string(), "",
+                     "frame of " + std::to_string(rgba.size()) + " bytes, expected " +
+                         std::to_string(m_frame_bytes)};
     IgnoreSigpipe guard;
     if (std::fwrite(rgba.data(), 1, rgba.size(), m_pipe) != rgba.size()) {
         abandon();
@@ -126,14 +131,15 @@ Status VideoWriter::finish() {
     std::error_code ec;
     if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
         fs::remove(m_temp, ec);
-        return Error{m_out.string(), "", "ffmpeg failed to encode the video (exit status " +
-                                             std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                                             ")"};
+        return Error{m_out.string(), "",
+                     "ffmpeg failed to encode the video (exit status " +
+                         std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")"};
     }
     fs::rename(m_temp, m_out, ec);
     if (ec) {
         fs::remove(m_temp, ec);
-        return Error{m_out.string(), "", "cannot rename the encoded video into place: " + ec.message()};
+        return Error{m_out.string(), "",
+                     "cannot rename the encoded video into place: " + ec.message()};
     }
     return Status::ok();
 }

@@ -24,9 +24,8 @@ class VideoWriter {
 public:
     // Finds ffmpeg on PATH ("ffmpeg not found: install the Debian package ffmpeg" otherwise) and
     // starts it. width, height >= 1; fps > 0. Errors name the output file.
-    static Expected<std::unique_ptr<VideoWriter>> open(const std::filesystem::path& out,
-                                                       VideoFormat format, int width,
-                                                       int height, double fps);
+    static Expected<std::unique_ptr<VideoWriter>>
+    open(const std::filesystem::path& out, VideoFormat format, int width, int height, double fps);
     ~VideoWriter(); // without finish(): stops ffmpeg and removes the temporary file
     VideoWriter(const VideoWriter&) = delete;
     VideoWriter& operator=(const VideoWriter&) = delete;

@@ -33,7 +33,8 @@ double adaptive_length(const Bezier& b, double w0, double w1, double whole, int 
     const double left = length_between(b, w0, mid), right = length_between(b, mid, w1);
     if (depth >= 24 || std::abs(left + right - whole) <= 1e-13 * std::max(whole, 1e-300))
         return left + right;
-    return adaptive_length(b, w0, mid, left, depth + 1) + adaptive_length(b, mid, w1, right, depth + 1);
+    return adaptive_length(b, w0, mid, left, depth + 1) +
+           adaptive_length(b, mid, w1, right, depth + 1);
 }
 
 } // namespace
@@ -70,7 +71,10 @@ double param_at_length_fraction(const Bezier& b, double f) {
     for (int i = 0; i < 100; ++i) {
         const double g = arc_length(b, w) - target;
         if (std::abs(g) <= 1e-13 * total) break;
-        if (g > 0.0) hi = w; else lo = w;
+        if (g > 0.0)
+            hi = w;
+        else
+            lo = w;
         const double d = speed(b, w);
         double next = d > 0.0 ? w - g / d : 0.5 * (lo + hi);
         if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
@@ -113,7 +117,10 @@ double cubic_bezier_ease(double x1, double y1, double x2, double y2, double x) {
     for (int i = 0; i < 200 && hi - lo > 1e-16; ++i) {
         const double g = bez(x1, x2, w) - x;
         if (std::abs(g) <= 1e-15) break;
-        if (g > 0.0) hi = w; else lo = w;
+        if (g > 0.0)
+            hi = w;
+        else
+            lo = w;
         w = 0.5 * (lo + hi);
     }
     return bez(y1, y2, w);

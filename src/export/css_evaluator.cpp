@@ -88,7 +88,8 @@ Expected<Positions> evaluate_css_page(std::string_view html, std::span<const dou
         const auto offset = selector == "from" ? 0.0
                             : selector == "to" ? 100.0
                                                : leading_number(selector, "%").value_or(NAN);
-        if (!std::isfinite(offset)) return css_error("@keyframes", "bad keyframe selector '" + std::string(selector) + "'");
+        if (!std::isfinite(offset))
+            return css_error("@keyframes", "bad keyframe selector '" + std::string(selector) + "'");
         k.offset = offset / 100.0;
         bool have_distance = false;
         std::string_view body = html.substr(open + 1, close - open - 1);
@@ -98,29 +99,39 @@ Expected<Positions> evaluate_css_page(std::string_view html, std::span<const dou
             body = semi == std::string_view::npos ? std::string_view() : body.substr(semi + 1);
             if (decl.empty()) continue;
             const std::size_t colon = decl.find(':');
-            if (colon == std::string_view::npos) return css_error("@keyframes", "bad declaration '" + std::string(decl) + "'");
+            if (colon == std::string_view::npos)
+                return css_error("@keyframes", "bad declaration '" + std::string(decl) + "'");
             const std::string_view name = trim(decl.substr(0, colon));
             const std::string_view value = trim(decl.substr(colon + 1));
             if (name == "offset-distance") {
                 const auto d = leading_number(value, "%");
-                if (!d) return css_error("offset-distance", "expected a percentage, got '" + std::string(value) + "'");
+                if (!d)
+                    return css_error("offset-distance",
+                                     "expected a percentage, got '" + std::string(value) + "'");
                 k.distance = *d / 100.0;
                 have_distance = true;
             } else if (name == "animation-timing-function") {
                 if (value == "linear") continue;
                 if (value.substr(0, 13) != "cubic-bezier(" || value.back() != ')')
-                    return css_error("animation-timing-function", "unsupported '" + std::string(value) + "'");
+                    return css_error("animation-timing-function",
+                                     "unsupported '" + std::string(value) + "'");
                 std::string_view args = value.substr(13, value.size() - 14);
                 double c[4];
                 for (int i = 0; i < 4; ++i) {
                     const std::size_t comma = args.find(',');
                     const auto v = leading_number(args.substr(0, comma), "");
-                    if (!v) return css_error("animation-timing-function", "bad cubic-bezier '" + std::string(value) + "'");
+                    if (!v)
+                        return css_error("animation-timing-function",
+                                         "bad cubic-bezier '" + std::string(value) + "'");
                     c[i] = *v;
-                    args = comma == std::string_view::npos ? std::string_view() : args.substr(comma + 1);
+                    args = comma == std::string_view::npos ? std::string_view()
+                                                           : args.substr(comma + 1);
                 }
                 k.linear = false;
-                k.x1 = c[0]; k.y1 = c[1]; k.x2 = c[2]; k.y2 = c[3];
+                k.x1 = c[0];
+                k.y1 = c[1];
+                k.x2 = c[2];
+                k.y2 = c[3];
             }
         }
         if (!have_distance) return css_error("@keyframes", "a keyframe without offset-distance");
@@ -138,8 +149,9 @@ Expected<Positions> evaluate_css_page(std::string_view html, std::span<const dou
         if (g >= frames.back().offset) {
             distance = frames.back().distance;
         } else if (g > frames.front().offset) {
-            const auto next = std::upper_bound(frames.begin(), frames.end(), g,
-                                               [](double x, const Keyframe& k) { return x < k.offset; });
+            const auto next =
+                std::upper_bound(frames.begin(), frames.end(), g,
+                                 [](double x, const Keyframe& k) { return x < k.offset; });
             const Keyframe& a = *(next - 1);
             const Keyframe& b = *next;
             const double x = (g - a.offset) / (b.offset - a.offset);

@@ -40,17 +40,18 @@ std::string write_css_page(const ExportInput& in) {
     std::string page;
     page += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
     page += "<title>motionpath export</title>\n<style>\n";
-    page += "html, body { margin: 0; padding: 0; background: " + rgb(in.style.background_rgb) +
-            "; }\n";
+    page +=
+        "html, body { margin: 0; padding: 0; background: " + rgb(in.style.background_rgb) + "; }\n";
     page += "#stage { position: relative; width: " + w + "px; height: " + h +
             "px; overflow: hidden; }\n";
     page += "#stage > svg { position: absolute; left: 0; top: 0; }\n";
     page += "#ball {\n  position: absolute; left: 0; top: 0;\n  width: " + number_text(2 * r) +
-            "px; height: " + number_text(2 * r) + "px; border-radius: 50%;\n  background: " +
-            rgb(in.style.ball_rgb) + ";\n";
+            "px; height: " + number_text(2 * r) +
+            "px; border-radius: 50%;\n  background: " + rgb(in.style.ball_rgb) + ";\n";
     page += "  offset-path: path(\"" + d + "\");\n";
     page += "  offset-anchor: 50% 50%; offset-rotate: 0deg; offset-distance: 0%;\n";
-    page += "  animation: motionpath " + number_text(f.duration) + "s linear 0s 1 normal both;\n}\n";
+    page +=
+        "  animation: motionpath " + number_text(f.duration) + "s linear 0s 1 normal both;\n}\n";
     page += "@keyframes motionpath {\n" + keyframes + "}\n";
     page += "</style>\n</head>\n<body>\n<div id=\"stage\">\n";
     page += "<svg width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h +

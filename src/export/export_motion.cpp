@@ -15,11 +15,16 @@ namespace mp::exporting {
 
 std::string_view to_string(ExportFormat f) {
     switch (f) {
-    case ExportFormat::lottie: return "lottie";
-    case ExportFormat::css: return "css";
-    case ExportFormat::svg: return "svg";
-    case ExportFormat::ae_keys: return "ae-keys";
-    case ExportFormat::csv: return "csv";
+    case ExportFormat::lottie:
+        return "lottie";
+    case ExportFormat::css:
+        return "css";
+    case ExportFormat::svg:
+        return "svg";
+    case ExportFormat::ae_keys:
+        return "ae-keys";
+    case ExportFormat::csv:
+        return "csv";
     }
     return "lottie";
 }
@@ -33,26 +38,33 @@ std::optional<ExportFormat> export_format_from_string(std::string_view name) {
 
 std::string_view default_extension(ExportFormat f) {
     switch (f) {
-    case ExportFormat::lottie: return ".json";
-    case ExportFormat::css: return ".html";
-    case ExportFormat::svg: return ".svg";
-    case ExportFormat::ae_keys: return ".txt";
-    case ExportFormat::csv: return ".csv";
+    case ExportFormat::lottie:
+        return ".json";
+    case ExportFormat::css:
+        return ".html";
+    case ExportFormat::svg:
+        return ".svg";
+    case ExportFormat::ae_keys:
+        return ".txt";
+    case ExportFormat::csv:
+        return ".csv";
     }
     return ".json";
 }
 
 Status validate(const ExportOptions& o, double duration) {
     if (!(o.fps > 0.0 && o.fps <= max_export_fps))
-        return Error{"", "--fps", "frames per second must be in (0, 1000], got " + format_number(o.fps)};
+        return Error{"", "--fps",
+                     "frames per second must be in (0, 1000], got " + format_number(o.fps)};
     if (o.width < 1 || o.height < 1 || o.width > max_export_size || o.height > max_export_size)
-        return Error{"", "--size", "width and height must be between 1 and " +
-                                       std::to_string(max_export_size) + " pixels, got " +
-                                       std::to_string(o.width) + "x" + std::to_string(o.height)};
+        return Error{"", "--size",
+                     "width and height must be between 1 and " + std::to_string(max_export_size) +
+                         " pixels, got " + std::to_string(o.width) + "x" +
+                         std::to_string(o.height)};
     if (!(duration * o.fps < static_cast<double>(max_export_frames)))
-        return Error{"", "--fps", "duration " + format_number(duration) + " s x " +
-                                      format_number(o.fps) + " fps is more than " +
-                                      std::to_string(max_export_frames) + " frames"};
+        return Error{"", "--fps",
+                     "duration " + format_number(duration) + " s x " + format_number(o.fps) +
+                         " fps is more than " + std::to_string(max_export_frames) + " frames"};
     if (!(o.tolerance > 0.0 && o.tolerance <= 0.01))
         return Error{"", "tolerance", "must be in (0, 0.01], got " + format_number(o.tolerance)};
     return Status::ok();
@@ -119,9 +131,10 @@ Expected<ExportResult> export_motion(const Scene& scene, const ExportOptions& op
     }
     if (!played) return played.error();
     if (played->size() != reference.size())
-        return Error{"", "", "our " + std::string(to_string(options.format)) +
-                                 " evaluator read " + std::to_string(played->size()) +
-                                 " frames, expected " + std::to_string(reference.size())};
+        return Error{"", "",
+                     "our " + std::string(to_string(options.format)) + " evaluator read " +
+                         std::to_string(played->size()) + " frames, expected " +
+                         std::to_string(reference.size())};
     for (std::size_t n = 0; n < reference.size(); ++n)
         r.max_error_px = std::max(r.max_error_px, glm::length((*played)[n] - reference[n]));
     r.max_error_fraction = r.path_length_px > 0.0 ? r.max_error_px / r.path_length_px : 0.0;

@@ -44,10 +44,10 @@ struct ExportOptions {
 Status validate(const ExportOptions& o, double duration);
 
 struct ExportResult {
-    std::string text;          // the file contents
-    long frames = 0;           // frames 0 .. frames - 1
-    std::size_t keys = 0;      // key intervals (keyed formats), frames otherwise
-    double max_error_px = 0.0; // our evaluator of the file against the core, over all frames
+    std::string text;                // the file contents
+    long frames = 0;                 // frames 0 .. frames - 1
+    std::size_t keys = 0;            // key intervals (keyed formats), frames otherwise
+    double max_error_px = 0.0;       // our evaluator of the file against the core, over all frames
     double max_error_fraction = 0.0; // the same over the path length in pixels (0 when no length)
     double path_length_px = 0.0;
     // "lottie: 181 frames, 12 keys, max position error 3.1e-05 px (4.2e-08 of the path length)"

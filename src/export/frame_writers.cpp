@@ -28,7 +28,8 @@ std::string write_ae_keys(const ExportInput& in) {
     text += "Transform\tPosition\n\tFrame\tX pixels\tY pixels\tZ pixels\t\n";
     for (std::size_t n = 0; n < in.frame_positions.size(); ++n) {
         const glm::dvec2 p = in.frame_positions[n];
-        text += std::string("\t") + std::to_string(n) + "\t" + g17(p.x) + "\t" + g17(p.y) + "\t0\t\n";
+        text +=
+            std::string("\t") + std::to_string(n) + "\t" + g17(p.x) + "\t" + g17(p.y) + "\t0\t\n";
     }
     text += "\n\nEnd of Keyframe Data\n";
     return text;

@@ -23,11 +23,9 @@ json colour(glm::dvec3 rgb) {
 }
 
 json group_transform() {
-    return json{{"ty", "tr"},           {"nm", "Transform"},
-                {"p", fixed({0, 0})},   {"a", fixed({0, 0})},
-                {"s", fixed({100, 100})}, {"r", fixed(0)},
-                {"o", fixed(100)},      {"sk", fixed(0)},
-                {"sa", fixed(0)}};
+    return json{{"ty", "tr"},         {"nm", "Transform"},      {"p", fixed({0, 0})},
+                {"a", fixed({0, 0})}, {"s", fixed({100, 100})}, {"r", fixed(0)},
+                {"o", fixed(100)},    {"sk", fixed(0)},         {"sa", fixed(0)}};
 }
 
 json layer_transform(json position) {
@@ -39,10 +37,12 @@ json layer_transform(json position) {
 }
 
 json shape_layer(int index, std::string_view name, json transform, json shapes, double out_point) {
-    return json{{"ty", 4},  {"ddd", 0}, {"ind", index},          {"nm", name},
-                {"sr", 1},   {"ks", std::move(transform)},       {"ao", 0},
-                {"shapes", std::move(shapes)},                   {"ip", 0},
-                {"op", out_point}, {"st", 0}, {"bm", 0}};
+    return json{{"ty", 4},      {"ddd", 0},
+                {"ind", index}, {"nm", name},
+                {"sr", 1},      {"ks", std::move(transform)},
+                {"ao", 0},      {"shapes", std::move(shapes)},
+                {"ip", 0},      {"op", out_point},
+                {"st", 0},      {"bm", 0}};
 }
 
 json xy(glm::dvec2 p) {
@@ -75,14 +75,20 @@ std::string write_lottie(const ExportInput& in) {
     }
 
     const double diameter = 2.0 * in.style.ball_radius_px;
-    json ball_shapes = json::array({json{
-        {"ty", "gr"},
-        {"nm", "ball"},
-        {"it", json::array({json{{"ty", "el"}, {"nm", "circle"}, {"d", 1},
-                                 {"s", fixed({diameter, diameter})}, {"p", fixed({0, 0})}},
-                            json{{"ty", "fl"}, {"nm", "fill"}, {"c", fixed(colour(in.style.ball_rgb))},
-                                 {"o", fixed(100)}, {"r", 1}},
-                            group_transform()})}}});
+    json ball_shapes =
+        json::array({json{{"ty", "gr"},
+                          {"nm", "ball"},
+                          {"it", json::array({json{{"ty", "el"},
+                                                   {"nm", "circle"},
+                                                   {"d", 1},
+                                                   {"s", fixed({diameter, diameter})},
+                                                   {"p", fixed({0, 0})}},
+                                              json{{"ty", "fl"},
+                                                   {"nm", "fill"},
+                                                   {"c", fixed(colour(in.style.ball_rgb))},
+                                                   {"o", fixed(100)},
+                                                   {"r", 1}},
+                                              group_transform()})}}});
 
     json vertices = json::array(), in_tangents = json::array(), out_tangents = json::array();
     const auto& pieces = in.curve.pieces;
@@ -93,26 +99,28 @@ std::string write_lottie(const ExportInput& in) {
         in_tangents.push_back(xy(i > 0 ? pieces[i - 1].p2 - v : glm::dvec2(0.0)));
         out_tangents.push_back(xy(i < pieces.size() ? pieces[i].p1 - v : glm::dvec2(0.0)));
     }
-    json path_shapes = json::array({json{
-        {"ty", "gr"},
-        {"nm", "path"},
-        {"it", json::array({json{{"ty", "sh"}, {"nm", "curve"}, {"d", 1},
-                                 {"ks", fixed(json{{"c", false}, {"v", vertices},
-                                                   {"i", in_tangents}, {"o", out_tangents}})}},
-                            json{{"ty", "st"}, {"nm", "stroke"}, {"c", fixed(colour(in.style.curve_rgb))},
-                                 {"o", fixed(100)}, {"w", fixed(in.style.curve_width_px)},
-                                 {"lc", 2}, {"lj", 2}},
-                            group_transform()})}}});
+    json path_shapes = json::array(
+        {json{{"ty", "gr"},
+              {"nm", "path"},
+              {"it", json::array({json{{"ty", "sh"},
+                                       {"nm", "curve"},
+                                       {"d", 1},
+                                       {"ks", fixed(json{{"c", false},
+                                                         {"v", vertices},
+                                                         {"i", in_tangents},
+                                                         {"o", out_tangents}})}},
+                                  json{{"ty", "st"},
+                                       {"nm", "stroke"},
+                                       {"c", fixed(colour(in.style.curve_rgb))},
+                                       {"o", fixed(100)},
+                                       {"w", fixed(in.style.curve_width_px)},
+                                       {"lc", 2},
+                                       {"lj", 2}},
+                                  group_transform()})}}});
 
-    json root{{"v", "5.7.4"},
-              {"nm", "motionpath"},
-              {"fr", f.fps},
-              {"ip", 0},
-              {"op", out_point},
-              {"w", f.width},
-              {"h", f.height},
-              {"ddd", 0},
-              {"assets", json::array()}};
+    json root{{"v", "5.7.4"},  {"nm", "motionpath"}, {"fr", f.fps},
+              {"ip", 0},       {"op", out_point},    {"w", f.width},
+              {"h", f.height}, {"ddd", 0},           {"assets", json::array()}};
     // The first layer is drawn on top: the ball over the path.
     root["layers"] = json::array(
         {shape_layer(1, "ball", layer_transform(json{{"a", 1}, {"k", keys}}), ball_shapes,

@@ -37,8 +37,8 @@ struct Fitter {
     // Local u of distance fraction s on segment j (the lookup may land on a neighbour at a joint).
     double local_u(double s, int j) const {
         const int n = motion.curve().segment_count();
-        const CurveParam p = s >= 1.0 ? CurveParam{n - 1, 1.0}
-                                      : exact.param_at_distance(s * exact.total_length());
+        const CurveParam p =
+            s >= 1.0 ? CurveParam{n - 1, 1.0} : exact.param_at_distance(s * exact.total_length());
         if (p.segment == j) return p.u;
         return p.segment < j ? 0.0 : 1.0;
     }
@@ -75,8 +75,7 @@ struct Fitter {
         double worst = 0.0;
         if (std::abs(ds) <= 1e-13) {
             for (int i = 1; i <= check_points; ++i)
-                worst = std::max(worst,
-                                 std::abs(s_at(t0 + dt * i / (check_points + 1.0)) - s0));
+                worst = std::max(worst, std::abs(s_at(t0 + dt * i / (check_points + 1.0)) - s0));
             if (worst <= options.tolerance || last_chance) {
                 MotionKey k = make_key(t0, t1, s0, s0);
                 k.hold = true;
@@ -87,10 +86,11 @@ struct Fitter {
             }
         } else {
             const double m0 = v_inside(t0, t1) * dt / ds, m1 = v_inside(t1, t0) * dt / ds;
-            bool ok = m0 >= -1e-12 && m1 >= -1e-12 && m0 <= options.max_slope &&
-                      m1 <= options.max_slope;
+            bool ok =
+                m0 >= -1e-12 && m1 >= -1e-12 && m0 <= options.max_slope && m1 <= options.max_slope;
             if (options.max_piece_px > 0.0 &&
-                framing.length_to_pixels(std::abs(ds) * exact.total_length()) > options.max_piece_px)
+                framing.length_to_pixels(std::abs(ds) * exact.total_length()) >
+                    options.max_piece_px)
                 ok = false;
             for (int i = 1; ok && i <= check_points; ++i) {
                 const double x = i / (check_points + 1.0);
@@ -119,7 +119,10 @@ double bisect(F f, double a, double b) {
     const bool rising = f(a) < f(b);
     for (int i = 0; i < 60; ++i) {
         const double m = 0.5 * (a + b);
-        if ((f(m) < 0.0) == rising) a = m; else b = m;
+        if ((f(m) < 0.0) == rising)
+            a = m;
+        else
+            b = m;
     }
     return 0.5 * (a + b);
 }
@@ -201,7 +204,8 @@ MotionKeys fit_motion_keys(const Motion& motion, const TimingSource& timing,
         auto v = [&](double t) { return timing(t).v; };
         double prev_t = a + (b - a) * 1e-9, prev_v = v(prev_t);
         for (int k = 1; k <= speed_samples; ++k) {
-            const double t = k == speed_samples ? b - (b - a) * 1e-9 : a + (b - a) * k / speed_samples;
+            const double t =
+                k == speed_samples ? b - (b - a) * 1e-9 : a + (b - a) * k / speed_samples;
             const double vt = v(t);
             if ((prev_v > 0.0 && vt < 0.0) || (prev_v < 0.0 && vt > 0.0))
                 monotone.push_back(bisect(v, prev_t, t));

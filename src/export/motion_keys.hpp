@@ -22,7 +22,7 @@
 
 namespace mp::exporting {
 
-struct MotionKey { // the interval from one key to the next
+struct MotionKey {             // the interval from one key to the next
     double t0 = 0.0, t1 = 1.0; // normalized time, t0 < t1
     double s0 = 0.0, s1 = 1.0; // normalized distance at the ends
     // d progress / dx at the ends, progress = (s - s0) / (s1 - s0), x = (t - t0) / (t1 - t0).

@@ -36,8 +36,10 @@ std::optional<std::vector<double>> numbers(std::string_view text, char separator
         std::size_t end = text.find(separator, at);
         if (end == std::string_view::npos) end = text.size();
         std::string_view item = text.substr(at, end - at);
-        while (!item.empty() && std::isspace(static_cast<unsigned char>(item.front()))) item.remove_prefix(1);
-        while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back()))) item.remove_suffix(1);
+        while (!item.empty() && std::isspace(static_cast<unsigned char>(item.front())))
+            item.remove_prefix(1);
+        while (!item.empty() && std::isspace(static_cast<unsigned char>(item.back())))
+            item.remove_suffix(1);
         if (item.empty()) {
             if (end == text.size() && !out.empty()) break;
             return {};
@@ -74,7 +76,8 @@ Expected<Positions> evaluate_svg_animation(std::string_view svg, std::span<const
         return a ? &a->value : nullptr;
     };
     const std::string* dur = attr("dur");
-    if (!dur || dur->size() < 2 || dur->back() != 's') return svg_error("dur", "expected seconds like \"3s\"");
+    if (!dur || dur->size() < 2 || dur->back() != 's')
+        return svg_error("dur", "expected seconds like \"3s\"");
     const bool ms = dur->size() > 2 && (*dur)[dur->size() - 2] == 'm';
     const auto dv = numbers(std::string_view(*dur).substr(0, dur->size() - (ms ? 2 : 1)), ' ');
     if (!dv || dv->size() != 1 || !((*dv)[0] > 0.0)) return svg_error("dur", "bad duration");
@@ -85,11 +88,13 @@ Expected<Positions> evaluate_svg_animation(std::string_view svg, std::span<const
     const std::string* kp = attr("keyPoints");
     const std::string* ks = attr("keySplines");
     const std::string* d = attr("path");
-    if (!kt || !kp || !ks || !d) return svg_error("animateMotion", "needs keyTimes, keyPoints, keySplines and path");
+    if (!kt || !kp || !ks || !d)
+        return svg_error("animateMotion", "needs keyTimes, keyPoints, keySplines and path");
     const auto times = numbers(*kt, ';');
     const auto points = numbers(*kp, ';');
     if (!times || !points || times->size() != points->size() || times->size() < 2)
-        return svg_error("keyTimes", "keyTimes and keyPoints must be lists of the same length >= 2");
+        return svg_error("keyTimes",
+                         "keyTimes and keyPoints must be lists of the same length >= 2");
     std::vector<std::array<double, 4>> splines;
     std::string_view rest = *ks;
     while (!rest.empty()) {
@@ -99,7 +104,8 @@ Expected<Positions> evaluate_svg_animation(std::string_view svg, std::span<const
         std::string squeezed;
         for (char c : one)
             if (!(c == ' ' && (squeezed.empty() || squeezed.back() == ' '))) squeezed += c;
-        while (!squeezed.empty() && squeezed.back() == ' ') squeezed.pop_back();
+        while (!squeezed.empty() && squeezed.back() == ' ')
+            squeezed.pop_back();
         const auto v = numbers(squeezed, ' ');
         if (!v || v->size() != 4) return svg_error("keySplines", "each spline needs 4 numbers");
         splines.push_back({(*v)[0], (*v)[1], (*v)[2], (*v)[3]});

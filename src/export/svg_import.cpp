@@ -64,8 +64,9 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
     Found found;
     std::vector<const XmlElement*> stack;
     if (!find_path(*root, path_id, false, stack, found))
-        return Error{file, "", path_id ? "no <path id=\"" + std::string(*path_id) + "\">"
-                                       : std::string("no <path> element outside <defs>")};
+        return Error{file, "",
+                     path_id ? "no <path id=\"" + std::string(*path_id) + "\">"
+                             : std::string("no <path> element outside <defs>")};
     const XmlElement& path = *found.path;
     const XmlAttribute* d = path.attribute("d");
     if (!d) return Error{file, where(path.position), element_label(path) + " has no d attribute"};
@@ -81,10 +82,11 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
     if (drawn.empty())
         return Error{file, where(path.position), element_label(path) + " draws nothing"};
     if (drawn.size() > 1)
-        return Error{file, describe_position(d->value_start, d->value, drawn[1]->offset),
-                     element_label(path) + " has " + std::to_string(drawn.size()) +
-                         " subpaths (a second moveto here); only a single subpath can become a "
-                         "curve: split it into one <path> per subpath and choose one with --path ID"};
+        return Error{
+            file, describe_position(d->value_start, d->value, drawn[1]->offset),
+            element_label(path) + " has " + std::to_string(drawn.size()) +
+                " subpaths (a second moveto here); only a single subpath can become a "
+                "curve: split it into one <path> per subpath and choose one with --path ID"};
 
     // The element's own transform applies first, then each ancestor's, innermost to outermost.
     Affine m;
@@ -92,7 +94,9 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
         const XmlAttribute* t = e.attribute("transform");
         if (!t) return {};
         const auto a = parse_transform(t->value);
-        if (!a) return Error{file, where(t->value_start), element_label(e) + " transform: " + a.error().message};
+        if (!a)
+            return Error{file, where(t->value_start),
+                         element_label(e) + " transform: " + a.error().message};
         m = m.then(*a);
         return {};
     };
@@ -116,8 +120,8 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
     if (Status s = validate(scene); !s) {
         Error e = s.error();
         e.file = file;
-        e.message = element_label(path) + ": the imported curve is not a valid scene: " +
-                    e.field + ": " + e.message;
+        e.message = element_label(path) + ": the imported curve is not a valid scene: " + e.field +
+                    ": " + e.message;
         e.field = "";
         return e;
     }
@@ -130,7 +134,8 @@ Expected<Scene> import_svg_file(const std::filesystem::path& path,
     const auto size = std::filesystem::file_size(path, ec);
     if (ec) return Error{path.string(), "", "cannot read: " + ec.message()};
     if (size > max_svg_file_bytes)
-        return Error{path.string(), "", "larger than " + std::to_string(max_svg_file_bytes >> 20) + " MiB"};
+        return Error{path.string(), "",
+                     "larger than " + std::to_string(max_svg_file_bytes >> 20) + " MiB"};
     std::ifstream in(path, std::ios::binary);
     if (!in) return Error{path.string(), "", "cannot open for reading"};
     std::ostringstream text;

@@ -220,8 +220,8 @@ Expected<std::vector<SvgSubpath>> parse_path_data(std::string_view d, std::size_
             s.skip_separator();
             v = s.number();
             if (!v)
-                return fail(s.at, "expected a number for " + quoted(command) +
-                                            ", found " + s.found());
+                return fail(s.at,
+                            "expected a number for " + quoted(command) + ", found " + s.found());
             return {};
         };
         auto point = [&](glm::dvec2& p) -> std::optional<Error> {
@@ -254,8 +254,10 @@ Expected<std::vector<SvgSubpath>> parse_path_data(std::string_view d, std::size_
             std::optional<double> v;
             if (auto e = num(v)) return *e;
             glm::dvec2 p = current;
-            if (upper == 'H') p.x = *v + (relative ? current.x : 0.0);
-            else p.y = *v + (relative ? current.y : 0.0);
+            if (upper == 'H')
+                p.x = *v + (relative ? current.x : 0.0);
+            else
+                p.y = *v + (relative ? current.y : 0.0);
             paths.back().pieces.push_back(line_bezier(current, p));
             current = p;
             break;
@@ -327,7 +329,7 @@ Expected<std::vector<SvgSubpath>> parse_path_data(std::string_view d, std::size_
 
 Affine Affine::then(const Affine& o) const {
     // o * this: x'' = o.a x' + o.c y' + o.e with x' = a x + c y + e, ...
-    return {o.a * a + o.c * b, o.b * a + o.d * b, o.a * c + o.c * d,
+    return {o.a * a + o.c * b, o.b * a + o.d * b,       o.a * c + o.c * d,
             o.b * c + o.d * d, o.a * e + o.c * f + o.e, o.b * e + o.d * f + o.f};
 }
 
@@ -354,7 +356,9 @@ Expected<Affine> parse_transform(std::string_view text) {
                 break;
             }
             const auto v = s.number();
-            if (!v) return fail("expected a number or ')' in " + std::string(name) + ", found " + s.found());
+            if (!v)
+                return fail("expected a number or ')' in " + std::string(name) + ", found " +
+                            s.found());
             args.push_back(*v);
         }
         const std::size_t n = args.size();

@@ -19,7 +19,7 @@ inline constexpr double arc_tolerance = 1e-7;
 
 struct SvgSubpath {
     std::vector<Bezier> pieces;
-    bool closed = false;  // ended by Z (its closing line is one of the pieces when it has length)
+    bool closed = false;    // ended by Z (its closing line is one of the pieces when it has length)
     std::size_t offset = 0; // where its moveto is in the path data
 };
 

@@ -37,10 +37,10 @@ std::string write_svg_animation(const ExportInput& in) {
     svg += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
            "\" viewBox=\"0 0 " + w + " " + h + "\">\n";
-    svg += "<rect width=\"" + w + "\" height=\"" + h + "\" fill=\"" +
-           rgb(in.style.background_rgb) + "\"/>\n";
-    svg += "<path id=\"curve\" d=\"" + d + "\" fill=\"none\" stroke=\"" +
-           rgb(in.style.curve_rgb) + "\" stroke-width=\"" + number_text(in.style.curve_width_px) +
+    svg += "<rect width=\"" + w + "\" height=\"" + h + "\" fill=\"" + rgb(in.style.background_rgb) +
+           "\"/>\n";
+    svg += "<path id=\"curve\" d=\"" + d + "\" fill=\"none\" stroke=\"" + rgb(in.style.curve_rgb) +
+           "\" stroke-width=\"" + number_text(in.style.curve_width_px) +
            "\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n";
     svg += "<circle id=\"ball\" cx=\"0\" cy=\"0\" r=\"" + number_text(in.style.ball_radius_px) +
            "\" fill=\"" + rgb(in.style.ball_rgb) + "\">\n";

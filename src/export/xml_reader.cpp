@@ -32,7 +32,8 @@ public:
         XmlElement root;
         if (auto e = element(root, 0)) return *e;
         if (auto e = skip_misc(false)) return *e;
-        if (!at_end()) return fail("unexpected content after the root element </" + root.name + ">");
+        if (!at_end())
+            return fail("unexpected content after the root element </" + root.name + ">");
         return root;
     }
 
@@ -76,8 +77,9 @@ private:
         const XmlPosition start = m_pos;
         while (!at_end() && !starts(end))
             advance();
-        if (at_end()) return fail_at(start, std::string(what) + std::string(" is not closed by '") +
-                                                std::string(end) + "'");
+        if (at_end())
+            return fail_at(start, std::string(what) + std::string(" is not closed by '") +
+                                      std::string(end) + "'");
         advance(end.size());
         return {};
     }
@@ -132,11 +134,16 @@ private:
             if (semi == std::string_view::npos)
                 return fail_at(start, "'&' without ';' in an attribute value (write &amp;)");
             const std::string_view entity = raw.substr(i + 1, semi - i - 1);
-            if (entity == "amp") out += '&';
-            else if (entity == "lt") out += '<';
-            else if (entity == "gt") out += '>';
-            else if (entity == "quot") out += '"';
-            else if (entity == "apos") out += '\'';
+            if (entity == "amp")
+                out += '&';
+            else if (entity == "lt")
+                out += '<';
+            else if (entity == "gt")
+                out += '>';
+            else if (entity == "quot")
+                out += '"';
+            else if (entity == "apos")
+                out += '\'';
             else if (entity.size() > 1 && entity[0] == '#') {
                 const bool hex = entity[1] == 'x' || entity[1] == 'X';
                 std::uint32_t code = 0;
@@ -147,13 +154,17 @@ private:
                                   : hex && std::isxdigit(static_cast<unsigned char>(c))
                                       ? std::tolower(static_cast<unsigned char>(c)) - 'a' + 10
                                       : -1;
-                    if (v < 0 || code > 0x10FFFF) ok = false;
-                    else code = code * (hex ? 16 : 10) + static_cast<std::uint32_t>(v);
+                    if (v < 0 || code > 0x10FFFF)
+                        ok = false;
+                    else
+                        code = code * (hex ? 16 : 10) + static_cast<std::uint32_t>(v);
                 }
                 if (!ok || code > 0x10FFFF)
-                    return fail_at(start, "bad character reference '&" + std::string(entity) + ";'");
+                    return fail_at(start,
+                                   "bad character reference '&" + std::string(entity) + ";'");
                 // UTF-8.
-                if (code < 0x80) out += static_cast<char>(code);
+                if (code < 0x80)
+                    out += static_cast<char>(code);
                 else if (code < 0x800) {
                     out += static_cast<char>(0xC0 | (code >> 6));
                     out += static_cast<char>(0x80 | (code & 0x3F));
@@ -221,8 +232,8 @@ private:
             advance();
             for (const XmlAttribute& other : e.attributes)
                 if (other.name == a.name)
-                    return fail_at(a.value_start, "attribute " + a.name + " given twice in <" +
-                                                      e.name + ">");
+                    return fail_at(a.value_start,
+                                   "attribute " + a.name + " given twice in <" + e.name + ">");
             if (auto err = decode(raw, a.value_start, a.value)) return err;
             e.attributes.push_back(std::move(a));
         }
@@ -237,7 +248,8 @@ private:
                 if (closing != e.name)
                     return fail_at(end_pos, "</" + closing + "> does not close <" + e.name +
                                                 "> (opened at " + where(e.position) + ")");
-                if (peek() != '>') return fail("expected '>' to close </" + closing + ">, found " + found());
+                if (peek() != '>')
+                    return fail("expected '>' to close </" + closing + ">, found " + found());
                 advance();
                 return {};
             }

@@ -18,8 +18,8 @@ struct XmlPosition {
 
 struct XmlAttribute {
     std::string name;
-    std::string value;        // entities replaced
-    XmlPosition value_start;  // of the first character inside the quotes
+    std::string value;       // entities replaced
+    XmlPosition value_start; // of the first character inside the quotes
 };
 
 struct XmlElement {

@@ -29,20 +29,22 @@ constexpr double max_browser_error_px = 0.5;
 std::string probe_script(long frames, double fps, bool svg) {
     const std::string seek =
         svg ? "root.pauseAnimations(); const seek = (s) => root.setCurrentTime(s);"
-              " const ready = () => { seek(0.5); return Math.abs(root.getCurrentTime() - 0.5) < 1e-6; };"
+              " const ready = () => { seek(0.5); return Math.abs(root.getCurrentTime() - 0.5) < "
+              "1e-6; };"
             : "const a = document.getAnimations()[0]; a.pause();"
               " const seek = (s) => { a.currentTime = s * 1000; }; const ready = () => true;";
-    const std::string js =
-        "const probe = () => { const root = document.documentElement; " + seek +
-        " if (!ready()) { setTimeout(probe, 20); return; }"
-        " const ball = document.getElementById('ball'); let out = '';"
-        " for (let n = 0; n < " + std::to_string(frames) + "; ++n) { seek(n / " +
-        std::to_string(fps) + "); const r = ball.getBoundingClientRect();"
-        " out += (r.left + r.width / 2) + ' ' + (r.top + r.height / 2) + ';'; }"
-        " const e = document.createElementNS(root.namespaceURI, " +
-        std::string(svg ? "'desc'" : "'pre'") + "); e.id = 'positions';"
-        " e.textContent = out; root.appendChild(e); };"
-        " window.addEventListener('load', () => setTimeout(probe, 0));";
+    const std::string js = "const probe = () => { const root = document.documentElement; " + seek +
+                           " if (!ready()) { setTimeout(probe, 20); return; }"
+                           " const ball = document.getElementById('ball'); let out = '';"
+                           " for (let n = 0; n < " +
+                           std::to_string(frames) + "; ++n) { seek(n / " + std::to_string(fps) +
+                           "); const r = ball.getBoundingClientRect();"
+                           " out += (r.left + r.width / 2) + ' ' + (r.top + r.height / 2) + ';'; }"
+                           " const e = document.createElementNS(root.namespaceURI, " +
+                           std::string(svg ? "'desc'" : "'pre'") +
+                           "); e.id = 'positions';"
+                           " e.textContent = out; root.appendChild(e); };"
+                           " window.addEventListener('load', () => setTimeout(probe, 0));";
     return svg ? "<script><![CDATA[" + js + "]]></script>" : "<script>" + js + "</script>";
 }
 
@@ -81,14 +83,17 @@ void check_in_chromium(ExportFormat format) {
         std::ofstream(file) << page;
 
         int exit_code = 0;
-        const std::string dom = run_shell(
-            *chromium + " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000"
-                        " --user-data-dir=" + (dir.path() / ("profile" + std::to_string(i))).string() +
-                " --dump-dom file://" + file.string() + " 2>/dev/null",
-            exit_code);
+        const std::string dom =
+            run_shell(*chromium +
+                          " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000"
+                          " --user-data-dir=" +
+                          (dir.path() / ("profile" + std::to_string(i))).string() +
+                          " --dump-dom file://" + file.string() + " 2>/dev/null",
+                      exit_code);
         ASSERT_EQ(exit_code, 0) << ns.name << ": chromium failed";
         const Positions browser = parse_positions(dom);
-        ASSERT_EQ(static_cast<long>(browser.size()), r->frames) << ns.name << ": " << dom.substr(0, 400);
+        ASSERT_EQ(static_cast<long>(browser.size()), r->frames)
+            << ns.name << ": " << dom.substr(0, 400);
 
         const Motion motion(ns.scene);
         const ExportFraming framing = frame_export(ns.scene, motion, o.width, o.height, o.fps);

@@ -45,7 +45,8 @@ std::vector<NamedScene> export_test_scenes() {
 }
 
 TempDir::TempDir() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "motionpath-export-XXXXXX").string();
+    std::string pattern =
+        (std::filesystem::temp_directory_path() / "motionpath-export-XXXXXX").string();
     const char* made = ::mkdtemp(pattern.data());
     EXPECT_NE(made, nullptr);
     m_path = pattern;

@@ -49,9 +49,11 @@ TEST(FormatEvaluators, LottieLinearKeyAlongAStraightCubic) {
 
 TEST(FormatEvaluators, CssAndSvgOnAStraightPath) {
     const std::string css =
-        "#ball { offset-path: path(\"M 0 0 L 300 400\"); animation: motionpath 2s linear 0s 1 normal both; }\n"
+        "#ball { offset-path: path(\"M 0 0 L 300 400\"); animation: motionpath 2s linear 0s 1 "
+        "normal both; }\n"
         "@keyframes motionpath {\n 0% { offset-distance: 0%; animation-timing-function: linear; }\n"
-        " 50% { offset-distance: 20%; animation-timing-function: cubic-bezier(0.25, 0.5, 0.75, 0.5); }\n"
+        " 50% { offset-distance: 20%; animation-timing-function: cubic-bezier(0.25, 0.5, 0.75, "
+        "0.5); }\n"
         " 100% { offset-distance: 100%; }\n}\n";
     const std::vector<double> t{0.5, 1.0, 1.5, 2.0, 3.0};
     const auto c = evaluate_css_page(css, t);
@@ -90,8 +92,10 @@ TEST(FormatEvaluators, EveryFormatOfTheSceneSetReadsBackWithinItsError) {
             o.format = f;
             o.fps = 50.0;
             const auto r = export_motion(ns.scene, o);
-            ASSERT_TRUE(r.has_value()) << ns.name << " " << to_string(f) << ": " << r.error().describe();
-            EXPECT_EQ(r->frames, static_cast<long>(std::floor(ns.scene.motion.duration * 50.0 + 1e-9)) + 1);
+            ASSERT_TRUE(r.has_value())
+                << ns.name << " " << to_string(f) << ": " << r.error().describe();
+            EXPECT_EQ(r->frames,
+                      static_cast<long>(std::floor(ns.scene.motion.duration * 50.0 + 1e-9)) + 1);
             const bool per_frame = f == ExportFormat::ae_keys || f == ExportFormat::csv;
             // Keyed formats: the fit tolerance of the path length (the hermite asset's chord-table
             // motion included: keys follow where its ball really is).
@@ -106,8 +110,8 @@ TEST(ExportCommand, PrintsTheErrorLineAndRefusesBadInput) {
     const std::string scene = source_path_of("assets/scenes/demo.json");
     int code = 0;
     const auto out = dir.path() / "ball.json";
-    std::string err = run_shell(bin + " export " + scene + " --format lottie --out " + out.string() +
-                                    " --fps 30 --size 640x480 2>&1",
+    std::string err = run_shell(bin + " export " + scene + " --format lottie --out " +
+                                    out.string() + " --fps 30 --size 640x480 2>&1",
                                 code);
     EXPECT_EQ(code, 0) << err;
     EXPECT_NE(err.find("export: lottie: 121 frames"), std::string::npos) << err;
@@ -125,10 +129,12 @@ TEST(ExportCommand, PrintsTheErrorLineAndRefusesBadInput) {
     // An unwritable target: exit 2, a message naming it, and nothing left in the directory.
     const auto locked = dir.path() / "locked";
     std::filesystem::create_directory(locked);
-    std::filesystem::permissions(locked, std::filesystem::perms::owner_read | std::filesystem::perms::owner_exec);
+    std::filesystem::permissions(locked, std::filesystem::perms::owner_read |
+                                             std::filesystem::perms::owner_exec);
     const bool root = ::geteuid() == 0; // root writes anyway; then use a missing directory
     const auto target = root ? dir.path() / "missing" / "x.svg" : locked / "x.svg";
-    err = run_shell(bin + " export " + scene + " --format svg --out " + target.string() + " 2>&1", code);
+    err = run_shell(bin + " export " + scene + " --format svg --out " + target.string() + " 2>&1",
+                    code);
     EXPECT_EQ(code, 2) << err;
     EXPECT_NE(err.find(target.string()), std::string::npos) << err;
     EXPECT_TRUE(std::filesystem::is_empty(locked));

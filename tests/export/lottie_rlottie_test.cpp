@@ -4,8 +4,8 @@
 // the centroid weights each pixel by its alpha (coverage), whose mean over a disc is its centre.
 #include "export_test_support.hpp"
 
-#include <export/export_motion.hpp>
 #include <export/export_framing.hpp>
+#include <export/export_motion.hpp>
 #include <export/format_writers.hpp>
 #include <export/motion_keys.hpp>
 
@@ -21,9 +21,9 @@
 #endif
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <vector>
-#include <cstdio>
 
 namespace mp::test {
 namespace {
@@ -113,11 +113,13 @@ TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
         const double pi = 3.14159265358979323846;
         if (t < 0.4) {
             const double x = t / 0.4;
-            return TimingSample{0.6 * (3 * x * x - 2 * x * x * x), 0.6 * (6 * x - 6 * x * x) / 0.4, 0};
+            return TimingSample{0.6 * (3 * x * x - 2 * x * x * x), 0.6 * (6 * x - 6 * x * x) / 0.4,
+                                0};
         }
         if (t < 0.6) return TimingSample{0.6, 0.0, 0.0};
         const double x = (t - 0.6) / 0.4;
-        return TimingSample{0.6 - 0.2 * (1 - std::cos(pi * x)), -0.2 * pi * std::sin(pi * x) / 0.4, 0};
+        return TimingSample{0.6 - 0.2 * (1 - std::cos(pi * x)), -0.2 * pi * std::sin(pi * x) / 0.4,
+                            0};
     };
     KeyFitOptions fit;
     fit.max_piece_px = ExportOptions{}.lottie_max_piece_px;
@@ -129,8 +131,8 @@ TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
     Positions expected;
     for (long n = 0; n < frames; ++n) {
         const double s = timing(framing.frame_seconds(n) / scene.motion.duration).s;
-        expected.push_back(framing.to_pixels(motion.curve().position(
-            motion.arc_length().param_at_distance(s * motion.length()))));
+        expected.push_back(framing.to_pixels(
+            motion.curve().position(motion.arc_length().param_at_distance(s * motion.length()))));
     }
     const auto ours = evaluate_lottie(text, frames);
     ASSERT_TRUE(ours.has_value()) << ours.error().describe();
@@ -138,8 +140,8 @@ TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
     const auto played = rlottie_centroids(text, frames, 800, 600);
     ASSERT_TRUE(played.has_value());
     const double worst = max_distance(*played, expected);
-    std::printf("rlottie hold + reversal: %ld frames %zu keys: max centroid error %.3f px\n", frames,
-                keys.keys.size(), worst);
+    std::printf("rlottie hold + reversal: %ld frames %zu keys: max centroid error %.3f px\n",
+                frames, keys.keys.size(), worst);
     EXPECT_LE(worst, max_centroid_error_px);
     // The hold really holds: frames 36..54 (t in [0.4, 0.6]) stay on one pixel.
     EXPECT_LT(glm::length((*played)[40] - (*played)[52]), 0.05);

@@ -88,7 +88,8 @@ TEST(MotionKeys, EachKeyPathIsThePieceOfOneSegmentItCovers) {
     // method matches inside a key (docs/export.md, "arc-length method").
     s.motion.arc_length.method = ArcLengthMethod::exact;
     Fixture f(s);
-    const MotionKeys k = fit_motion_keys(f.motion, f.framing, timing_breakpoints(s.motion.timing), {});
+    const MotionKeys k =
+        fit_motion_keys(f.motion, f.framing, timing_breakpoints(s.motion.timing), {});
     for (const MotionKey& key : k.keys) {
         // Its ends are the core's positions at s0 and s1, and its middle lies on that segment.
         const auto at_s = [&](double sv) {
@@ -125,7 +126,8 @@ TEST(MotionKeys, HoldsAndReversalsFromATimingSource) {
     const TimingSource timing = [](double t) {
         if (t < 0.4) {
             const double x = t / 0.4;
-            return TimingSample{0.6 * (3 * x * x - 2 * x * x * x), 0.6 * (6 * x - 6 * x * x) / 0.4, 0};
+            return TimingSample{0.6 * (3 * x * x - 2 * x * x * x), 0.6 * (6 * x - 6 * x * x) / 0.4,
+                                0};
         }
         if (t < 0.6) return TimingSample{0.6, 0.0, 0.0};
         const double x = (t - 0.6) / 0.4;

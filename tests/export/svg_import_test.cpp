@@ -32,8 +32,8 @@ TEST(SvgPath, LinesAndQuadraticsAreExactCubics) {
     EXPECT_EQ(b[2].p3, glm::dvec2(30.0, 65.0));
     // q from (30, 65) with control (40, 45) to (60, 65): Q(w) = (1-w)^2 P0 + 2(1-w)w C + w^2 P2.
     for (double w : {0.1, 0.5, 0.8}) {
-        const glm::dvec2 q = (1 - w) * (1 - w) * glm::dvec2(30, 65) + 2 * (1 - w) * w * glm::dvec2(40, 45) +
-                             w * w * glm::dvec2(60, 65);
+        const glm::dvec2 q = (1 - w) * (1 - w) * glm::dvec2(30, 65) +
+                             2 * (1 - w) * w * glm::dvec2(40, 45) + w * w * glm::dvec2(60, 65);
         EXPECT_LT(glm::length(b[3].position(w) - q), 1e-12);
     }
     // T reflects the control point (40, 45) about (60, 65): (80, 85).
@@ -51,7 +51,8 @@ TEST(SvgPath, ArcsStayOnTheirEllipseWithinTolerance) {
     for (const Bezier& b : (*p)[0].pieces)
         for (int i = 0; i <= 50; ++i) {
             const glm::dvec2 q = b.position(i / 50.0) - glm::dvec2(300, 100);
-            // Distance to the ellipse, to first order: |F| / |grad F| with F = (x/a)^2 + (y/b)^2 - 1.
+            // Distance to the ellipse, to first order: |F| / |grad F| with F = (x/a)^2 + (y/b)^2
+            // - 1.
             const double F = q.x * q.x / 40000.0 + q.y * q.y / 10000.0 - 1.0;
             const double g = glm::length(glm::dvec2(2 * q.x / 40000.0, 2 * q.y / 10000.0));
             worst = std::max(worst, std::abs(F) / g);
@@ -114,7 +115,8 @@ TEST(SvgImport, FirstPathWithTransformsBecomesABezierScene) {
 }
 
 TEST(SvgImport, SeveralSubpathsAreRefusedNamingTheElement) {
-    const auto r = import_svg_path("<svg><path id=\"two\" d=\"M0 0 L1 1 M5 5 L6 6\"/></svg>", "t.svg");
+    const auto r =
+        import_svg_path("<svg><path id=\"two\" d=\"M0 0 L1 1 M5 5 L6 6\"/></svg>", "t.svg");
     ASSERT_FALSE(r.has_value());
     EXPECT_NE(r.error().message.find("id=\"two\""), std::string::npos) << r.error().describe();
     EXPECT_NE(r.error().message.find("2 subpaths"), std::string::npos) << r.error().describe();
@@ -141,14 +143,17 @@ TEST(SvgImport, CommandWritesTheSceneAndRefusesBadFiles) {
     const auto out = dir.path() / "out.json";
     int code = 0;
     const std::string err = run_shell(std::string(MOTIONPATH_BINARY) + " import " + svg.string() +
-                                          " --out " + out.string() + " 2>&1", code);
+                                          " --out " + out.string() + " 2>&1",
+                                      code);
     EXPECT_EQ(code, 0) << err;
     int info_code = 0;
-    const std::string info = run_shell(std::string(MOTIONPATH_BINARY) + " info " + out.string(), info_code);
+    const std::string info =
+        run_shell(std::string(MOTIONPATH_BINARY) + " info " + out.string(), info_code);
     EXPECT_EQ(info_code, 0) << info;
     std::ofstream(svg) << "<svg><path d=\"M 0 0 L\"/>";
     const std::string bad = run_shell(std::string(MOTIONPATH_BINARY) + " import " + svg.string() +
-                                          " --out " + out.string() + " 2>&1", code);
+                                          " --out " + out.string() + " 2>&1",
+                                      code);
     EXPECT_EQ(code, 2) << bad;
     EXPECT_NE(bad.find("line 1, column"), std::string::npos) << bad;
 }

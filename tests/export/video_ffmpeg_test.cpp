@@ -24,7 +24,8 @@ std::string binary() {
 TEST(VideoFfmpeg, Mp4HasEveryFrameAndTheBallWhereTheCoreIs) {
     const auto ffmpeg = find_program("ffmpeg");
     const auto ffprobe = find_program("ffprobe");
-    if (!ffmpeg || !ffprobe) GTEST_SKIP() << "ffmpeg/ffprobe not installed: the video test is skipped";
+    if (!ffmpeg || !ffprobe)
+        GTEST_SKIP() << "ffmpeg/ffprobe not installed: the video test is skipped";
     TempDir dir;
     Scene scene = asset_scene("catmull-rom");
     scene.motion.duration = 2.5;
@@ -38,11 +39,12 @@ TEST(VideoFfmpeg, Mp4HasEveryFrameAndTheBallWhereTheCoreIs) {
     ASSERT_EQ(code, 0);
 
     // 2.5 s at 24 fps: frames 0 .. 60, each 1/24 s long.
-    const std::string probe = run_shell(
-        *ffprobe + " -v error -count_frames -select_streams v:0 -show_entries "
-                   "stream=nb_read_frames,codec_name,pix_fmt,width,height -of default=nw=1 " +
-            video.string(),
-        code);
+    const std::string probe =
+        run_shell(*ffprobe +
+                      " -v error -count_frames -select_streams v:0 -show_entries "
+                      "stream=nb_read_frames,codec_name,pix_fmt,width,height -of default=nw=1 " +
+                      video.string(),
+                  code);
     ASSERT_EQ(code, 0);
     EXPECT_NE(probe.find("nb_read_frames=61"), std::string::npos) << probe;
     EXPECT_NE(probe.find("codec_name=h264"), std::string::npos) << probe;
@@ -51,9 +53,8 @@ TEST(VideoFfmpeg, Mp4HasEveryFrameAndTheBallWhereTheCoreIs) {
         *ffprobe + " -v error -show_entries format=duration -of csv=p=0 " + video.string(), code);
     EXPECT_NEAR(std::atof(duration.c_str()), 61.0 / 24.0, 0.01) << duration;
 
-    const std::string raw = run_shell(*ffmpeg + " -v error -i " + video.string() +
-                                          " -f rawvideo -pix_fmt rgb24 - ",
-                                      code);
+    const std::string raw = run_shell(
+        *ffmpeg + " -v error -i " + video.string() + " -f rawvideo -pix_fmt rgb24 - ", code);
     ASSERT_EQ(code, 0);
     const std::size_t frame_bytes = 640 * 480 * 3;
     ASSERT_EQ(raw.size(), 61 * frame_bytes);
@@ -83,6 +84,34 @@ TEST(VideoFfmpeg, Mp4HasEveryFrameAndTheBallWhereTheCoreIs) {
         EXPECT_NEAR(sx / count, c.x, 1.5) << "frame " << n;
         EXPECT_NEAR(sy / count, c.y, 1.5) << "frame " << n;
     }
+}
+
+TEST(VideoFfmpeg, GifHasEveryFrameWithAPalette) {
+    const auto ffprobe = find_program("ffprobe");
+    if (!ffprobe || !find_program("ffmpeg"))
+        GTEST_SKIP() << "ffmpeg/ffprobe not installed: skipped";
+    TempDir dir;
+    const auto gif = dir.path() / "preview.gif";
+    int code = 0;
+    // demo.json: 4 s at 10 fps, frames 0 .. 40; an odd size is fine for GIF.
+    const std::string err =
+        run_shell(binary() + " render " + source_path_of("assets/scenes/demo.json") + " --out " +
+                      gif.string() + " --fps 10 --size 321x241 2>&1",
+                  code);
+    ASSERT_EQ(code, 0) << err;
+    const std::string probe =
+        run_shell(*ffprobe +
+                      " -v error -count_frames -select_streams v:0 -show_entries "
+                      "stream=nb_read_frames,codec_name,width,height -of default=nw=1 " +
+                      gif.string(),
+                  code);
+    EXPECT_NE(probe.find("codec_name=gif"), std::string::npos) << probe;
+    EXPECT_NE(probe.find("nb_read_frames=41"), std::string::npos) << probe;
+    EXPECT_NE(probe.find("width=321"), std::string::npos) << probe;
+    // No temporary file is left beside it.
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                            std::filesystem::directory_iterator()),
+              1);
 }
 
 TEST(VideoFfmpeg, MissingFfmpegIsAClearErrorAndNoFile) {
