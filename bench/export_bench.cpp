@@ -8,28 +8,39 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace {
 
-mp::Scene ten_second_scene() {
-    // The build passes sources by absolute path, so the repository is found from this file.
+// The demo scene, found from this file's path (which ccache's base_dir may make relative to the
+// build directory, so relative paths are tried from the working directory too).
+std::optional<mp::Scene> ten_second_scene() {
     const std::filesystem::path repo = std::filesystem::path(__FILE__).parent_path().parent_path();
-    auto scene = mp::read_scene_file(repo / "assets" / "scenes" / "demo.json");
-    mp::Scene s = scene ? *scene : mp::Scene{};
-    s.motion.duration = 10.0;
-    return s;
+    for (const std::filesystem::path& root : {repo, std::filesystem::path("."),
+                                              std::filesystem::path("build/release") / repo}) {
+        auto scene = mp::read_scene_file(root / "assets" / "scenes" / "demo.json");
+        if (!scene) continue;
+        mp::Scene s = *scene;
+        s.motion.duration = 10.0;
+        return s;
+    }
+    return {};
 }
 
 void BM_Export(benchmark::State& state) {
     const auto format = static_cast<mp::exporting::ExportFormat>(state.range(0));
-    const mp::Scene scene = ten_second_scene();
+    const auto scene = ten_second_scene();
+    if (!scene) {
+        state.SkipWithError("assets/scenes/demo.json not found: run from the repository or build dir");
+        return;
+    }
     mp::exporting::ExportOptions o;
     o.format = format;
     o.fps = 60.0;
     std::size_t keys = 0;
     for (auto _ : state) {
-        auto r = mp::exporting::export_motion(scene, o);
+        auto r = mp::exporting::export_motion(*scene, o);
         keys = r ? r->keys : 0;
         benchmark::DoNotOptimize(r);
     }
