@@ -1,4 +1,4 @@
-// The headless commands of `motionpath`: sample, info, render. Each returns the process exit code:
+// The headless commands of `motionpath`: sample, info, render, export, import. Each returns the process exit code:
 // 0 success, 2 bad input or usage (message on `err`), 1 internal error.
 #pragma once
 
@@ -22,7 +22,8 @@ bool is_command(std::string_view name);
 // args[0] is the command name ("sample"), the rest its arguments.
 int run(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-// The commands, one file each (sample_command.cpp, info_command.cpp, render_command.cpp).
+// The commands, one file each (sample_command.cpp, info_command.cpp, render_command.cpp,
+// export_command.cpp, import_command.cpp).
 // `args` excludes the command name.
 int sample_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 int info_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

@@ -25,7 +25,7 @@ constexpr std::string_view usage =
   --out FILE      written atomically (a temporary file renamed over FILE)
   --fps F         frames per second, in (0, 1000] (default 60); frame n is at n / F seconds,
                   frames 0 .. floor(duration x F)
-  --size WxH      the frame in pixels, 1..16384 each (default 800x600), framed as render does
+  --size WxH      the frame in pixels, 1..8192 each (default 800x600), framed as render does
   --tolerance T   keyed formats: timing fit within T of the path length (default 1e-5)
 )";
 

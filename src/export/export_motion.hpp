@@ -25,7 +25,7 @@ std::string_view to_string(ExportFormat f); // "lottie", "css", "svg", "ae-keys"
 std::optional<ExportFormat> export_format_from_string(std::string_view name);
 std::string_view default_extension(ExportFormat f); // ".json", ".html", ".svg", ".txt", ".csv"
 
-inline constexpr int max_export_size = 16384; // pixels, each side
+inline constexpr int max_export_size = 8192; // pixels, each side (as render --size)
 inline constexpr double max_export_fps = 1000.0;
 inline constexpr long max_export_frames = 1000000;
 
@@ -39,7 +39,7 @@ struct ExportOptions {
     // 0.7 px off with 48 px pieces, 0.2 px with 16 px and 0.05 px with 4 px (docs/export.md).
     double lottie_max_piece_px = 16.0;
 };
-// Checks fps in (0, 1000], size 1..16384, the frame count, tolerance in (0, 0.01]. Error field
+// Checks fps in (0, 1000], size 1..8192, the frame count, tolerance in (0, 0.01]. Error field
 // "--fps", "--size" or "tolerance" (the CLI's option names).
 Status validate(const ExportOptions& o, double duration);
 
