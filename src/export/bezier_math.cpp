@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace mp::exporting {
 
@@ -91,19 +92,26 @@ double BezierPath::length() const {
     return sum;
 }
 
-glm::dvec2 BezierPath::point_at_length_fraction(double f) const {
-    if (pieces.empty()) return glm::dvec2(0.0);
-    const double target = std::clamp(f, 0.0, 1.0) * length();
-    double start = 0.0;
-    for (const Bezier& b : pieces) {
-        const double l = arc_length(b);
-        if (target <= start + l || &b == &pieces.back()) {
-            const double local = l > 0.0 ? (target - start) / l : 0.0;
-            return b.position(param_at_length_fraction(b, local));
-        }
-        start += l;
+MeasuredPath::MeasuredPath(BezierPath path) : m_path(std::move(path)) {
+    m_start.reserve(m_path.pieces.size() + 1);
+    for (const Bezier& b : m_path.pieces) {
+        m_start.push_back(m_total);
+        m_total += arc_length(b);
     }
-    return pieces.back().p3;
+    m_start.push_back(m_total);
+}
+
+glm::dvec2 MeasuredPath::point_at_length_fraction(double f) const {
+    if (m_path.pieces.empty()) return glm::dvec2(0.0);
+    const double target = std::clamp(f, 0.0, 1.0) * m_total;
+    // The last piece starting at or before the target (zero-length pieces are passed over).
+    const auto after = std::upper_bound(m_start.begin(), m_start.end() - 1, target);
+    const std::size_t i =
+        after == m_start.begin() ? 0 : static_cast<std::size_t>(after - m_start.begin()) - 1;
+    const Bezier& b = m_path.pieces[std::min(i, m_path.pieces.size() - 1)];
+    const double l = m_start[i + 1] - m_start[i];
+    const double local = l > 0.0 ? (target - m_start[i]) / l : 0.0;
+    return b.position(param_at_length_fraction(b, local));
 }
 
 double cubic_bezier_ease(double x1, double y1, double x2, double y2, double x) {

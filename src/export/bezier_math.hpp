@@ -27,8 +27,22 @@ double param_at_length_fraction(const Bezier& b, double f);
 struct BezierPath {
     std::vector<Bezier> pieces;
     double length() const;
-    // The point at distance fraction f of the whole path (f clamped to [0, 1]).
+};
+
+// A path with the distance at the start of each piece, measured once: points at a fraction of
+// the whole length cost one binary search and one piece's inversion.
+class MeasuredPath {
+public:
+    explicit MeasuredPath(BezierPath path);
+    double length() const { return m_total; }
+    // The point at distance fraction f of the whole path (f clamped to [0, 1]); (0, 0) when the
+    // path has no piece.
     glm::dvec2 point_at_length_fraction(double f) const;
+
+private:
+    BezierPath m_path;
+    std::vector<double> m_start; // distance at the start of each piece, then the total
+    double m_total = 0.0;
 };
 
 // The cubic-bezier(x1, y1, x2, y2) timing function of CSS Easing Level 1 (also Lottie's i/o and

@@ -59,9 +59,10 @@ Expected<Positions> evaluate_css_page(std::string_view html, std::span<const dou
     if (q1 == std::string_view::npos) return css_error("offset-path", "expected path(\"...\")");
     const auto subpaths = parse_path_data(html.substr(q0 + 6, q1 - q0 - 6));
     if (!subpaths) return css_error("offset-path", subpaths.error().message);
-    BezierPath path;
+    BezierPath pieces;
     for (const SvgSubpath& sp : *subpaths)
-        path.pieces.insert(path.pieces.end(), sp.pieces.begin(), sp.pieces.end());
+        pieces.pieces.insert(pieces.pieces.end(), sp.pieces.begin(), sp.pieces.end());
+    const MeasuredPath path(std::move(pieces));
 
     // animation: NAME DURATIONs ...
     const std::size_t an = html.find("animation: motionpath ");

@@ -115,9 +115,10 @@ Expected<Positions> evaluate_svg_animation(std::string_view svg, std::span<const
         return svg_error("keySplines", "needs one spline per keyTimes interval");
     const auto subpaths = parse_path_data(*d);
     if (!subpaths) return svg_error("path", subpaths.error().message);
-    BezierPath path;
+    BezierPath pieces;
     for (const SvgSubpath& sp : *subpaths)
-        path.pieces.insert(path.pieces.end(), sp.pieces.begin(), sp.pieces.end());
+        pieces.pieces.insert(pieces.pieces.end(), sp.pieces.begin(), sp.pieces.end());
+    const MeasuredPath path(std::move(pieces));
     const glm::dvec2 origin{attribute_number(*ball, "cx"), attribute_number(*ball, "cy")};
 
     Positions out;
