@@ -6,12 +6,16 @@
 
 #include <export/export_framing.hpp>
 #include <export/export_motion.hpp>
+#include <export/format_writers.hpp>
+#include <export/motion_keys.hpp>
 
 #include <core/motion.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -61,6 +65,23 @@ Positions parse_positions(const std::string& dom) {
     return out;
 }
 
+// The page or SVG played in headless Chromium: the ball's centre at frames 0 .. frames - 1.
+Positions play_in_chromium(const std::string& chromium, const std::string& text, bool svg,
+                           long frames, double fps, const std::filesystem::path& dir, int run) {
+    std::string page = text;
+    page.insert(page.rfind(svg ? "</svg>" : "</body>"), probe_script(frames, fps, svg));
+    const auto file = dir / ("probe" + std::to_string(run) + (svg ? ".svg" : ".html"));
+    std::ofstream(file) << page;
+    int exit_code = 0;
+    const std::string dom =
+        run_shell(chromium + " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000" +
+                      " --user-data-dir=" + (dir / ("profile" + std::to_string(run))).string() +
+                      " --dump-dom file://" + file.string() + " 2>/dev/null",
+                  exit_code);
+    EXPECT_EQ(exit_code, 0) << "chromium failed";
+    return parse_positions(dom);
+}
+
 void check_in_chromium(ExportFormat format) {
     const auto chromium = find_program("chromium");
     if (!chromium) GTEST_SKIP() << "chromium not installed: the browser test is skipped";
@@ -76,24 +97,9 @@ void check_in_chromium(ExportFormat format) {
         o.fps = 30.0;
         const auto r = export_motion(ns.scene, o);
         ASSERT_TRUE(r.has_value()) << ns.name << ": " << r.error().describe();
-        std::string page = r->text;
-        const std::string close = svg ? "</svg>" : "</body>";
-        page.insert(page.rfind(close), probe_script(r->frames, o.fps, svg));
-        const auto file = dir.path() / (svg ? "probe.svg" : "probe.html");
-        std::ofstream(file) << page;
-
-        int exit_code = 0;
-        const std::string dom =
-            run_shell(*chromium +
-                          " --headless --no-sandbox --disable-gpu --virtual-time-budget=10000"
-                          " --user-data-dir=" +
-                          (dir.path() / ("profile" + std::to_string(i))).string() +
-                          " --dump-dom file://" + file.string() + " 2>/dev/null",
-                      exit_code);
-        ASSERT_EQ(exit_code, 0) << ns.name << ": chromium failed";
-        const Positions browser = parse_positions(dom);
-        ASSERT_EQ(static_cast<long>(browser.size()), r->frames)
-            << ns.name << ": " << dom.substr(0, 400);
+        const Positions browser = play_in_chromium(*chromium, r->text, svg, r->frames, o.fps,
+                                                   dir.path(), static_cast<int>(i));
+        ASSERT_EQ(static_cast<long>(browser.size()), r->frames) << ns.name;
 
         const Motion motion(ns.scene);
         const ExportFraming framing = frame_export(ns.scene, motion, o.width, o.height, o.fps);
@@ -112,6 +118,53 @@ TEST(BrowserChromium, CssOffsetPathFollowsTheCore) {
 
 TEST(BrowserChromium, SvgAnimateMotionFollowsTheCore) {
     check_in_chromium(ExportFormat::svg);
+}
+
+// A hold and a reversal (forward to s = 0.6, hold, back to s = 0.2), fitted from the timing
+// directly as keyed timing will be, played as CSS and as SVG.
+TEST(BrowserChromium, HoldAndReversalPlayBack) {
+    const auto chromium = find_program("chromium");
+    if (!chromium) GTEST_SKIP() << "chromium not installed: the browser test is skipped";
+    Scene scene = asset_scene("bezier");
+    scene.motion.duration = 2.0;
+    const Motion motion(scene);
+    const double fps = 30.0;
+    const ExportFraming framing = frame_export(scene, motion, 800, 600, fps);
+    const TimingSource timing = [](double t) {
+        const double pi = 3.14159265358979323846;
+        if (t < 0.4) {
+            const double x = t / 0.4;
+            return TimingSample{0.6 * (3 * x * x - 2 * x * x * x), 0.6 * (6 * x - 6 * x * x) / 0.4,
+                                0};
+        }
+        if (t < 0.6) return TimingSample{0.6, 0.0, 0.0};
+        const double x = (t - 0.6) / 0.4;
+        return TimingSample{0.6 - 0.2 * (1 - std::cos(pi * x)), -0.2 * pi * std::sin(pi * x) / 0.4,
+                            0};
+    };
+    const MotionKeys keys = fit_motion_keys(motion, timing, framing, std::vector{0.4, 0.6}, {});
+    const BezierPath curve = curve_in_pixels(motion.curve(), framing);
+    const ExportStyle style = renderer_style();
+    const ExportInput in{keys, curve, framing, style, {}};
+    const long frames = framing.last_frame() + 1;
+    Positions expected;
+    for (long n = 0; n < frames; ++n) {
+        const double s = timing(framing.frame_seconds(n) / scene.motion.duration).s;
+        expected.push_back(framing.to_pixels(
+            motion.curve().position(motion.arc_length().param_at_distance(s * motion.length()))));
+    }
+    TempDir dir;
+    int run = 0;
+    for (const bool svg : {false, true}) {
+        const std::string text = svg ? write_svg_animation(in) : write_css_page(in);
+        const Positions browser =
+            play_in_chromium(*chromium, text, svg, frames, fps, dir.path(), run++);
+        ASSERT_EQ(static_cast<long>(browser.size()), frames);
+        const double worst = max_distance(browser, expected);
+        std::printf("chromium %s hold + reversal: %ld frames %zu keys: max error %.3f px\n",
+                    svg ? "svg" : "css", frames, keys.keys.size(), worst);
+        EXPECT_LE(worst, max_browser_error_px);
+    }
 }
 
 } // namespace
