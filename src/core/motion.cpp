@@ -2,15 +2,52 @@
 // L_arc(u) = s(t) L (steps 2-3); the stepper is the loop of steps 1, 4 and 5 with eq. 1's fixed Δt.
 #include "motion.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 
 namespace mp {
 
+double resolve_place(const KeyPlace& place, const CurveSpec& curve,
+                     const ArcLengthTable& arc_length) {
+    if (!place.point) return place.fraction;
+    const double length = arc_length.total_length();
+    if (!(length > 0.0)) return 0.0;
+    // Point p sits at the start of segment p (bezier: anchor p at segment p / 3).
+    const int boundary = curve.kind == CurveKind::bezier ? *place.point / 3 : *place.point;
+    if (boundary <= 0) return 0.0;
+    if (boundary >= arc_length.segment_count()) return 1.0;
+    return std::clamp(arc_length.segment_start(boundary) / length, 0.0, 1.0);
+}
+
+std::vector<ResolvedKey> resolve_keys(const MotionSpec& spec, const CurveSpec& curve,
+                                      const ArcLengthTable& arc_length) {
+    std::vector<ResolvedKey> out;
+    out.reserve(spec.keys.size());
+    for (const Key& k : spec.keys)
+        out.push_back({k.time, resolve_place(k.place, curve, arc_length), k.smooth});
+    return out;
+}
+
 Motion::Motion(const Scene& scene)
     : m_curve(scene.curve), m_arc_length(m_curve, scene.motion.arc_length),
-      m_timing(scene.motion.timing), m_duration(scene.motion.duration) {
+      m_fps(scene.motion.fps) {
     assert(validate(scene).is_ok() && "Motion built from a scene that does not validate");
+    m_timing = KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
+}
+
+void Motion::update_key(const Scene& scene, int key_index) {
+    const Key& k = scene.motion.keys[static_cast<std::size_t>(key_index)];
+    m_timing.update_key(key_index,
+                        {k.time, resolve_place(k.place, scene.curve, m_arc_length), k.smooth});
+}
+
+void Motion::update_span(const Scene& scene, int span_index) {
+    m_timing.update_span(span_index, scene.motion.spans[static_cast<std::size_t>(span_index)]);
+}
+
+MotionSample Motion::at_frame(long n, double fps) const {
+    return at_time(frame_time(n, fps), Playback::once);
 }
 
 void Motion::update_point(const Scene& scene, int point_index) {
@@ -20,12 +57,17 @@ void Motion::update_point(const Scene& scene, int point_index) {
     if (range.empty()) return;
     m_curve.update_segments(scene.curve, range);
     m_arc_length.update_segments(m_curve, range);
+    // Every fraction after the moved point shifts with the length: point keys are resolved again.
+    const auto& keys = scene.motion.keys;
+    if (std::any_of(keys.begin(), keys.end(), [](const Key& k) { return k.place.point.has_value(); }))
+        m_timing = KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length),
+                               scene.motion.spans);
 }
 
 MotionSample Motion::at(double t) const {
     MotionSample m;
     m.t = clamp_unit(t);
-    const TimingSample timing = evaluate(m_timing, m.t); // s(t), the distance-time function
+    const TimingSample timing = m_timing.evaluate(m.t); // s(t), the distance-time function
     m.s = timing.s;
     m.v = timing.v;
     const int n = m_curve.segment_count();
@@ -42,7 +84,7 @@ MotionSample Motion::at(double t) const {
 MotionSample Motion::at_time(double seconds, Playback mode) const {
     // t comes from the elapsed time each frame, never from a sum of frame steps, so rounding
     // cannot accumulate: fmod is exact, and the one division rounds once.
-    const double d = m_duration;
+    const double d = duration();
     if (!std::isfinite(seconds)) seconds = seconds > 0 ? d : 0.0; // +inf: the end; -inf/NaN: start
     switch (mode) {
     case Playback::once:

@@ -16,9 +16,8 @@ double sample_time(int i, int n) {
     return i == n ? 1.0 : static_cast<double>(i) / n;
 }
 
-} // namespace
-
-std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n) {
+template <class Timing>
+std::vector<glm::dvec2> velocity_series(const Timing& timing, int n) {
     assert(n >= 1 && "a series needs at least one interval");
     std::vector<glm::dvec2> out;
     out.reserve(static_cast<std::size_t>(n) + 1);
@@ -29,7 +28,8 @@ std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, in
     return out;
 }
 
-std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n) {
+template <class Timing>
+std::vector<glm::dvec2> distance_series(const Timing& timing, int n) {
     assert(n >= 1 && "a series needs at least one interval");
     std::vector<glm::dvec2> out;
     out.reserve(static_cast<std::size_t>(n) + 1);
@@ -38,6 +38,21 @@ std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, in
         out.emplace_back(t, evaluate(timing, t).s);
     }
     return out;
+}
+
+} // namespace
+
+std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n) {
+    return velocity_series(timing, n);
+}
+std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n) {
+    return distance_series(timing, n);
+}
+std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n) {
+    return velocity_series(timing, n);
+}
+std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n) {
+    return distance_series(timing, n);
 }
 
 std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {

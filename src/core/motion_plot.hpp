@@ -15,6 +15,9 @@ namespace mp {
 std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n);
 // (t, s(t)) of the profile at t = i / n, i = 0..n. n >= 1.
 std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n);
+// The same for the whole keyed motion: t normalized over the motion, s the place, v = ds/dt.
+std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n);
+std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n);
 
 // The speed the ball really has: from the motion's positions at t = i / n it takes the chord
 // |P(t_{i+1}) - P(t_i)| / (L (t_{i+1} - t_i)) and reports it at the midpoint (t_i + t_{i+1}) / 2,

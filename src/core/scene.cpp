@@ -3,6 +3,7 @@
 #include "scene.hpp"
 
 #include "format_number.hpp"
+#include "keyed_timing.hpp"
 
 #include <cmath>
 #include <string>
@@ -50,21 +51,65 @@ Status validate(const Scene& scene) {
                      "must be between 0 (uniform) and 1 (chordal), got " + num(curve.alpha)};
 
     const MotionSpec& motion = scene.motion;
-    if (!std::isfinite(motion.duration) || motion.duration <= 0.0 || motion.duration > max_duration)
+    if (!std::isfinite(motion.fps) || motion.fps <= 0.0 || motion.fps > max_fps)
+        return Error{"", "/motion/fps",
+                     "must be more than 0 and at most " + num(max_fps) +
+                         " frames per second, got " + num(motion.fps)};
+    // The places as fractions for validate_keys; point keys are checked here, against the curve.
+    std::vector<ResolvedKey> resolved;
+    resolved.reserve(motion.keys.size());
+    for (std::size_t i = 0; i < motion.keys.size(); ++i) {
+        const Key& k = motion.keys[i];
+        double place = k.place.fraction;
+        if (k.place.point) {
+            const int p = *k.place.point;
+            const std::string path = "/motion/keys/" + std::to_string(i) + "/at/point";
+            if (p < 0 || static_cast<std::size_t>(p) >= curve.points.size())
+                return Error{"", path,
+                             "no control point " + std::to_string(p) + " (the curve has " +
+                                 std::to_string(curve.points.size()) + " points)"};
+            if (curve.kind == CurveKind::bezier && p % 3 != 0)
+                return Error{"", path,
+                             "point " + std::to_string(p) +
+                                 " is a Bezier handle; only anchors (0, 3, 6, ...) can be keyed"};
+            place = 0.0; // resolved by the motion; any fraction passes validate_keys
+        }
+        resolved.push_back({k.time, place, k.smooth});
+    }
+    if (Status s = validate_keys(resolved, motion.spans); !s) {
+        Error e = s.error();
+        e.field = "/motion/" + e.field;
+        return e;
+    }
+    const double duration = motion.duration();
+    if (duration > max_duration)
         return Error{"", "/motion/duration",
                      "must be more than 0 and at most " + num(max_duration) + " seconds, got " +
-                         num(motion.duration)};
+                         num(duration)};
     const double resolution = motion.arc_length.resolution;
     if (!std::isfinite(resolution) || resolution < min_resolution || resolution > max_resolution)
         return Error{"", "/motion/arc_length/resolution",
                      "must be between " + num(min_resolution) + " and " + num(max_resolution) +
                          ", got " + num(resolution)};
-    if (Status s = validate(motion.timing); !s) {
-        Error e = s.error();
-        e.field = "/motion/" + e.field;
-        return e;
-    }
     return Status::ok();
+}
+
+void MotionSpec::set_duration(double seconds) {
+    const double now = duration();
+    if (keys.size() < 2 || !(now > 0.0)) {
+        keys = {{0.0, KeyPlace::at_fraction(0.0), false}, {seconds, KeyPlace::at_fraction(1.0), false}};
+        spans.resize(1);
+        return;
+    }
+    const double scale = seconds / now;
+    for (Key& k : keys)
+        k.time *= scale;
+    keys.back().time = seconds; // exactly, whatever the product rounds to
+}
+
+long MotionSpec::last_frame() const {
+    const double frames = std::floor(duration() * fps);
+    return frames > 0.0 ? static_cast<long>(frames) : 0L;
 }
 
 Status check_curve_complete(const CurveSpec& curve) {

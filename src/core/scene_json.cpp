@@ -16,6 +16,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <optional>
+#include <utility>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -231,13 +232,16 @@ Status read_curve(const Json& j, CurveSpec& curve) {
     return Status::ok();
 }
 
-Status read_trapezoid(const Json& j, bool active, TimingFunction& timing) {
+// The profile of one span (version 2: /motion/spans/i/) or of the whole motion (version 1:
+// /motion/): `prefix` ends with a slash and names where the fields are.
+Status read_trapezoid(const Json& j, const std::string& prefix, bool active,
+                      TimingFunction& timing) {
     constexpr std::array<const char*, 3> names{"t1", "t2", "v"};
     std::array<std::optional<double>, 3> given;
     int count = 0;
     for (std::size_t i = 0; i < names.size(); ++i) {
         if (const Json* m = member(j, names[i])) {
-            Expected<double> x = read_number(*m, std::string("/motion/") + names[i]);
+            Expected<double> x = read_number(*m, prefix + names[i]);
             if (!x) return x.error();
             given[i] = *x;
             ++count;
@@ -245,16 +249,16 @@ Status read_trapezoid(const Json& j, bool active, TimingFunction& timing) {
     }
     std::optional<TrapezoidParameter> derived_field;
     if (const Json* d = member(j, "derived")) {
-        Expected<std::string> name = read_string(*d, "/motion/derived");
+        Expected<std::string> name = read_string(*d, prefix + "derived");
         if (!name) return name.error();
         derived_field = trapezoid_parameter_from_string(*name);
         if (!derived_field)
-            return at("/motion/derived",
+            return at(prefix + "derived",
                       "unknown parameter \"" + *name + "\" (expected t1, t2 or v)");
     }
 
-    auto prefixed = [](Error e) {
-        e.field = "/motion/" + e.field;
+    auto prefixed = [&](Error e) {
+        e.field = prefix + e.field;
         return e;
     };
     const TrapezoidProfile defaults;
@@ -268,7 +272,7 @@ Status read_trapezoid(const Json& j, bool active, TimingFunction& timing) {
         const std::size_t missing = !given[0] ? 0 : !given[1] ? 1 : 2;
         const auto unknown = static_cast<TrapezoidParameter>(missing);
         if (derived_field && *derived_field != unknown)
-            return at("/motion/derived",
+            return at(prefix + "derived",
                       "is \"" + std::string(to_string(*derived_field)) + "\" but " +
                           names[missing] +
                           " is the parameter missing; give all three or leave out the derived one");
@@ -285,33 +289,29 @@ Status read_trapezoid(const Json& j, bool active, TimingFunction& timing) {
         return Status::ok();
     }
     const std::size_t first_missing = !given[0] ? 0 : 1;
-    return at(std::string("/motion/") + names[first_missing],
+    return at(prefix + names[first_missing],
               std::string("missing; a trapezoid needs at least two of t1, t2 and v (the third is "
                           "derived by eq. 15-17)") +
                   (active ? "" : ", or none of them when another profile is used"));
 }
 
-Status read_motion(const Json& j, MotionSpec& motion) {
-    if (Status s = check_object(
-            j, "/motion",
-            {"profile", "k1", "k2", "t1", "t2", "v", "derived", "duration", "arc_length"});
-        !s)
-        return s;
+constexpr std::string_view profile_list =
+    "linear, sine, sine-constant, trapezoid, hold, cubic-bezier, min-jerk or preset";
+
+Status read_profile(const Json& j, const std::string& prefix, TimingFunction& timing) {
     const Json* profile = member(j, "profile");
-    if (!profile)
-        return at("/motion/profile", "missing (linear, sine, sine-constant or trapezoid)");
-    Expected<std::string> profile_name = read_string(*profile, "/motion/profile");
+    if (!profile) return at(prefix + "profile", "missing (" + std::string(profile_list) + ")");
+    Expected<std::string> profile_name = read_string(*profile, prefix + "profile");
     if (!profile_name) return profile_name.error();
     const std::optional<ProfileKind> kind = profile_kind_from_string(*profile_name);
     if (!kind)
-        return at("/motion/profile", "unknown profile \"" + *profile_name +
-                                         "\" (expected linear, sine, sine-constant or trapezoid)");
-    TimingFunction& timing = motion.timing;
+        return at(prefix + "profile", "unknown profile \"" + *profile_name + "\" (expected " +
+                                          std::string(profile_list) + ")");
     timing.kind = *kind;
 
     const bool sine_constant = *kind == ProfileKind::sine_constant;
     for (const char* name : {"k1", "k2"}) {
-        const std::string path = std::string("/motion/") + name;
+        const std::string path = prefix + name;
         double& target = name[1] == '1' ? timing.sine_constant.k1 : timing.sine_constant.k2;
         if (const Json* m = member(j, name)) {
             Expected<double> x = read_number(*m, path);
@@ -322,52 +322,200 @@ Status read_motion(const Json& j, MotionSpec& motion) {
                             "(0 <= k1 <= k2 <= 1)");
         }
     }
-    if (Status s = read_trapezoid(j, *kind == ProfileKind::trapezoid, timing); !s) return s;
+    if (Status s = read_trapezoid(j, prefix, *kind == ProfileKind::trapezoid, timing); !s) return s;
 
+    // cubic-bezier: all four handle coordinates; other profiles may carry them (the writer keeps
+    // them so that switching the profile loses nothing).
+    const bool bezier = *kind == ProfileKind::cubic_bezier;
+    CubicBezierProfile& b = timing.cubic_bezier;
+    for (auto [name, target] : {std::pair<const char*, double*>{"x1", &b.x1}, {"y1", &b.y1},
+                                {"x2", &b.x2}, {"y2", &b.y2}}) {
+        if (const Json* m = member(j, name)) {
+            Expected<double> x = read_number(*m, prefix + name);
+            if (!x) return x.error();
+            *target = *x;
+        } else if (bezier) {
+            return at(prefix + name, "missing; the cubic-bezier profile needs x1, y1, x2 and y2 "
+                                     "(x1, x2 in [0, 1])");
+        }
+    }
+    if (const Json* n = member(j, "name")) {
+        Expected<std::string> name = read_string(*n, prefix + "name");
+        if (!name) return name.error();
+        const std::optional<Preset> preset = preset_from_string(*name);
+        if (!preset)
+            return at(prefix + "name", "unknown preset \"" + *name + "\" (expected one of " +
+                                           std::string(preset_names()) + ")");
+        timing.preset = *preset;
+    } else if (*kind == ProfileKind::preset) {
+        return at(prefix + "name", "missing; the preset profile needs a name (one of " +
+                                       std::string(preset_names()) + ")");
+    }
+    return Status::ok();
+}
+
+Status read_arc_length(const Json& j, MotionSpec& motion) {
+    const Json* arc = member(j, "arc_length");
+    if (!arc) return Status::ok();
+    if (Status s = check_object(*arc, "/motion/arc_length", {"method", "resolution"}); !s) return s;
+    if (const Json* m = member(*arc, "method")) {
+        Expected<std::string> name = read_string(*m, "/motion/arc_length/method");
+        if (!name) return name.error();
+        const std::optional<ArcLengthMethod> method = arc_length_method_from_string(*name);
+        if (!method)
+            return at("/motion/arc_length/method",
+                      "unknown method \"" + *name + "\" (expected exact or table)");
+        motion.arc_length.method = *method;
+    }
+    if (const Json* r = member(*arc, "resolution")) {
+        Expected<double> x = read_number(*r, "/motion/arc_length/resolution");
+        if (!x) return x.error();
+        motion.arc_length.resolution = *x;
+    }
+    return Status::ok();
+}
+
+// Version 1: one profile over the whole path, read as one span from place 0 at time 0 to place 1
+// at the duration (which samples exactly as version 1 did: KeyedTiming evaluates a single span at
+// t itself).
+Status read_motion_v1(const Json& j, MotionSpec& motion) {
+    if (Status s = check_object(
+            j, "/motion",
+            {"profile", "k1", "k2", "t1", "t2", "v", "derived", "duration", "arc_length"});
+        !s)
+        return s;
+    TimingFunction timing;
+    if (Status s = read_profile(j, "/motion/", timing); !s) return s;
+    double duration = MotionSpec{}.duration();
+    if (const Json* d = member(j, "duration")) {
+        Expected<double> x = read_number(*d, "/motion/duration");
+        if (!x) return x.error();
+        duration = *x;
+    }
+    if (!(duration > 0.0) || duration > max_duration)
+        return at("/motion/duration", "must be more than 0 and at most " + num(max_duration) +
+                                          " seconds, got " + num(duration));
+    motion.keys = {{0.0, KeyPlace::at_fraction(0.0), false},
+                   {duration, KeyPlace::at_fraction(1.0), false}};
+    motion.spans = {timing};
+    return read_arc_length(j, motion);
+}
+
+Status read_key(const Json& j, const std::string& path, Key& key) {
+    if (Status s = check_object(j, path, {"time", "at", "smooth"}); !s) return s;
+    const Json* time = member(j, "time");
+    if (!time) return at(path + "/time", "missing (seconds from the start)");
+    Expected<double> t = read_number(*time, path + "/time");
+    if (!t) return t.error();
+    key.time = *t;
+    const Json* place = member(j, "at");
+    if (!place)
+        return at(path + "/at",
+                  "missing (a fraction of the path length in [0, 1], or {\"point\": index})");
+    if (place->is_number()) {
+        Expected<double> f = read_number(*place, path + "/at");
+        if (!f) return f.error();
+        key.place = KeyPlace::at_fraction(*f);
+    } else if (place->is_object()) {
+        if (Status s = check_object(*place, path + "/at", {"point"}); !s) return s;
+        const Json* point = member(*place, "point");
+        if (!point) return at(path + "/at/point", "missing (the index of a control point)");
+        Expected<double> p = read_number(*point, path + "/at/point");
+        if (!p) return p.error();
+        if (*p < 0.0 || *p != std::floor(*p) || *p > static_cast<double>(max_control_points))
+            return at(path + "/at/point",
+                      "must be a control point index (a whole number from 0), got " + num(*p));
+        key.place = KeyPlace::at_point(static_cast<int>(*p));
+    } else {
+        return at(path + "/at",
+                  "must be a fraction of the path length or {\"point\": index}, got " +
+                      describe(*place));
+    }
+    if (const Json* smooth = member(j, "smooth")) {
+        if (!smooth->is_boolean())
+            return at(path + "/smooth", "must be true or false, got " + describe(*smooth));
+        key.smooth = smooth->get<bool>();
+    }
+    return Status::ok();
+}
+
+// Version 2: fps, keys and spans (docs/scene-format.md).
+Status read_motion_v2(const Json& j, MotionSpec& motion) {
+    if (Status s = check_object(j, "/motion", {"fps", "keys", "spans", "duration", "arc_length"});
+        !s)
+        return s;
+    if (const Json* fps = member(j, "fps")) {
+        Expected<double> x = read_number(*fps, "/motion/fps");
+        if (!x) return x.error();
+        motion.fps = *x;
+    }
+    const Json* keys = member(j, "keys");
+    if (!keys)
+        return at("/motion/keys", "missing (an array of at least 2 keys {\"time\", \"at\"})");
+    if (!keys->is_array())
+        return at("/motion/keys", "must be an array of keys, got " + describe(*keys));
+    if (keys->size() > max_control_points)
+        return at("/motion/keys", "has " + std::to_string(keys->size()) +
+                                      " keys, more than the limit of " +
+                                      std::to_string(max_control_points));
+    motion.keys.assign(keys->size(), Key{});
+    for (std::size_t i = 0; i < keys->size(); ++i)
+        if (Status s = read_key((*keys)[i], "/motion/keys/" + std::to_string(i), motion.keys[i]);
+            !s)
+            return s;
+    const Json* spans = member(j, "spans");
+    if (!spans)
+        return at("/motion/spans", "missing (an array with one profile per gap between keys)");
+    if (!spans->is_array())
+        return at("/motion/spans", "must be an array of spans, got " + describe(*spans));
+    if (spans->size() > max_control_points)
+        return at("/motion/spans", "has " + std::to_string(spans->size()) +
+                                       " spans, more than the limit of " +
+                                       std::to_string(max_control_points));
+    motion.spans.assign(spans->size(), TimingFunction{});
+    for (std::size_t i = 0; i < spans->size(); ++i) {
+        const std::string path = "/motion/spans/" + std::to_string(i);
+        if (Status s = check_object((*spans)[i], path,
+                                    {"profile", "k1", "k2", "t1", "t2", "v", "derived", "x1", "y1",
+                                     "x2", "y2", "name"});
+            !s)
+            return s;
+        if (Status s = read_profile((*spans)[i], path + "/", motion.spans[i]); !s) return s;
+    }
     if (const Json* duration = member(j, "duration")) {
         Expected<double> d = read_number(*duration, "/motion/duration");
         if (!d) return d.error();
-        motion.duration = *d;
+        const double last = motion.duration();
+        if (!motion.keys.empty() && *d != last)
+            return at("/motion/duration", "must equal the last key's time " + num(last) +
+                                              " (or be left out), got " + num(*d));
     }
-    if (const Json* arc = member(j, "arc_length")) {
-        if (Status s = check_object(*arc, "/motion/arc_length", {"method", "resolution"}); !s)
-            return s;
-        if (const Json* m = member(*arc, "method")) {
-            Expected<std::string> name = read_string(*m, "/motion/arc_length/method");
-            if (!name) return name.error();
-            const std::optional<ArcLengthMethod> method = arc_length_method_from_string(*name);
-            if (!method)
-                return at("/motion/arc_length/method",
-                          "unknown method \"" + *name + "\" (expected exact or table)");
-            motion.arc_length.method = *method;
-        }
-        if (const Json* r = member(*arc, "resolution")) {
-            Expected<double> x = read_number(*r, "/motion/arc_length/resolution");
-            if (!x) return x.error();
-            motion.arc_length.resolution = *x;
-        }
-    }
-    return Status::ok();
+    return read_arc_length(j, motion);
 }
 
 Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
     if (!j.is_object()) return at("", "a scene must be a JSON object, got " + describe(j));
     // The version first: a newer file may have fields this reader does not know.
     const Json* version = member(j, "version");
-    if (!version) return at("/version", "missing (this build reads version 1)");
+    if (!version) return at("/version", "missing (this build reads versions 1 and 2)");
     Expected<double> v = read_number(*version, "/version");
     if (!v) return v.error();
-    if (*v != scene_format_version)
-        return at("/version", "unsupported version " + num(*v) + " (this build reads version " +
-                                  std::to_string(scene_format_version) + ")");
+    if (*v != 1.0 && *v != 2.0)
+        return at("/version", "unsupported version " + num(*v) +
+                                  " (this build reads versions 1 and 2)");
     if (Status s = check_object(j, "", {"version", "curve", "motion"}); !s) return s;
 
     const Json* curve = member(j, "curve");
     if (!curve) return at("/curve", "missing (an object with kind and points)");
     if (Status s = read_curve(*curve, scene.curve); !s) return s;
     const Json* motion = member(j, "motion");
-    if (!motion) return at("/motion", "missing (an object with at least a profile)");
-    if (Status s = read_motion(*motion, scene.motion); !s) return s;
+    if (!motion)
+        return at("/motion", *v == 1.0 ? "missing (an object with at least a profile)"
+                                       : "missing (an object with keys and spans)");
+    if (Status s = *v == 1.0 ? read_motion_v1(*motion, scene.motion)
+                             : read_motion_v2(*motion, scene.motion);
+        !s)
+        return s;
 
     if (Status s = validate(scene); !s) return s;
     if (options.require_complete_curve)
@@ -508,7 +656,6 @@ Expected<Scene> read_scene_file(const std::filesystem::path& path, SceneReadOpti
 std::string scene_to_json(const Scene& scene) {
     const CurveSpec& curve = scene.curve;
     const MotionSpec& motion = scene.motion;
-    const TimingFunction& timing = motion.timing;
     std::string out;
     out += "{\n  \"version\": " + std::to_string(scene_format_version) + ",\n";
     out += "  \"curve\": {\n";
@@ -521,14 +668,38 @@ std::string scene_to_json(const Scene& scene) {
     }
     out += "    \"alpha\": " + number_text(curve.alpha) + "\n  },\n";
     out += "  \"motion\": {\n";
-    out += "    \"profile\": " + string_text(to_string(timing.kind)) + ",\n";
-    out += "    \"k1\": " + number_text(timing.sine_constant.k1) + ",\n";
-    out += "    \"k2\": " + number_text(timing.sine_constant.k2) + ",\n";
-    out += "    \"t1\": " + number_text(timing.trapezoid.t1) + ",\n";
-    out += "    \"t2\": " + number_text(timing.trapezoid.t2) + ",\n";
-    out += "    \"v\": " + number_text(timing.trapezoid.v) + ",\n";
-    out += "    \"derived\": " + string_text(to_string(timing.derived)) + ",\n";
-    out += "    \"duration\": " + number_text(motion.duration) + ",\n";
+    out += "    \"fps\": " + number_text(motion.fps) + ",\n";
+    out += "    \"keys\": [";
+    for (std::size_t i = 0; i < motion.keys.size(); ++i) {
+        const Key& k = motion.keys[i];
+        out += i == 0 ? "\n      " : ",\n      ";
+        out += "{\"time\": " + number_text(k.time) + ", \"at\": ";
+        out += k.place.point ? "{\"point\": " + std::to_string(*k.place.point) + "}"
+                             : number_text(k.place.fraction);
+        if (k.smooth) out += ", \"smooth\": true";
+        out += "}";
+    }
+    out += motion.keys.empty() ? "],\n" : "\n    ],\n";
+    out += "    \"spans\": [";
+    for (std::size_t i = 0; i < motion.spans.size(); ++i) {
+        // Every parameter of every profile, so switching a span's profile loses nothing.
+        const TimingFunction& timing = motion.spans[i];
+        out += i == 0 ? "\n      " : ",\n      ";
+        out += "{\"profile\": " + string_text(to_string(timing.kind));
+        if (timing.kind == ProfileKind::preset || timing.preset != Preset::ease)
+            out += ", \"name\": " + string_text(to_string(timing.preset));
+        out += ", \"k1\": " + number_text(timing.sine_constant.k1);
+        out += ", \"k2\": " + number_text(timing.sine_constant.k2);
+        out += ", \"t1\": " + number_text(timing.trapezoid.t1);
+        out += ", \"t2\": " + number_text(timing.trapezoid.t2);
+        out += ", \"v\": " + number_text(timing.trapezoid.v);
+        out += ", \"derived\": " + string_text(to_string(timing.derived));
+        out += ", \"x1\": " + number_text(timing.cubic_bezier.x1);
+        out += ", \"y1\": " + number_text(timing.cubic_bezier.y1);
+        out += ", \"x2\": " + number_text(timing.cubic_bezier.x2);
+        out += ", \"y2\": " + number_text(timing.cubic_bezier.y2) + "}";
+    }
+    out += motion.spans.empty() ? "],\n" : "\n    ],\n";
     out += "    \"arc_length\": { \"method\": " + string_text(to_string(motion.arc_length.method)) +
            ", \"resolution\": " + number_text(motion.arc_length.resolution) + " }\n";
     out += "  }\n}\n";

@@ -1,4 +1,4 @@
-// The profile names of the scene file and the dispatch over the four profiles. The profiles
+// The profile names of the scene file and the dispatch over the profiles. The profiles
 // themselves live one per file: timing_sine.cpp, timing_sine_constant.cpp, timing_trapezoid.cpp.
 #include "timing.hpp"
 
@@ -9,11 +9,15 @@ namespace mp {
 
 namespace {
 
-constexpr std::array<std::pair<ProfileKind, std::string_view>, 4> profile_names{{
+constexpr std::array<std::pair<ProfileKind, std::string_view>, 8> profile_names{{
     {ProfileKind::linear, "linear"},
     {ProfileKind::sine, "sine"},
     {ProfileKind::sine_constant, "sine-constant"},
     {ProfileKind::trapezoid, "trapezoid"},
+    {ProfileKind::hold, "hold"},
+    {ProfileKind::cubic_bezier, "cubic-bezier"},
+    {ProfileKind::min_jerk, "min-jerk"},
+    {ProfileKind::preset, "preset"},
 }};
 
 constexpr std::array<std::pair<TrapezoidParameter, std::string_view>, 3> parameter_names{{
@@ -52,7 +56,28 @@ Status validate(const TimingFunction& f) {
     // Both parameter sets are checked whatever the active profile is: the document keeps them
     // all, and switching the profile in the editor must never reveal an invalid one.
     if (Status s = validate(f.sine_constant); !s) return s;
-    return validate(f.trapezoid, f.derived);
+    if (Status s = validate(f.trapezoid, f.derived); !s) return s;
+    return validate(f.cubic_bezier);
+}
+
+TimingSample hold_ease(double t) {
+    return {clamp_unit(t) >= 1.0 ? 1.0 : 0.0, 0.0, 0.0};
+}
+
+TimingSample min_jerk_ease(double t) {
+    t = clamp_unit(t);
+    const double w = 1.0 - t;
+    // s = t^3 (10 - 15 t + 6 t^2), the quintic with s' = s'' = 0 at both ends.
+    return {t * t * t * (10.0 + t * (-15.0 + 6.0 * t)), 30.0 * t * t * w * w,
+            60.0 * t * w * (1.0 - 2.0 * t)};
+}
+
+double start_velocity(const TimingFunction& f) {
+    return evaluate(f, 0.0).v;
+}
+
+double end_velocity(const TimingFunction& f) {
+    return evaluate(f, 1.0).v;
 }
 
 TimingSample evaluate(const TimingFunction& f, double t) {
@@ -65,6 +90,14 @@ TimingSample evaluate(const TimingFunction& f, double t) {
         return evaluate(f.sine_constant, t);
     case ProfileKind::trapezoid:
         return evaluate(f.trapezoid, t);
+    case ProfileKind::hold:
+        return hold_ease(t);
+    case ProfileKind::cubic_bezier:
+        return evaluate(f.cubic_bezier, t);
+    case ProfileKind::min_jerk:
+        return min_jerk_ease(t);
+    case ProfileKind::preset:
+        return evaluate(f.preset, t);
     }
     return linear_ease(t);
 }

@@ -1,11 +1,16 @@
 // Timing functions (section 1.1 and 1.2): normalized time t in [0, 1] -> normalized distance
-// s in [0, 1], with velocity v = ds/dt and acceleration a = dv/dt. Area under v is 1 for every
-// profile. t outside [0, 1] is clamped (s = 0 or 1, v and a of the nearest end); NaN counts as 0.
-// s(0) = 0 and s(1) = 1 exactly. Accuracy: a few ulps of the closed forms. Cost: at most one
-// sin/cos pair and a few divisions, no allocation (bench/timing_bench.cpp measures it).
+// s, with velocity v = ds/dt and acceleration a = dv/dt. Area under v is 1 for every profile
+// (s(1) - s(0) = 1). t outside [0, 1] is clamped (s = 0 or 1, v and a of the nearest end); NaN
+// counts as 0. s(0) = 0 and s(1) = 1 exactly. s stays in [0, 1] for the paper's profiles; the
+// cubic-bezier with y outside [0, 1] and the back and elastic presets overshoot (the keyed motion
+// clamps the place to the path's ends). Accuracy: a few ulps of the closed forms (cubic-bezier:
+// see its section). Cost: at most one sin/cos pair (or exp2) and a few divisions, no allocation
+// (bench/timing_bench.cpp measures it). In a keyed motion (keyed_timing.hpp) one TimingFunction
+// is the profile of one span between two keys, t the span's local time.
 #pragma once
 
 #include "expected.hpp"
+#include "timing_presets.hpp"
 
 #include <optional>
 #include <string_view>
@@ -17,8 +22,13 @@ enum class ProfileKind {
     sine,          // eq. 2-3: ease in and out, never constant speed
     sine_constant, // eq. 4-12: sine ease in [0, k1], constant speed in [k1, k2], sine ease out
     trapezoid,     // eq. 13-17: trapezoidal velocity with t1, t2, peak v
+    hold,          // s = 0 until the end, s(1) = 1: the place of the span's first key is held
+    cubic_bezier,  // CSS cubic-bezier(x1, y1, x2, y2), solved exactly (see below)
+    min_jerk,      // 10 t^3 - 15 t^4 + 6 t^5 (Flash and Hogan's minimum-jerk path)
+    preset,        // a named closed form: CSS ease family, Penner easings (timing_presets.hpp)
 };
-std::string_view to_string(ProfileKind kind); // "linear", "sine", "sine-constant", "trapezoid"
+// "linear", "sine", "sine-constant", "trapezoid", "hold", "cubic-bezier", "min-jerk", "preset"
+std::string_view to_string(ProfileKind kind);
 std::optional<ProfileKind> profile_kind_from_string(std::string_view name);
 
 struct TimingSample {
@@ -85,20 +95,69 @@ Status validate(const TrapezoidProfile& p, TrapezoidParameter derived);
 TimingSample evaluate(const TrapezoidProfile& p, double t); // precondition: validate() ok
 
 // ---------------------------------------------------------------------------------------------
-// Any of the four, as the motion and the document hold it.
+// Hold: s = 0 for t < 1, s(1) = 1, v = a = 0. The ball stays on the span's first key and is on
+// the next key's place at its time (a jump when the two places differ, as After Effects' hold
+// keys do; a hold between two keys on the same place is a rest).
+TimingSample hold_ease(double t);
+
+// Minimum jerk: s = 10 t^3 - 15 t^4 + 6 t^5, v = 30 t^2 (1 - t)^2, a = 60 t (1 - t) (1 - 2 t).
+// Rest to rest with zero acceleration at both ends.
+TimingSample min_jerk_ease(double t);
+
+// ---------------------------------------------------------------------------------------------
+// Cubic Bezier with CSS semantics: the curve from (0, 0) to (1, 1) with handles (x1, y1) and
+// (x2, y2); x(theta) = 3 (1-theta)^2 theta x1 + 3 (1-theta) theta^2 x2 + theta^3, y likewise.
+// x1, x2 in [0, 1] make x monotone, so each t has one theta* with x(theta*) = t and s = y(theta*).
+// y1, y2 are free (finite, |y| <= max_bezier_y): s may overshoot [0, 1].
+//
+// Exactness: theta* is found in double-double arithmetic (about 106 bits) on x(theta) - t
+// expanded around theta0, the double nearest the inflection of x (where x' is smallest), so near a
+// flat point the cubic in (theta - theta0) keeps its relative accuracy instead of drowning in the
+// rounding of x(theta) ~ t. Stated accuracy: |s - y(theta*)| <= 1e-12 for every t and every
+// control set with |y1|, |y2| <= 100, (1, 0, 0, 1) included, where x'(1/2) = 0 and
+// theta* = 1/2 + cbrt((t - 1/2) / 4), and (0, 1, 1, 0), whose s is flat at t = 1/2. The one case
+// the bound does not cover: x' with a double root inside (0, 1) at a point that is not a double
+// ((x2 - x1)^2 = x1 (1 - x2) with an irrational root), where the 1e-31 residual of the expansion
+// can move theta by cbrt(1e-31 / |a|) ~ 3e-11. tests/core/timing_cubic_bezier_test.cpp checks the
+// solver against a long-double bisection and against the closed form of (1, 0, 0, 1).
+// v = y'(theta*) / x'(theta*) (infinite where x' = 0 and y' != 0, e.g. x1 = 0 at t = 0).
+// Cost: a few double-double Newton steps (no allocation).
+inline constexpr double max_bezier_y = 100.0;
+struct CubicBezierProfile {
+    double x1 = 0.42;
+    double y1 = 0.0;
+    double x2 = 0.58;
+    double y2 = 1.0;
+    bool operator==(const CubicBezierProfile&) const = default;
+};
+// x1, x2 in [0, 1]; y1, y2 finite with |y| <= max_bezier_y. Fields "x1", "y1", "x2", "y2".
+Status validate(const CubicBezierProfile& p);
+TimingSample evaluate(const CubicBezierProfile& p, double t); // precondition: validate() ok
+// theta* of t: x(theta*) = t (t clamped to [0, 1]).
+double cubic_bezier_theta(const CubicBezierProfile& p, double t);
+
+// ---------------------------------------------------------------------------------------------
+// Any of the profiles, as the motion and the document hold it.
 struct TimingFunction {
     ProfileKind kind = ProfileKind::sine;
     SineConstantProfile sine_constant;
     TrapezoidProfile trapezoid;
     // Which trapezoid parameter the editor derives from the other two (the scene file keeps it).
     TrapezoidParameter derived = TrapezoidParameter::v;
+    CubicBezierProfile cubic_bezier;
+    Preset preset = Preset::ease;
 
     bool operator==(const TimingFunction&) const = default;
 };
 // Checks the sine-constant and the trapezoid parameters whatever `kind` is: the document keeps
-// both, so switching the profile never reveals an invalid set. Error fields are "k1", "k2", "t1",
-// "t2" or "v".
+// both, so switching the profile never reveals an invalid set; the cubic-bezier's likewise.
+// Error fields are "k1", "k2", "t1", "t2", "v", "x1", "y1", "x2" or "y2".
 Status validate(const TimingFunction& f);
 TimingSample evaluate(const TimingFunction& f, double t); // precondition: validate() ok
+
+// ds/dt at the ends t = 0 and t = 1 (one-sided). Infinite where the profile starts or ends
+// vertically (in-circ at 1, a cubic-bezier with x1 = 0 and y1 != 0 at 0); the hold's is 0.
+double start_velocity(const TimingFunction& f);
+double end_velocity(const TimingFunction& f);
 
 } // namespace mp

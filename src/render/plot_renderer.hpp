@@ -16,7 +16,7 @@ namespace mp {
 
 // Everything the plots show that does not depend on the current t: computed once per motion.
 struct PlotSeries {
-    TimingFunction timing;                     // for the value under the cursor
+    KeyedTiming timing;                        // for the value under the cursor
     std::vector<glm::dvec2> profile_velocity;  // (t, v(t)), profile_velocity_series
     std::vector<glm::dvec2> measured_velocity; // (t, speed from real positions), normalized by L
     std::vector<glm::dvec2> profile_distance;  // (t, s(t))

@@ -1,0 +1,238 @@
+// The CSS cubic-bezier timing profile, solved exactly (timing.hpp states the accuracy).
+//
+// x(theta) = a theta^3 + b theta^2 + c theta with c = 3 x1, b = 3 x2 - 6 x1, a = 1 + 3 x1 - 3 x2.
+// Where x' is nearly 0 (x1 = 1, x2 = 0 makes x'(1/2) = 0), x(theta) - t evaluated directly loses
+// everything: its terms are ~1 and their rounding (1e-16, or 1e-32 in double-double) moves the
+// root of a triple-ish zero by the cube root of that. So the cubic is re-expanded around theta0,
+// the double where x' is smallest: g(delta) = A delta^3 + B delta^2 + C delta + D, whose
+// coefficients are computed once in double-double (exact for control points with short binary
+// expansions, (1, 0, 0, 1) among them: B = C = 0, D = 1/2 - t). Near the flat point the terms of
+// g are all small, so Horner in delta keeps relative accuracy, and a bracketed Newton iteration
+// in double-double finds delta to ~1e-30.
+#include "format_number.hpp"
+#include "timing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace mp {
+
+namespace {
+
+// Double-double arithmetic: value = hi + lo with |lo| <= ulp(hi) / 2 (Dekker, Knuth TwoSum,
+// TwoProduct through fma).
+struct DD {
+    double hi = 0.0;
+    double lo = 0.0;
+};
+
+DD two_sum(double a, double b) {
+    const double s = a + b;
+    const double bb = s - a;
+    return {s, (a - (s - bb)) + (b - bb)};
+}
+
+DD quick_two_sum(double a, double b) { // |a| >= |b|
+    const double s = a + b;
+    return {s, b - (s - a)};
+}
+
+DD two_prod(double a, double b) {
+    const double p = a * b;
+    return {p, std::fma(a, b, -p)};
+}
+
+DD operator+(DD x, DD y) {
+    const DD s = two_sum(x.hi, y.hi);
+    const DD t = two_sum(x.lo, y.lo);
+    DD r = quick_two_sum(s.hi, s.lo + t.hi);
+    return quick_two_sum(r.hi, r.lo + t.lo);
+}
+
+DD operator+(DD x, double y) {
+    const DD s = two_sum(x.hi, y);
+    return quick_two_sum(s.hi, s.lo + x.lo);
+}
+
+DD operator*(DD x, double y) {
+    const DD p = two_prod(x.hi, y);
+    return quick_two_sum(p.hi, p.lo + x.lo * y);
+}
+
+DD negate(DD x) {
+    return {-x.hi, -x.lo};
+}
+
+// The cubic's coefficients (double-double) for one coordinate with handles p1, p2.
+struct Cubic {
+    DD a, b, c; // value(theta) = a theta^3 + b theta^2 + c theta
+};
+
+Cubic power_basis(double p1, double p2) {
+    const DD three_p1 = two_prod(3.0, p1);
+    const DD three_p2 = two_prod(3.0, p2);
+    const DD six_p1 = two_prod(6.0, p1);
+    return {three_p1 + negate(three_p2) + 1.0, three_p2 + negate(six_p1), three_p1};
+}
+
+double slope(const Cubic& k, double theta) {
+    return (3.0 * k.a.hi * theta + 2.0 * k.b.hi) * theta + k.c.hi;
+}
+
+// The value of the cubic at theta0 + delta, both doubles, in double-double, by the re-expansion:
+// A delta^3 + B delta^2 + C delta + D0 with D0 = value(theta0).
+struct Shifted {
+    DD a, b, c, d;
+};
+
+Shifted shift(const Cubic& k, double theta0) {
+    Shifted s;
+    s.a = k.a;
+    s.b = k.a * (3.0 * theta0) + k.b; // 3 theta0 is exact for theta0 in [0, 1] (one more bit)
+    s.c = (k.a * (3.0 * theta0) + k.b * 2.0) * theta0 + k.c;
+    s.d = ((k.a * theta0 + k.b) * theta0 + k.c) * theta0;
+    return s;
+}
+
+DD evaluate_dd(const Shifted& s, double delta) {
+    return ((s.a * delta + s.b) * delta + s.c) * delta + s.d;
+}
+
+double derivative(const Shifted& s, double delta) {
+    return (3.0 * s.a.hi * delta + 2.0 * s.b.hi) * delta + s.c.hi;
+}
+
+// The double in [0, 1] where x' is smallest: the inflection -b / (3a) when x' is convex there
+// (a > 0), else an end.
+double flattest_theta(const Cubic& x) {
+    double best = 0.0;
+    double best_slope = slope(x, 0.0);
+    auto consider = [&](double theta) {
+        const double m = slope(x, theta);
+        if (m < best_slope) best = theta, best_slope = m;
+    };
+    consider(1.0);
+    if (x.a.hi > 0.0) {
+        const double inflection = -x.b.hi / (3.0 * x.a.hi);
+        if (inflection > 0.0 && inflection < 1.0) consider(inflection);
+    }
+    return best;
+}
+
+// ds/dt at theta = 0 for handles (x1, y1), (x2, y2): the ratio of the first derivatives of y and
+// x that do not both vanish.
+double start_slope(const CubicBezierProfile& p) {
+    if (p.x1 > 0.0) return p.y1 / p.x1;
+    if (p.y1 != 0.0) return std::copysign(std::numeric_limits<double>::infinity(), p.y1);
+    // x'(0) = y'(0) = 0: second derivatives 6 x2 and 6 y2.
+    if (p.x2 > 0.0) return p.y2 / p.x2;
+    if (p.y2 != 0.0) return std::copysign(std::numeric_limits<double>::infinity(), p.y2);
+    return 1.0; // x = y = theta^3
+}
+
+} // namespace
+
+Status validate(const CubicBezierProfile& p) {
+    auto bad_x = [](double x) { return !std::isfinite(x) || x < 0.0 || x > 1.0; };
+    auto bad_y = [](double y) { return !std::isfinite(y) || std::fabs(y) > max_bezier_y; };
+    if (bad_x(p.x1))
+        return Error{"", "x1", "must be between 0 and 1 (a time handle), got " + format_number(p.x1)};
+    if (bad_x(p.x2))
+        return Error{"", "x2", "must be between 0 and 1 (a time handle), got " + format_number(p.x2)};
+    if (bad_y(p.y1))
+        return Error{"", "y1",
+                     "must be a finite number within +-" + format_number(max_bezier_y) + ", got " +
+                         format_number(p.y1)};
+    if (bad_y(p.y2))
+        return Error{"", "y2",
+                     "must be a finite number within +-" + format_number(max_bezier_y) + ", got " +
+                         format_number(p.y2)};
+    return Status::ok();
+}
+
+namespace {
+
+// delta with g(delta) = 0, g = x(theta0 + delta) - t re-expanded (g.d includes -t).
+double solve_delta(const Shifted& g, double theta0) {
+    // g is non-decreasing on [-theta0, 1 - theta0], g(lo) = -t < 0 < 1 - t = g(hi).
+    double lo = -theta0, hi = 1.0 - theta0;
+    // First guess: the root of the linear or the cubic term alone, whichever is nearer, clamped.
+    const double d = g.d.hi;
+    double delta = g.c.hi > 0.0 ? -d / g.c.hi : 0.0;
+    const double cubic_guess = g.a.hi != 0.0 ? std::cbrt(-d / g.a.hi) : delta;
+    if (!(std::fabs(delta) <= std::fabs(cubic_guess)) || g.c.hi <= 0.0) delta = cubic_guess;
+    if (!(delta > lo && delta < hi)) delta = 0.5 * (lo + hi);
+    double step_before = hi - lo;
+    for (int i = 0; i < 200; ++i) {
+        const DD value_dd = evaluate_dd(g, delta);
+        const double f = value_dd.hi + value_dd.lo;
+        if (f == 0.0) break;
+        if (f < 0.0)
+            lo = delta;
+        else
+            hi = delta;
+        const double df = derivative(g, delta);
+        double next = delta - f / df;
+        // Newton when it stays inside the bracket and halves the step at least every other
+        // iteration; bisection otherwise (a triple root makes Newton converge only linearly).
+        if (!(df > 0.0) || !(next > lo && next < hi) ||
+            std::fabs(next - delta) > 0.5 * step_before) {
+            next = lo + 0.5 * (hi - lo);
+        }
+        step_before = std::fabs(next - delta);
+        if (next == delta || hi - lo <= 4.0 * std::numeric_limits<double>::denorm_min()) break;
+        delta = next;
+        if (step_before <= 1e-18 * std::max(std::fabs(delta), 1e-300)) break;
+    }
+    return delta;
+}
+
+} // namespace
+
+double cubic_bezier_theta(const CubicBezierProfile& p, double t) {
+    t = clamp_unit(t);
+    if (t == 0.0 || t == 1.0) return t;
+    const Cubic x = power_basis(p.x1, p.x2);
+    const double theta0 = flattest_theta(x);
+    Shifted g = shift(x, theta0);
+    g.d = g.d + (-t);
+    return std::clamp(theta0 + solve_delta(g, theta0), 0.0, 1.0);
+}
+
+TimingSample evaluate(const CubicBezierProfile& p, double t) {
+    t = clamp_unit(t);
+    if (t == 0.0) {
+        const double v = start_slope(p);
+        return {0.0, v, 0.0};
+    }
+    if (t == 1.0) {
+        const double v = start_slope({1.0 - p.x2, 1.0 - p.y2, 1.0 - p.x1, 1.0 - p.y1});
+        return {1.0, v, 0.0};
+    }
+    const Cubic x = power_basis(p.x1, p.x2);
+    const Cubic y = power_basis(p.y1, p.y2);
+    const double theta0 = flattest_theta(x);
+    Shifted gx = shift(x, theta0);
+    gx.d = gx.d + (-t);
+    const double delta = solve_delta(gx, theta0);
+    // y(theta) in double-double around the same theta0, so s keeps its last bits.
+    const Shifted gy = shift(y, theta0);
+    const DD s_dd = evaluate_dd(gy, delta);
+    const double s = s_dd.hi + s_dd.lo;
+    const double dx = derivative(gx, delta);
+    const double dy = derivative(gy, delta);
+    const double ddx = 6.0 * gx.a.hi * delta + 2.0 * gx.b.hi;
+    const double ddy = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
+    if (!(dx > 0.0)) {
+        const double inf = std::numeric_limits<double>::infinity();
+        // x' = 0 inside: where y' = 0 too the slope is the ratio of the second derivatives.
+        if (dy == 0.0) return {s, ddx != 0.0 ? ddy / ddx : 0.0, 0.0};
+        return {s, std::copysign(inf, dy), 0.0};
+    }
+    const double v = dy / dx;
+    const double a = (ddy * dx - dy * ddx) / (dx * dx * dx);
+    return {s, v, a};
+}
+
+} // namespace mp
