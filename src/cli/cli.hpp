@@ -31,5 +31,8 @@ int render_command(std::span<const std::string_view> args, std::ostream& out, st
 // The body of `sample`: the CSV header "t,s,u,x,y,v" and steps + 1 rows at t = i / steps (the last
 // exactly 1), every number as printf's %.17g. steps >= 1. Exposed for bench/sample_bench.cpp.
 void write_sample_csv(const Motion& motion, int steps, std::ostream& out);
+// One row per frame: "frame,seconds,t,s,u,x,y,v", frame n at n / fps seconds, n = 0 ..
+// floor(duration fps).
+void write_frame_csv(const Motion& motion, double fps, std::ostream& out);
 
 } // namespace mp::cli

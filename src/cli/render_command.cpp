@@ -41,8 +41,9 @@ constexpr std::string_view usage =
     "usage: motionpath render SCENE --out FILE.png [--t T] [--size WxH] [--plot]\n"
     "       motionpath render SCENE --out-dir DIR --fps F [--size WxH] [--plot]\n"
     "  --out FILE     one frame at normalized time T (default 0) as a PNG\n"
-    "  --out-dir DIR  the whole motion as DIR/frame_0000.png ..., round(duration x F) frames\n"
-    "                 (at least 1), the last at t = 1; DIR is created when missing\n"
+    "  --out-dir DIR  the whole motion as DIR/frame_0000.png ..., frame n at n / F seconds for\n"
+    "                 n = 0 .. floor(duration x F), named by frame number; DIR is created when\n"
+    "                 missing\n"
     "  --size WxH     image size in pixels, 1..8192 each (default 800x600)\n"
     "  --plot         velocity-time and distance-time plots beside the canvas (35% of the width)\n";
 
@@ -316,13 +317,15 @@ int render_one(const Scene& scene, const Options& o, std::ostream& err) {
 }
 
 int render_sequence(const Scene& scene, const Options& o, std::ostream& err) {
-    const double exact = scene.motion.duration * *o.fps;
-    if (!(exact < static_cast<double>(max_frames) + 0.5)) {
-        err << "motionpath render: duration " << scene.motion.duration << " s x " << *o.fps
+    const double duration = scene.motion.duration();
+    const double last_frame = std::floor(duration * *o.fps);
+    if (!(last_frame + 1.0 <= static_cast<double>(max_frames))) {
+        err << "motionpath render: duration " << duration << " s x " << *o.fps
             << " fps is more than " << max_frames << " frames\n";
         return exit_bad_input;
     }
-    const long frames = std::max(1L, std::lround(exact));
+    // Frames 0 .. floor(duration F), frame n at n / F seconds (a 24 fps timeline's frames).
+    const long frames = static_cast<long>(last_frame) + 1;
     int digits = 4;
     for (long n = frames - 1; n >= 10000; n /= 10)
         ++digits;
@@ -348,10 +351,8 @@ int render_sequence(const Scene& scene, const Options& o, std::ostream& err) {
     auto last_progress = start;
     bool progress_shown = false;
     for (long i = 0; i < frames && !writer.failed(); ++i) {
-        // Frame i at t = i / (frames - 1): the first at 0, the last at 1 exactly; a single
-        // frame is the end of the motion.
-        const double t =
-            frames == 1 ? 1.0 : static_cast<double>(i) / static_cast<double>(frames - 1);
+        // Frame i at i / F seconds, from i (never accumulated); t = that over the duration.
+        const double t = std::min(frame_time(i, *o.fps) / duration, 1.0);
         std::vector<std::uint8_t> rgba = writer.take_buffer();
         renderer->render(t, rgba);
         writer.submit(*o.out_dir / frame_name(i, digits), o.width, o.height, std::move(rgba));

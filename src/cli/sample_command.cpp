@@ -1,13 +1,17 @@
-// `motionpath sample SCENE [--steps N] [--method exact|table] [--resolution R]`: the motion as
-// CSV, one row per fixed time step (the paper's steps 1-5 with t = i / N).
+// `motionpath sample SCENE [--steps N | --fps F] [--method exact|table] [--resolution R]`: the
+// motion as CSV, one row per fixed time step (the paper's steps 1-5 with t = i / N) or per frame
+// (frame n at n / F seconds, n = 0 .. floor(duration F)).
 #include "cli.hpp"
 #include "command_args.hpp"
 
 #include "core/motion.hpp"
 #include "core/scene_json.hpp"
 
+#include <algorithm>
 #include <array>
 #include <charconv>
+#include <cmath>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -16,10 +20,12 @@ namespace mp::cli {
 namespace {
 
 constexpr std::string_view usage =
-    R"(usage: motionpath sample SCENE [--steps N] [--method exact|table] [--resolution R]
+    R"(usage: motionpath sample SCENE [--steps N | --fps F] [--method exact|table] [--resolution R]
   Prints CSV "t,s,u,x,y,v": N + 1 rows at t = i / N (t normalized time, s normalized distance,
   u the curve parameter U in [0, segments], (x, y) the position, v = ds/dt), %.17g precision.
   --steps N        number of time steps, 1 to 10000000 (default 100)
+  --fps F          one row per frame instead: "frame,seconds,t,s,u,x,y,v", frame n at n / F
+                   seconds, n = 0 .. floor(duration x F); F in (0, 1000]
   --method M       arc-length method, exact or table (default: the scene's)
   --resolution R   table method u step, 0.0001 to 1 (default: the scene's)
 )";
@@ -35,6 +41,29 @@ char* put(char* p, char* end, double x, char separator) {
 }
 
 } // namespace
+
+void write_frame_csv(const Motion& motion, double fps, std::ostream& out) {
+    out << "frame,seconds,t,s,u,x,y,v\n";
+    std::array<char, 8 * 26> row;
+    const double d = motion.duration();
+    const auto last = static_cast<long>(std::floor(d * fps));
+    for (long n = 0; n <= last; ++n) {
+        // From n, never accumulated: seconds = n / F, t = seconds / d (1 at most).
+        const double seconds = frame_time(n, fps);
+        const MotionSample m = motion.at(std::min(seconds / d, 1.0));
+        char* const end = row.data() + row.size();
+        char* p = std::to_chars(row.data(), end, n).ptr;
+        *p++ = ',';
+        p = put(p, end, seconds, ',');
+        p = put(p, end, m.t, ',');
+        p = put(p, end, m.s, ',');
+        p = put(p, end, m.param.global(), ',');
+        p = put(p, end, m.position.x, ',');
+        p = put(p, end, m.position.y, ',');
+        p = put(p, end, m.v, '\n');
+        out.write(row.data(), p - row.data());
+    }
+}
 
 void write_sample_csv(const Motion& motion, int steps, std::ostream& out) {
     out << "t,s,u,x,y,v\n";
@@ -56,8 +85,8 @@ void write_sample_csv(const Motion& motion, int steps, std::ostream& out) {
 }
 
 int sample_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-    static constexpr std::array<OptionSpec, 4> options{
-        {{"--steps"}, {"--method"}, {"--resolution"}, {"--help", false}}};
+    static constexpr std::array<OptionSpec, 5> options{
+        {{"--steps"}, {"--fps"}, {"--method"}, {"--resolution"}, {"--help", false}}};
     const Expected<ParsedArgs> parsed = parse_args(args, options);
     if (!parsed) return usage_error(err, "sample", parsed.error(), usage);
     if (parsed->has("--help")) {
@@ -72,6 +101,15 @@ int sample_command(std::span<const std::string_view> args, std::ostream& out, st
         if (!n) return usage_error(err, "sample", n.error(), usage);
         steps = *n;
     }
+    std::optional<double> fps;
+    if (const auto text = parsed->value("--fps")) {
+        if (parsed->has("--steps"))
+            return usage_error(err, "sample",
+                               Error{"", "--fps", "give --steps N or --fps F, not both"}, usage);
+        const Expected<double> f = parse_real("--fps", *text, 1e-9, max_fps);
+        if (!f) return usage_error(err, "sample", f.error(), usage);
+        fps = *f;
+    }
     const Expected<ArcLengthOverrides> overrides = parse_arc_length_overrides(*parsed);
     if (!overrides) return usage_error(err, "sample", overrides.error(), usage);
 
@@ -84,7 +122,16 @@ int sample_command(std::span<const std::string_view> args, std::ostream& out, st
     s.motion.arc_length = overrides->applied_to(s.motion.arc_length);
 
     const Motion motion(s);
-    write_sample_csv(motion, static_cast<int>(steps), out);
+    if (fps) {
+        if (std::floor(s.motion.duration() * *fps) > static_cast<double>(max_steps)) {
+            err << "motionpath sample: --fps: " << s.motion.duration() << " s x " << *fps
+                << " fps is more than " << max_steps << " frames\n";
+            return exit_bad_input;
+        }
+        write_frame_csv(motion, *fps, out);
+    } else {
+        write_sample_csv(motion, static_cast<int>(steps), out);
+    }
     out.flush();
     if (!out) {
         err << "motionpath sample: cannot write the output\n";

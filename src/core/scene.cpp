@@ -94,10 +94,17 @@ Status validate(const Scene& scene) {
     return Status::ok();
 }
 
+std::vector<Key> MotionSpec::two_keys(double duration) {
+    std::vector<Key> keys(2);
+    keys[1].time = duration;
+    keys[1].place.fraction = 1.0;
+    return keys;
+}
+
 void MotionSpec::set_duration(double seconds) {
     const double now = duration();
     if (keys.size() < 2 || !(now > 0.0)) {
-        keys = {{0.0, KeyPlace::at_fraction(0.0), false}, {seconds, KeyPlace::at_fraction(1.0), false}};
+        keys = two_keys(seconds);
         spans.resize(1);
         return;
     }

@@ -42,9 +42,10 @@ struct Key {
 // frames at fps, and the arc-length method. The default is one sine span over 3 s from the path's
 // start to its end, which is what a version 1 file with the sine profile means.
 struct MotionSpec {
+    // (0 s, place 0) and (duration, place 1): the keys of a version 1 motion.
+    static std::vector<Key> two_keys(double duration);
     double fps = default_fps; // frame n is at n / fps seconds, n = 0 .. floor(duration * fps)
-    std::vector<Key> keys{{0.0, KeyPlace::at_fraction(0.0), false},
-                          {3.0, KeyPlace::at_fraction(1.0), false}};
+    std::vector<Key> keys = two_keys(3.0);
     std::vector<TimingFunction> spans{TimingFunction{}};
     ArcLengthOptions arc_length;
 

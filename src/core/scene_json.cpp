@@ -395,8 +395,7 @@ Status read_motion_v1(const Json& j, MotionSpec& motion) {
     if (!(duration > 0.0) || duration > max_duration)
         return at("/motion/duration", "must be more than 0 and at most " + num(max_duration) +
                                           " seconds, got " + num(duration));
-    motion.keys = {{0.0, KeyPlace::at_fraction(0.0), false},
-                   {duration, KeyPlace::at_fraction(1.0), false}};
+    motion.keys = MotionSpec::two_keys(duration);
     motion.spans = {timing};
     return read_arc_length(j, motion);
 }

@@ -390,7 +390,7 @@ void Editor::rebuild_if_needed() {
 }
 
 void Editor::update_sample() {
-    m_playback.update(m_now, m_doc.scene().motion.duration);
+    m_playback.update(m_now, m_doc.scene().motion.duration());
     m_motion_time = m_playback.time(m_now);
     const Motion* m = motion();
     m_has_sample = m != nullptr && !m_doc.scene().curve.points.empty();
@@ -638,7 +638,7 @@ void Editor::draw_right_panel() {
         cursor.v = m_sample.v;
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    draw_motion_plots(m_plot, cursor, m_live_v, m_doc.scene().motion.duration, avail.x, avail.y);
+    draw_motion_plots(m_plot, cursor, m_live_v, m_doc.scene().motion.duration(), avail.x, avail.y);
     ImGui::End();
 }
 

@@ -86,7 +86,7 @@ MotionEdit edit_sine_constant(const MotionSpec& spec, bool edit_k1, double value
     const char* which = edit_k1 ? "k1" : "k2";
     if (!std::isfinite(value)) return refuse(spec, std::string(which) + " must be a number");
     MotionSpec out = spec;
-    SineConstantProfile& p = out.timing.sine_constant;
+    SineConstantProfile& p = out.spans.front().sine_constant;
     std::optional<StatusMessage> msg;
     double v = std::clamp(value, 0.0, 1.0);
     if (v != value)
@@ -107,23 +107,23 @@ MotionEdit edit_sine_constant(const MotionSpec& spec, bool edit_k1, double value
         v = p.k1;
     }
     (edit_k1 ? p.k1 : p.k2) = v;
-    if (Status st = validate(out.timing); !st) return refuse(spec, sentence(st.error()));
+    if (Status st = validate(out.spans.front()); !st) return refuse(spec, sentence(st.error()));
     return {out, true, msg};
 }
 
 MotionEdit edit_trapezoid(const MotionSpec& spec, TrapezoidParameter which, double value) {
-    const TrapezoidParameter derived = spec.timing.derived;
+    const TrapezoidParameter derived = spec.spans.front().derived;
     if (which == derived)
         return refuse(spec, std::string(name(which)) +
                                 " is derived from the other two (eq. 15-17); "
                                 "choose another parameter to derive");
     if (!std::isfinite(value)) return refuse(spec, std::string(name(which)) + " must be a number");
-    const TrapezoidProfile& base = spec.timing.trapezoid;
+    const TrapezoidProfile& base = spec.spans.front().trapezoid;
     MotionSpec out = spec;
 
     Expected<TrapezoidProfile> solved = solve_with(base, which, value, derived);
     if (solved) {
-        out.timing.trapezoid = *solved;
+        out.spans.front().trapezoid = *solved;
         return {out, true, std::nullopt};
     }
     // Clamp into the range that keeps the derived parameter valid, and say why.
@@ -139,7 +139,7 @@ MotionEdit edit_trapezoid(const MotionSpec& spec, TrapezoidParameter which, doub
         retry = solve_with(base, which, std::clamp(inside, lo, hi), derived);
     }
     if (!retry) return refuse(spec, sentence(solved.error()));
-    out.timing.trapezoid = *retry;
+    out.spans.front().trapezoid = *retry;
     const double kept = which == TrapezoidParameter::t1   ? retry->t1
                         : which == TrapezoidParameter::t2 ? retry->t2
                                                           : retry->v;
@@ -150,18 +150,18 @@ MotionEdit edit_trapezoid(const MotionSpec& spec, TrapezoidParameter which, doub
 
 MotionSpec set_trapezoid_derived(const MotionSpec& spec, TrapezoidParameter derived) {
     MotionSpec out = spec;
-    out.timing.derived = derived;
+    out.spans.front().derived = derived;
     return out;
 }
 
 MotionEdit edit_duration(const MotionSpec& spec, double seconds) {
     if (!std::isfinite(seconds)) return refuse(spec, "duration must be a number of seconds");
     MotionSpec out = spec;
-    out.duration = std::clamp(seconds, 0.05, 1e6);
+    out.set_duration(std::clamp(seconds, 0.05, 1e6));
     std::optional<StatusMessage> msg;
-    if (out.duration != seconds)
+    if (out.duration() != seconds)
         msg = warning_message("duration must be between 0.05 s and 1e6 s — clamped to " +
-                              num(out.duration) + " s");
+                              num(out.duration()) + " s");
     return {out, true, msg};
 }
 

@@ -22,6 +22,8 @@ const char* profile_label(ProfileKind k) {
         return "Sine - constant - sine";
     case ProfileKind::trapezoid:
         return "Trapezoid velocity";
+    default: // keyed-timing profiles: edited in the timeline (issue 9), not in this panel yet
+        return "Other (set in the file)";
     }
     return "";
 }
@@ -40,6 +42,8 @@ const char* profile_tooltip(ProfileKind k) {
     case ProfileKind::trapezoid:
         return "Eq. 13-17: velocity ramps up until t1, stays at v until t2, ramps down. The area "
                "is 1, so two of t1, t2, v fix the third.";
+    default:
+        return "A keyed-timing profile (hold, cubic-bezier, min-jerk, preset) from the scene file.";
     }
     return "";
 }
@@ -70,7 +74,7 @@ bool labelled_slider(const char* label, const char* id, double* value, double lo
 
 void trapezoid_controls(PanelContext& ctx) {
     const MotionSpec& m = ctx.doc.scene().motion;
-    const TrapezoidParameter derived = m.timing.derived;
+    const TrapezoidParameter derived = m.spans.front().derived;
 
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Derive");
@@ -89,7 +93,7 @@ void trapezoid_controls(PanelContext& ctx) {
         if (p != TrapezoidParameter::v) ImGui::SameLine();
     }
 
-    const TrapezoidProfile& tp = ctx.doc.scene().motion.timing.trapezoid;
+    const TrapezoidProfile& tp = ctx.doc.scene().motion.spans.front().trapezoid;
     const struct {
         TrapezoidParameter p;
         const char* label;
@@ -131,12 +135,12 @@ void draw_motion_panel(PanelContext& ctx) {
     ImGui::TextUnformatted("Profile");
     ImGui::SameLine(label_width());
     ImGui::SetNextItemWidth(-1.0f);
-    if (ImGui::BeginCombo("##profile", profile_label(m.timing.kind))) {
+    if (ImGui::BeginCombo("##profile", profile_label(m.spans.front().kind))) {
         for (ProfileKind k : {ProfileKind::linear, ProfileKind::sine, ProfileKind::sine_constant,
                               ProfileKind::trapezoid}) {
-            if (ImGui::Selectable(profile_label(k), m.timing.kind == k) && m.timing.kind != k) {
+            if (ImGui::Selectable(profile_label(k), m.spans.front().kind == k) && m.spans.front().kind != k) {
                 ctx.doc.apply(std::string("Profile: ") + profile_label(k),
-                              [&](Scene& s) { s.motion.timing.kind = k; });
+                              [&](Scene& s) { s.motion.spans.front().kind = k; });
                 ctx.committed = true;
                 ctx.say(info_message(std::string("Motion profile: ") + profile_label(k)));
             }
@@ -144,12 +148,12 @@ void draw_motion_panel(PanelContext& ctx) {
         }
         ImGui::EndCombo();
     }
-    tooltip(profile_tooltip(m.timing.kind));
+    tooltip(profile_tooltip(m.spans.front().kind));
 
     const MotionSpec& now = ctx.doc.scene().motion;
-    if (now.timing.kind == ProfileKind::sine_constant) {
+    if (now.spans.front().kind == ProfileKind::sine_constant) {
         for (bool k1 : {true, false}) {
-            double value = k1 ? now.timing.sine_constant.k1 : now.timing.sine_constant.k2;
+            double value = k1 ? now.spans.front().sine_constant.k1 : now.spans.front().sine_constant.k2;
             const char* name = k1 ? "k1" : "k2";
             const bool changed =
                 labelled_slider(name, k1 ? "##k1" : "##k2", &value, 0.0, 1.0, "%.3f");
@@ -160,11 +164,11 @@ void draw_motion_panel(PanelContext& ctx) {
             tooltip(k1 ? "End of the sine ease-in (normalized time); 0 <= k1 <= k2."
                        : "Start of the sine ease-out (normalized time); k1 <= k2 <= 1.");
         }
-    } else if (now.timing.kind == ProfileKind::trapezoid) {
+    } else if (now.spans.front().kind == ProfileKind::trapezoid) {
         trapezoid_controls(ctx);
     }
 
-    double duration = ctx.doc.scene().motion.duration;
+    double duration = ctx.doc.scene().motion.duration();
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Duration");
     ImGui::SameLine(label_width());

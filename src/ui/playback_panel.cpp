@@ -58,7 +58,7 @@ void draw_playback_panel(PanelContext& ctx, double motion_time) {
     }
     tooltip("Playback rate (1 = real time). Changes how fast the clock runs, not the motion.");
 
-    const double duration = ctx.doc.scene().motion.duration;
+    const double duration = ctx.doc.scene().motion.duration();
     ImGui::TextColored(theme::dim_text, "Time %.2f s of %.2f s", motion_time, duration);
 }
 
