@@ -46,7 +46,7 @@ struct MotionSpec {
     static std::vector<Key> two_keys(double duration);
     double fps = default_fps; // frame n is at n / fps seconds, n = 0 .. floor(duration * fps)
     std::vector<Key> keys = two_keys(3.0);
-    std::vector<TimingFunction> spans{TimingFunction{}};
+    std::vector<TimingFunction> spans = std::vector<TimingFunction>(1);
     ArcLengthOptions arc_length;
 
     // The last key's time (0 without keys).
