@@ -32,9 +32,9 @@ mp::Scene bench_scene() {
     s.curve.kind = mp::CurveKind::catmull_rom;
     s.curve.points = {{120, 340}, {260, 420}, {410, 300}, {530, 380},
                       {600, 200}, {700, 260}, {720, 120}, {650, 90}};
-    s.motion.timing.kind = mp::ProfileKind::sine_constant;
-    s.motion.timing.sine_constant = {0.2, 0.7};
-    s.motion.duration = 10.0;
+    s.motion.spans.front().kind = mp::ProfileKind::sine_constant;
+    s.motion.spans.front().sine_constant = {0.2, 0.7};
+    s.motion.set_duration(10.0);
     return s;
 }
 

@@ -386,6 +386,13 @@ Status read_motion_v1(const Json& j, MotionSpec& motion) {
         return s;
     TimingFunction timing;
     if (Status s = read_profile(j, "/motion/", timing); !s) return s;
+    // Checked here so that the error names the field of this file (/motion/k1), not the span
+    // it becomes (/motion/spans/0/k1).
+    if (Status s = validate(timing); !s) {
+        Error e = s.error();
+        e.field = "/motion/" + e.field;
+        return e;
+    }
     double duration = MotionSpec{}.duration();
     if (const Json* d = member(j, "duration")) {
         Expected<double> x = read_number(*d, "/motion/duration");
@@ -418,7 +425,7 @@ Status read_key(const Json& j, const std::string& path, Key& key) {
     } else if (place->is_object()) {
         if (Status s = check_object(*place, path + "/at", {"point"}); !s) return s;
         const Json* point = member(*place, "point");
-        if (!point) return at(path + "/at/point", "missing (the index of a control point)");
+        if (!point) return at(path + "/at", "has no \"point\" (the index of a control point)");
         Expected<double> p = read_number(*point, path + "/at/point");
         if (!p) return p.error();
         if (*p < 0.0 || *p != std::floor(*p) || *p > static_cast<double>(max_control_points))

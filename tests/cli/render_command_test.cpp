@@ -91,8 +91,8 @@ Scene sine_scene(double duration) {
     Scene s;
     s.curve.kind = CurveKind::catmull_rom;
     s.curve.points = {{-230, 115}, {-60, 290}, {140, 175}, {305, 330}, {420, 150}};
-    s.motion.timing.kind = ProfileKind::sine;
-    s.motion.duration = duration;
+    s.motion.spans.front().kind = ProfileKind::sine;
+    s.motion.set_duration(duration);
     return s;
 }
 

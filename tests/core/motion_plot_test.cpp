@@ -14,7 +14,7 @@ Scene straight(ProfileKind profile) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
     scene.curve.points = {{30.0, 20.0}, {630.0, 420.0}};
-    scene.motion.timing.kind = profile;
+    scene.motion.spans.front().kind = profile;
     return scene;
 }
 
@@ -63,7 +63,7 @@ TEST(MotionPlot, ACoarseTableShowsItsError) {
     scene.curve.kind = CurveKind::hermite;
     scene.curve.points = {{100.0, 150.0}, {300.0, 450.0}, {500.0, 150.0}};
     scene.curve.tangents = {{200.0, 700.0}, {600.0, 0.0}, {200.0, -700.0}};
-    scene.motion.timing.kind = ProfileKind::linear;
+    scene.motion.spans.front().kind = ProfileKind::linear;
     scene.motion.arc_length = {ArcLengthMethod::exact, 0.05};
     const double exact = max_velocity_deviation(Motion(scene), 200);
     scene.motion.arc_length = {ArcLengthMethod::table, 0.25};

@@ -21,8 +21,8 @@ Scene line_scene(ProfileKind profile) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
     scene.curve.points = {{100.0, 200.0}, {700.0, 500.0}};
-    scene.motion.timing.kind = profile;
-    scene.motion.duration = 2.5;
+    scene.motion.spans.front().kind = profile;
+    scene.motion.set_duration(2.5);
     return scene;
 }
 
@@ -31,7 +31,7 @@ Scene elbow_scene(ProfileKind profile) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
     scene.curve.points = {{50.0, 40.0}, {350.0, 40.0}, {350.0, 140.0}};
-    scene.motion.timing.kind = profile;
+    scene.motion.spans.front().kind = profile;
     return scene;
 }
 

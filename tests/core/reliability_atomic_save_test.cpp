@@ -39,9 +39,9 @@ mp::Scene large_scene(unsigned seed) {
         scene.curve.points.emplace_back(coordinate(rng), coordinate(rng));
         scene.curve.tangents.emplace_back(coordinate(rng), coordinate(rng));
     }
-    scene.motion.timing.kind = mp::ProfileKind::sine_constant;
-    scene.motion.timing.sine_constant = {0.1 + 0.01 * (seed % 7), 0.9};
-    scene.motion.duration = 1.0 + seed;
+    scene.motion.spans.front().kind = mp::ProfileKind::sine_constant;
+    scene.motion.spans.front().sine_constant = {0.1 + 0.01 * (seed % 7), 0.9};
+    scene.motion.set_duration(1.0 + seed);
     return scene;
 }
 

@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -195,10 +197,10 @@ mp::Scene hermite_trapezoid() {
     s.curve.kind = mp::CurveKind::hermite;
     s.curve.points = {{1.5, -2.0}, {4.0, 3.25}, {9.0, 2.0}};
     s.curve.tangents = {{3.0, 1.0}, {2.0, -4.0}, {-1.0, 2.5}};
-    s.motion.timing.kind = mp::ProfileKind::trapezoid;
-    s.motion.timing.trapezoid = {0.25, 0.75, 4.0 / 3.0};
-    s.motion.timing.derived = mp::TrapezoidParameter::v;
-    s.motion.duration = 2.5;
+    s.motion.spans.front().kind = mp::ProfileKind::trapezoid;
+    s.motion.spans.front().trapezoid = {0.25, 0.75, 4.0 / 3.0};
+    s.motion.spans.front().derived = mp::TrapezoidParameter::v;
+    s.motion.set_duration(2.5);
     s.motion.arc_length = {mp::ArcLengthMethod::table, 0.1};
     return s;
 }
@@ -207,8 +209,8 @@ mp::Scene bezier_sine_constant() {
     mp::Scene s;
     s.curve.kind = mp::CurveKind::bezier;
     s.curve.points = {{1.5, -2.0}, {2.0, 4.0}, {6.0, 5.0}, {9.0, 2.0}};
-    s.motion.timing.kind = mp::ProfileKind::sine_constant;
-    s.motion.timing.sine_constant = {0.3, 0.6};
+    s.motion.spans.front().kind = mp::ProfileKind::sine_constant;
+    s.motion.spans.front().sine_constant = {0.3, 0.6};
     return s;
 }
 
@@ -219,7 +221,7 @@ mp::Scene catmull_rom_sine() {
     // Not used by this kind, but kept (and written) so that switching to hermite loses nothing.
     s.curve.tangents = {{0.5, 0.25}, {-1.0, 2.0}, {0.0, -3.0}, {4.0, 1.0}};
     s.curve.alpha = 1.0;
-    s.motion.timing.kind = mp::ProfileKind::sine;
+    s.motion.spans.front().kind = mp::ProfileKind::sine;
     return s;
 }
 
@@ -227,8 +229,33 @@ std::vector<mp::Scene> base_scenes() {
     return {hermite_trapezoid(), bezier_sine_constant(), catmull_rom_sine()};
 }
 
+// These rows break version 1 files (one profile over the whole path, the format whose paths
+// /motion/k1, /motion/duration ... they name): the scene written as version 1, by hand, since the
+// writer writes version 2 (whose keys and spans are covered by keyed_scene_json_test.cpp).
+std::string version_1_text(const mp::Scene& scene) {
+    const mp::TimingFunction& timing = scene.motion.spans.front();
+    std::string text = mp::scene_to_json(scene);
+    const std::size_t motion = text.find("  \"motion\"");
+    auto num = [](double x) {
+        char buffer[32];
+        return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, x).ptr);
+    };
+    text = text.substr(0, motion);
+    text.replace(text.find("\"version\": 2"), 12, "\"version\": 1");
+    text += "  \"motion\": {\n    \"profile\": \"" + std::string(mp::to_string(timing.kind)) +
+            "\",\n    \"k1\": " + num(timing.sine_constant.k1) + ",\n    \"k2\": " +
+            num(timing.sine_constant.k2) + ",\n    \"t1\": " + num(timing.trapezoid.t1) +
+            ",\n    \"t2\": " + num(timing.trapezoid.t2) + ",\n    \"v\": " +
+            num(timing.trapezoid.v) + ",\n    \"derived\": \"" +
+            std::string(mp::to_string(timing.derived)) + "\",\n    \"duration\": " +
+            num(scene.motion.duration()) + ",\n    \"arc_length\": { \"method\": \"" +
+            std::string(mp::to_string(scene.motion.arc_length.method)) +
+            "\", \"resolution\": " + num(scene.motion.arc_length.resolution) + " }\n  }\n}\n";
+    return text;
+}
+
 Node tree_of(const mp::Scene& scene) {
-    const std::string text = mp::scene_to_json(scene);
+    const std::string text = version_1_text(scene);
     const mp::Expected<mp::Scene> back = mp::parse_scene(text, file_name);
     EXPECT_TRUE(back.has_value()) << (back ? "" : back.error().describe());
     return TreeParser(text).parse();
@@ -284,7 +311,7 @@ TEST(ReliabilityBadInput, TheBaseScenesAreValid) {
 TEST(ReliabilityBadInput, TruncatedAtEveryByte) {
     int cases = 0;
     for (const mp::Scene& scene : base_scenes()) {
-        for (const std::string& text : {mp::scene_to_json(scene), serialize(tree_of(scene))}) {
+        for (const std::string& text : {version_1_text(scene), serialize(tree_of(scene))}) {
             const std::size_t closing = text.rfind('}');
             for (std::size_t length = 0; length <= closing; ++length) {
                 ASSERT_TRUE(refused(std::string_view(text).substr(0, length), nullptr))
@@ -354,7 +381,7 @@ TEST(ReliabilityBadInput, MissingFields) {
     EXPECT_EQ(alpha->curve.alpha, defaults.curve.alpha);
     auto duration = read(without(catmull, "/motion/duration"));
     ASSERT_TRUE(duration.has_value()) << duration.error().describe();
-    EXPECT_EQ(duration->motion.duration, defaults.motion.duration);
+    EXPECT_EQ(duration->motion.duration(), defaults.motion.duration());
     auto arc = read(without(hermite, "/motion/arc_length"));
     ASSERT_TRUE(arc.has_value()) << arc.error().describe();
     EXPECT_EQ(arc->motion.arc_length, defaults.motion.arc_length);
@@ -374,11 +401,11 @@ TEST(ReliabilityBadInput, TrapezoidParametersTwoOfThree) {
     for (const char* path : {"/motion/t1", "/motion/t2", "/motion/v"}) {
         const mp::Expected<mp::Scene> scene = mp::parse_scene(serialize(without(tree, path)));
         ASSERT_TRUE(scene.has_value()) << path << ": " << scene.error().describe();
-        const mp::TrapezoidProfile& p = scene->motion.timing.trapezoid;
+        const mp::TrapezoidProfile& p = scene->motion.spans.front().trapezoid;
         EXPECT_NEAR(p.t1, 0.25, 1e-15) << path;
         EXPECT_NEAR(p.t2, 0.75, 1e-15) << path;
         EXPECT_NEAR(p.v, 4.0 / 3.0, 1e-15) << path;
-        EXPECT_EQ(mp::to_string(scene->motion.timing.derived), std::string(path).substr(8));
+        EXPECT_EQ(mp::to_string(scene->motion.spans.front().derived), std::string(path).substr(8));
     }
     const Node only_t1 = without(without(tree, "/motion/t2"), "/motion/v");
     EXPECT_TRUE(refused(only_t1, "/motion/t2"));

@@ -106,7 +106,7 @@ std::vector<mp::ArcLengthOptions> every_method() {
 }
 
 std::string describe(const mp::Scene& scene) {
-    const mp::TimingFunction& f = scene.motion.timing;
+    const mp::TimingFunction& f = scene.motion.spans.front();
     std::ostringstream out;
     out << mp::to_string(scene.curve.kind) << " " << mp::to_string(f.kind);
     if (f.kind == mp::ProfileKind::sine_constant)
@@ -247,7 +247,7 @@ void expect_motion_defined(const mp::Scene& scene) {
         EXPECT_EQ(count, stepper_steps + 1);
         EXPECT_EQ(sample.position, last) << stepper_steps << " steps";
     }
-    EXPECT_EQ(motion.at_time(scene.motion.duration, mp::Motion::Playback::once).position, last);
+    EXPECT_EQ(motion.at_time(scene.motion.duration(), mp::Motion::Playback::once).position, last);
     EXPECT_EQ(motion.at_time(-1.0, mp::Motion::Playback::once).position, first);
 }
 
@@ -266,9 +266,9 @@ TEST_P(DegenerateCurve, MotionDefinedForEveryProfileAndMethod) {
             for (const mp::ArcLengthOptions& options : every_method()) {
                 mp::Scene scene;
                 scene.curve = spec_of(c, kind, alpha);
-                scene.motion.timing = timing;
+                scene.motion.spans.front() = timing;
                 scene.motion.arc_length = options;
-                scene.motion.duration = 2.5;
+                scene.motion.set_duration(2.5);
                 expect_motion_defined(scene);
                 if (HasFatalFailure()) return;
             }

@@ -29,10 +29,10 @@ mp::Scene playback_scene() {
     mp::Scene scene;
     scene.curve.kind = mp::CurveKind::catmull_rom;
     scene.curve.points = {{1.5, -2.0}, {4.0, 3.25}, {9.0, 2.0}, {7.5, -4.0}, {12.0, -1.0}};
-    scene.motion.timing.kind = mp::ProfileKind::sine_constant;
-    scene.motion.timing.sine_constant = {0.25, 0.7};
+    scene.motion.spans.front().kind = mp::ProfileKind::sine_constant;
+    scene.motion.spans.front().sine_constant = {0.25, 0.7};
     // Not a whole number of frames, so the loop seam falls between frames at varying offsets.
-    scene.motion.duration = 2.7;
+    scene.motion.set_duration(2.7);
     return scene;
 }
 

@@ -56,7 +56,7 @@ void expect_bitwise_equal(const Scene& a, const Scene& b) {
         EXPECT_TRUE(same(a.curve.tangents[i].x, b.curve.tangents[i].x)) << i;
         EXPECT_TRUE(same(a.curve.tangents[i].y, b.curve.tangents[i].y)) << i;
     }
-    EXPECT_TRUE(same(a.motion.timing.trapezoid.v, b.motion.timing.trapezoid.v));
+    EXPECT_TRUE(same(a.motion.spans.front().trapezoid.v, b.motion.spans.front().trapezoid.v));
 }
 
 Scene awkward_scene() {
@@ -69,12 +69,12 @@ Scene awkward_scene() {
                           {std::nextafter(1.0, 2.0), 1e-300}};
     scene.curve.tangents = {{1.0, -1.0}, {0.5, 0.25}}; // kept although catmull-rom ignores them
     scene.curve.alpha = 0.7071067811865476;
-    scene.motion.timing.kind = ProfileKind::sine_constant;
-    scene.motion.timing.sine_constant = {0.1 + 0.2, 2.0 / 3.0};
-    scene.motion.timing.trapezoid =
+    scene.motion.spans.front().kind = ProfileKind::sine_constant;
+    scene.motion.spans.front().sine_constant = {0.1 + 0.2, 2.0 / 3.0};
+    scene.motion.spans.front().trapezoid =
         solve_trapezoid(0.3, 1.0 / 3.0 + 0.5, 0.0, TrapezoidParameter::v).value();
-    scene.motion.timing.derived = TrapezoidParameter::v;
-    scene.motion.duration = 2.718281828459045;
+    scene.motion.spans.front().derived = TrapezoidParameter::v;
+    scene.motion.set_duration(2.718281828459045);
     scene.motion.arc_length = {ArcLengthMethod::table, 0.0125};
     return scene;
 }
@@ -106,7 +106,7 @@ Scene random_scene(std::mt19937_64& rng) {
         for (int i = 0; i < n; ++i)
             scene.curve.tangents.emplace_back(coordinate(), coordinate());
     scene.curve.alpha = unit(rng);
-    TimingFunction& timing = scene.motion.timing;
+    TimingFunction& timing = scene.motion.spans.front();
     timing.kind = static_cast<ProfileKind>(profile(rng));
     double k1 = unit(rng), k2 = unit(rng);
     if (k1 > k2) std::swap(k1, k2);
@@ -119,7 +119,7 @@ Scene random_scene(std::mt19937_64& rng) {
     const Expected<TrapezoidProfile> p =
         solve_trapezoid(from_times.t1, from_times.t2, from_times.v, timing.derived);
     timing.trapezoid = p ? *p : from_times;
-    scene.motion.duration = 1e-3 + 100.0 * unit(rng);
+    scene.motion.set_duration(1e-3 + 100.0 * unit(rng));
     scene.motion.arc_length = {unit(rng) < 0.5 ? ArcLengthMethod::exact : ArcLengthMethod::table,
                                min_resolution + unit(rng) * (max_resolution - min_resolution)};
     return scene;
@@ -146,40 +146,40 @@ TEST(SceneJson, TwoTrapezoidParametersDeriveTheThird) {
     const Expected<Scene> v = parse_scene(scene_text(R"({"profile": "trapezoid", "t1": 0.2,
                                                         "t2": 0.8})"));
     ASSERT_TRUE(v) << v.error().describe();
-    EXPECT_DOUBLE_EQ(v->motion.timing.trapezoid.v, 1.25); // eq. 17
-    EXPECT_EQ(v->motion.timing.derived, TrapezoidParameter::v);
+    EXPECT_DOUBLE_EQ(v->motion.spans.front().trapezoid.v, 1.25); // eq. 17
+    EXPECT_EQ(v->motion.spans.front().derived, TrapezoidParameter::v);
 
     const Expected<Scene> t2 = parse_scene(scene_text(R"({"profile": "trapezoid", "t1": 0.2,
                                                          "v": 1.25})"));
     ASSERT_TRUE(t2) << t2.error().describe();
-    EXPECT_NEAR(t2->motion.timing.trapezoid.t2, 0.8, 1e-15); // eq. 16
-    EXPECT_EQ(t2->motion.timing.derived, TrapezoidParameter::t2);
+    EXPECT_NEAR(t2->motion.spans.front().trapezoid.t2, 0.8, 1e-15); // eq. 16
+    EXPECT_EQ(t2->motion.spans.front().derived, TrapezoidParameter::t2);
 
     const Expected<Scene> t1 = parse_scene(scene_text(R"({"profile": "trapezoid", "t2": 0.8,
                                                          "v": 1.25, "derived": "t1"})"));
     ASSERT_TRUE(t1) << t1.error().describe();
-    EXPECT_NEAR(t1->motion.timing.trapezoid.t1, 0.2, 1e-15); // eq. 15
-    EXPECT_EQ(t1->motion.timing.derived, TrapezoidParameter::t1);
+    EXPECT_NEAR(t1->motion.spans.front().trapezoid.t1, 0.2, 1e-15); // eq. 15
+    EXPECT_EQ(t1->motion.spans.front().derived, TrapezoidParameter::t1);
 }
 
 TEST(SceneJson, AllThreeTrapezoidParametersAreKeptWhenConsistent) {
     const Expected<Scene> s = parse_scene(scene_text(R"({"profile": "trapezoid", "t1": 0.2,
         "t2": 0.8, "v": 1.2500000001, "derived": "t2"})"));
     ASSERT_TRUE(s) << s.error().describe();
-    EXPECT_EQ(s->motion.timing.trapezoid.v, 1.2500000001); // within 1e-9 of eq. 14: kept as is
-    EXPECT_EQ(s->motion.timing.derived, TrapezoidParameter::t2);
+    EXPECT_EQ(s->motion.spans.front().trapezoid.v, 1.2500000001); // within 1e-9 of eq. 14: kept as is
+    EXPECT_EQ(s->motion.spans.front().derived, TrapezoidParameter::t2);
     // s(1) = 1 regardless (the evaluation normalizes by the eq. 13 area).
-    EXPECT_EQ(evaluate(s->motion.timing, 1.0).s, 1.0);
+    EXPECT_EQ(evaluate(s->motion.spans.front(), 1.0).s, 1.0);
 }
 
 TEST(SceneJson, FieldsAProfileDoesNotUseMayBeAbsent) {
     const Expected<Scene> s = parse_scene(scene_text(R"({"profile": "sine"})"));
     ASSERT_TRUE(s) << s.error().describe();
     const Scene defaults;
-    EXPECT_EQ(s->motion.timing.kind, ProfileKind::sine);
-    EXPECT_EQ(s->motion.timing.sine_constant, defaults.motion.timing.sine_constant);
-    EXPECT_EQ(s->motion.timing.trapezoid, defaults.motion.timing.trapezoid);
-    EXPECT_EQ(s->motion.duration, defaults.motion.duration);
+    EXPECT_EQ(s->motion.spans.front().kind, ProfileKind::sine);
+    EXPECT_EQ(s->motion.spans.front().sine_constant, defaults.motion.spans.front().sine_constant);
+    EXPECT_EQ(s->motion.spans.front().trapezoid, defaults.motion.spans.front().trapezoid);
+    EXPECT_EQ(s->motion.duration(), defaults.motion.duration());
     EXPECT_EQ(s->motion.arc_length, defaults.motion.arc_length);
     EXPECT_EQ(s->curve.alpha, 0.5);
     EXPECT_TRUE(s->curve.tangents.empty());
@@ -189,7 +189,7 @@ TEST(SceneJson, IntegersAreNumbers) {
     const Expected<Scene> s = parse_scene(scene_text(R"({"profile": "linear", "duration": 4})"));
     ASSERT_TRUE(s) << s.error().describe();
     EXPECT_EQ(s->curve.points[1], glm::dvec2(300.0, 400.0));
-    EXPECT_EQ(s->motion.duration, 4.0);
+    EXPECT_EQ(s->motion.duration(), 4.0);
 }
 
 TEST(SceneJson, OverflowIsReportedAtItsPath) {

@@ -15,7 +15,7 @@ Scene good_scene() {
     scene.curve.kind = CurveKind::hermite;
     scene.curve.points = {{120.5, 80.25}, {300, 420}, {520, 160}};
     scene.curve.tangents = {{200, 50}, {150, -100}, {90, 240}};
-    scene.motion.timing.kind = ProfileKind::trapezoid;
+    scene.motion.spans.front().kind = ProfileKind::trapezoid;
     return scene;
 }
 
@@ -80,10 +80,10 @@ TEST(Scene, AlphaDurationAndResolutionRanges) {
 
     scene = good_scene();
     for (double d : {0.0, -1.0, 2e6, std::numeric_limits<double>::infinity()}) {
-        scene.motion.duration = d;
+        scene.motion.set_duration(d);
         EXPECT_EQ(problem(scene).first, "/motion/duration") << d;
     }
-    scene.motion.duration = max_duration;
+    scene.motion.set_duration(max_duration);
     EXPECT_TRUE(validate(scene));
 
     scene = good_scene();
@@ -99,10 +99,10 @@ TEST(Scene, AlphaDurationAndResolutionRanges) {
 
 TEST(Scene, TimingErrorsGetTheMotionPrefix) {
     Scene scene = good_scene();
-    scene.motion.timing.sine_constant = {0.7, 0.6};
+    scene.motion.spans.front().sine_constant = {0.7, 0.6};
     EXPECT_EQ(problem(scene).first, "/motion/k1");
     scene = good_scene();
-    scene.motion.timing.trapezoid = {0.2, 0.8, 1.5};
+    scene.motion.spans.front().trapezoid = {0.2, 0.8, 1.5};
     EXPECT_EQ(problem(scene).first, "/motion/v");
     EXPECT_NE(problem(scene).second.find("eq. 14"), std::string::npos);
 }

@@ -51,9 +51,9 @@ Scene make_scene(CurveKind kind) {
         s.curve.tangents = {{300, 240}, {260, -60}, {180, -220}, {240, 200}};
         break;
     }
-    s.motion.timing.kind = ProfileKind::sine_constant;
-    s.motion.timing.sine_constant = {0.2, 0.7};
-    s.motion.duration = 4.0;
+    s.motion.spans.front().kind = ProfileKind::sine_constant;
+    s.motion.spans.front().sine_constant = {0.2, 0.7};
+    s.motion.set_duration(4.0);
     return s;
 }
 

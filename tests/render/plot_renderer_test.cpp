@@ -22,11 +22,11 @@ Scene trapezoid_scene() {
     Scene s;
     s.curve.kind = CurveKind::catmull_rom;
     s.curve.points = {{-310, 45}, {-120, 260}, {75, 130}, {240, 310}};
-    s.motion.timing.kind = ProfileKind::trapezoid;
+    s.motion.spans.front().kind = ProfileKind::trapezoid;
     const auto solved = solve_trapezoid(0.25, 0.7, 0.0, TrapezoidParameter::v);
     EXPECT_TRUE(solved.has_value());
-    s.motion.timing.trapezoid = solved.value();
-    s.motion.duration = 2.5;
+    s.motion.spans.front().trapezoid = solved.value();
+    s.motion.set_duration(2.5);
     return s;
 }
 
@@ -58,7 +58,7 @@ TEST(PlotRenderer, CursorDotAndSeriesLandWhereTheLayoutSays) {
     const double t = 0.42;
     plots->draw(series, t, {0, 0}, size, style);
     const test::Image img = test::read_image(*ctx);
-    const TimingSample now = evaluate(scene.motion.timing, t);
+    const TimingSample now = evaluate(scene.motion.spans.front(), t);
 
     for (const PlotKind kind : {PlotKind::velocity, PlotKind::distance}) {
         const PlotLayout l = plot_layout(kind, size, series);
@@ -76,7 +76,7 @@ TEST(PlotRenderer, CursorDotAndSeriesLandWhereTheLayoutSays) {
         EXPECT_LE(color_distance(img.at(dot), to_rgba8(style.cursor)), solid) << name;
         // The profile on the ease-in ramp (the measured series is drawn over it and agrees with
         // it there, so either colour counts).
-        const TimingSample early = evaluate(scene.motion.timing, 0.1);
+        const TimingSample early = evaluate(scene.motion.spans.front(), 0.1);
         const glm::dvec2 p = l.to_pixels(0.1, velocity ? early.v : early.s);
         const int d = std::min(img.nearest_distance(p, to_rgba8(style.profile), 1),
                                img.nearest_distance(p, to_rgba8(style.measured), 1));

@@ -65,7 +65,7 @@ TEST(Document, DirtyFollowsTheContentThroughUndoAndRedo) {
     test::TempDir dir;
     Document doc(two_points(), {});
     EXPECT_FALSE(doc.dirty());
-    doc.apply("edit", [](Scene& s) { s.motion.duration = 5.0; });
+    doc.apply("edit", [](Scene& s) { s.motion.set_duration(5.0); });
     EXPECT_TRUE(doc.dirty());
     ASSERT_TRUE(doc.save(dir / "a.json"));
     EXPECT_FALSE(doc.dirty());
@@ -93,7 +93,7 @@ TEST(Document, SaveWritesWhatReadsBack) {
 
 TEST(Document, SaveWithoutAPathIsAnErrorAndChangesNothing) {
     Document doc(two_points(), {});
-    doc.apply("edit", [](Scene& s) { s.motion.duration = 5.0; });
+    doc.apply("edit", [](Scene& s) { s.motion.set_duration(5.0); });
     const Status st = doc.save();
     EXPECT_FALSE(st);
     EXPECT_TRUE(doc.dirty());
@@ -135,7 +135,7 @@ TEST(Document, TakeChangeSaysWhenOnlyOnePointMoved) {
 TEST(Document, HistoryIsBounded) {
     Document doc(two_points(), {});
     for (int i = 0; i < static_cast<int>(Document::max_undo_steps) + 50; ++i)
-        doc.apply("step", [i](Scene& s) { s.motion.duration = 1.0 + i; });
+        doc.apply("step", [i](Scene& s) { s.motion.set_duration(1.0 + i); });
     int undone = 0;
     while (doc.undo())
         ++undone;

@@ -354,7 +354,7 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
     EXPECT_EQ(e.plot_data().measured_v, moved.measured_v);
     EXPECT_DOUBLE_EQ(e.plot_data().length, moved.length);
     // The profile changed: its series follow.
-    e.document().apply("profile", [](Scene& s) { s.motion.timing.kind = ProfileKind::linear; });
+    e.document().apply("profile", [](Scene& s) { s.motion.spans.front().kind = ProfileKind::linear; });
     ui.frames(e, 1);
     for (const glm::dvec2& q : e.plot_data().profile_v)
         EXPECT_DOUBLE_EQ(q.y, 1.0);

@@ -54,7 +54,7 @@ TEST(Playback, LongLoopingStaysExactAndOnThePath) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
     scene.curve.points = {{10.0, 5.0}, {110.0, 5.0}};
-    scene.motion.duration = 3.0;
+    scene.motion.set_duration(3.0);
     const Motion motion(scene);
     Playback p;
     p.play(0.0);
