@@ -55,6 +55,11 @@ Status validate(const Scene& scene) {
         return Error{"", "/motion/fps",
                      "must be more than 0 and at most " + num(max_fps) +
                          " frames per second, got " + num(motion.fps)};
+    const double duration = motion.duration();
+    if (!motion.keys.empty() && (!std::isfinite(duration) || duration > max_duration))
+        return Error{"", "/motion/duration",
+                     "must be more than 0 and at most " + num(max_duration) + " seconds, got " +
+                         num(duration)};
     // The places as fractions for validate_keys; point keys are checked here, against the curve.
     std::vector<ResolvedKey> resolved;
     resolved.reserve(motion.keys.size());
@@ -81,11 +86,6 @@ Status validate(const Scene& scene) {
         e.field = "/motion/" + e.field;
         return e;
     }
-    const double duration = motion.duration();
-    if (duration > max_duration)
-        return Error{"", "/motion/duration",
-                     "must be more than 0 and at most " + num(max_duration) + " seconds, got " +
-                         num(duration)};
     const double resolution = motion.arc_length.resolution;
     if (!std::isfinite(resolution) || resolution < min_resolution || resolution > max_resolution)
         return Error{"", "/motion/arc_length/resolution",
@@ -111,6 +111,7 @@ void MotionSpec::set_duration(double seconds) {
     const double scale = seconds / now;
     for (Key& k : keys)
         k.time *= scale;
+    keys.front().time = 0.0;    // 0 * inf would be NaN
     keys.back().time = seconds; // exactly, whatever the product rounds to
 }
 

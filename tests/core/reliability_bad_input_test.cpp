@@ -421,7 +421,7 @@ struct DomainCase {
 // Every numeric field at and beyond the edges of its domain.
 TEST(ReliabilityBadInput, NumbersOutsideTheirDomain) {
     const std::vector<DomainCase> cases = {
-        {"/version", "2", false},
+        {"/version", "3", false},
         {"/version", "0", false},
         {"/version", "-1", false},
         {"/version", "1.5", false},

@@ -79,9 +79,14 @@ TEST(Scene, AlphaDurationAndResolutionRanges) {
     EXPECT_EQ(problem(scene).first, "/curve/alpha");
 
     scene = good_scene();
-    for (double d : {0.0, -1.0, 2e6, std::numeric_limits<double>::infinity()}) {
+    // Too long: the duration; not after the first key: the last key's time.
+    for (double d : {2e6, std::numeric_limits<double>::infinity()}) {
         scene.motion.set_duration(d);
         EXPECT_EQ(problem(scene).first, "/motion/duration") << d;
+    }
+    for (double d : {0.0, -1.0}) {
+        scene.motion.set_duration(d);
+        EXPECT_EQ(problem(scene).first, "/motion/keys/1/time") << d;
     }
     scene.motion.set_duration(max_duration);
     EXPECT_TRUE(validate(scene));
@@ -100,10 +105,10 @@ TEST(Scene, AlphaDurationAndResolutionRanges) {
 TEST(Scene, TimingErrorsGetTheMotionPrefix) {
     Scene scene = good_scene();
     scene.motion.spans.front().sine_constant = {0.7, 0.6};
-    EXPECT_EQ(problem(scene).first, "/motion/k1");
+    EXPECT_EQ(problem(scene).first, "/motion/spans/0/k1");
     scene = good_scene();
     scene.motion.spans.front().trapezoid = {0.2, 0.8, 1.5};
-    EXPECT_EQ(problem(scene).first, "/motion/v");
+    EXPECT_EQ(problem(scene).first, "/motion/spans/0/v");
     EXPECT_NE(problem(scene).second.find("eq. 14"), std::string::npos);
 }
 
