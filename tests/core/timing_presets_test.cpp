@@ -66,14 +66,14 @@ TEST(Profiles, MinJerkHoldAndAreas) {
     EXPECT_EQ(mp::min_jerk_ease(0.0).v, 0.0);
     EXPECT_EQ(mp::hold_ease(0.999).s, 0.0);
     EXPECT_EQ(mp::hold_ease(1.0).s, 1.0);
-    // Area under v of min-jerk is 1 (Simpson, exact for a quartic).
+    // Area under v of min-jerk is 1 (Simpson, error (1/180) h^4 max|v''''| = 4e-8 for h = 0.01).
     const int n = 100;
     double area = 0;
     for (int i = 0; i <= n; ++i) {
         const double w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
         area += w * mp::min_jerk_ease(static_cast<double>(i) / n).v;
     }
-    EXPECT_NEAR(area / (3.0 * n), 1.0, 1e-12);
+    EXPECT_NEAR(area / (3.0 * n), 1.0, 1e-7);
 }
 
 } // namespace
