@@ -44,8 +44,9 @@ TEST(Version1Compatibility, EveryShippedSceneSamplesAsBefore) {
         Expected<Scene> scene =
             read_scene_file(fs::path(MOTIONPATH_SOURCE_DIR) / "assets/scenes" / scene_name);
         ASSERT_TRUE(scene) << scene.error().describe();
-        if (table) scene->motion.arc_length.method = ArcLengthMethod::table;
-        const Motion motion(*scene);
+        Scene s = std::move(scene).value();
+        if (table) s.motion.arc_length.method = ArcLengthMethod::table;
+        const Motion motion(s);
         std::stringstream now;
         cli::write_sample_csv(motion, 100, now);
         std::ifstream before_file(entry.path());
