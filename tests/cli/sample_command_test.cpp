@@ -138,7 +138,7 @@ TEST(SampleCommand, UsageErrorsExitTwoWithAClearMessage) {
         {{scene, "--resolution", "fine"}, "--resolution: 'fine' is not a number"},
         {{scene, "--resolution", "nan"}, "--resolution: nan is out of range"},
         {{scene, "--verbose"},
-         "--verbose: unknown option (expected --steps, --method, --resolution, --help)"},
+         "--verbose: unknown option (expected --steps, --fps, --method, --resolution, --help)"},
         {{scene, "--help=yes"}, "--help: takes no value"},
     };
     for (const UsageCase& c : cases) {
