@@ -146,12 +146,12 @@ TEST_F(RenderCommand, FrameSequenceHasTheRightCountAndTheBallMovesForward) {
     const CliRun r =
         run({scene_file.string(), "--out-dir", out.string(), "--fps", "12", "--size", "480x320"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_NE(r.err.find("render: frame 24/24"), std::string::npos) << r.err;
-    EXPECT_NE(r.err.find("wrote 24 frames"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("render: frame 25/25"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("wrote 25 frames"), std::string::npos) << r.err;
 
-    // round(2 s x 12 fps) = 24 frames, named frame_0000 .. frame_0023, and nothing else.
+    // Frames n = 0 .. floor(2 s x 12 fps) = 24, named frame_0000 .. frame_0024, nothing else.
     std::vector<std::string> expected;
-    for (int i = 0; i < 24; ++i) {
+    for (int i = 0; i <= 24; ++i) {
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", i);
         expected.push_back(name);
@@ -167,15 +167,15 @@ TEST_F(RenderCommand, FrameSequenceHasTheRightCountAndTheBallMovesForward) {
         dense.push_back({view.to_pixels(m.position), m.s * motion.length()});
     }
     double previous = -1.0;
-    for (int i = 0; i < 24; ++i) {
+    for (int i = 0; i <= 24; ++i) {
         const auto png = load_png(out / expected[static_cast<std::size_t>(i)]);
         ASSERT_TRUE(png) << expected[static_cast<std::size_t>(i)];
         ASSERT_EQ(png->width, 480);
         ASSERT_EQ(png->height, 320);
         const auto ball = find_ball(*png, 480);
         ASSERT_TRUE(ball) << "no ball in frame " << i;
-        // Frame i is at t = i / 23: the first at 0, the last at 1 exactly.
-        const glm::dvec2 expected_px = view.to_pixels(motion.at(i / 23.0).position);
+        // Frame i is at i / 12 s, t = (i / 12) / 2: the first at 0, the last (24) at 1.
+        const glm::dvec2 expected_px = view.to_pixels(motion.at(i / 12.0 / 2.0).position);
         EXPECT_LT(glm::distance(*ball, expected_px), 1.0) << "frame " << i;
         double best = 1e300, along = 0.0;
         for (const auto& [p, s] : dense)
@@ -189,13 +189,13 @@ TEST_F(RenderCommand, FrameSequenceHasTheRightCountAndTheBallMovesForward) {
     EXPECT_NEAR(previous, motion.length(), 2.0 / view.pixels_per_unit) << "last frame at the end";
 }
 
-TEST_F(RenderCommand, FrameCountRoundsDurationTimesFpsAndIsAtLeastOne) {
+TEST_F(RenderCommand, FramesAreZeroToFloorOfDurationTimesFps) {
     const fs::path scene_file = write_scene(sine_scene(0.1));
     const fs::path out = dir / "one";
     const CliRun r =
         run({scene_file.string(), "--out-dir", out.string(), "--fps", "2", "--size", "64x48"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    // round(0.1 x 2) = 0 -> one frame, showing the end of the motion (t = 1).
+    // floor(0.1 x 2) = 0 -> frame 0 only, at 0 s.
     EXPECT_EQ(files_in(out), std::vector<std::string>{"frame_0000.png"});
 
     const fs::path scene2 = write_scene(sine_scene(0.7), "short.json");
@@ -203,7 +203,7 @@ TEST_F(RenderCommand, FrameCountRoundsDurationTimesFpsAndIsAtLeastOne) {
     ASSERT_EQ(run({scene2.string(), "--out-dir", out2.string(), "--fps", "3", "--size", "64x48"})
                   .exit_code,
               0);
-    EXPECT_EQ(files_in(out2).size(), 2u) << "round(2.1) = 2";
+    EXPECT_EQ(files_in(out2).size(), 3u) << "frames 0 .. floor(2.1) = 2";
 }
 
 TEST_F(RenderCommand, SingleFrameAtTAndDefaultSize) {
@@ -356,7 +356,7 @@ TEST_F(RenderCommand, MissingOutputDirectoriesAreCreatedAndRemovedAgainOnFailure
     const CliRun ok =
         run({scene_file.string(), "--out-dir", out.string(), "--fps", "2", "--size", "32x32"});
     ASSERT_EQ(ok.exit_code, 0) << ok.err;
-    EXPECT_EQ(files_in(out).size(), 4u) << "both missing levels were created";
+    EXPECT_EQ(files_in(out).size(), 5u) << "both missing levels were created (frames 0 .. 4)";
 
     // "late" can be created, the next level cannot (a name longer than NAME_MAX): the run fails
     // and removes "late" again.
