@@ -89,12 +89,30 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
     : m_keys(std::move(keys)), m_given(std::move(spans)) {
     assert(validate_keys(m_keys, m_given).is_ok() && "KeyedTiming built from invalid keys");
     m_spans.resize(m_given.size());
+    m_profiles.resize(m_given.size());
     m_starts.resize(m_given.size());
+    m_bucket.assign(m_given.size() + 1, 0);
     m_continuity.assign(m_keys.size(), KeyContinuity::free);
     for (int i = 0; i < span_count(); ++i)
         place_span(i);
+    index_buckets(0.0, 1.0);
     for (int i = 0; i < key_count(); ++i)
         smooth_key(i);
+}
+
+int KeyedTiming::search(double t, int lo, int hi) const {
+    // The last start <= t among spans lo..hi (m_starts[lo] <= t is known).
+    const auto first = m_starts.begin() + lo + 1;
+    const auto last = m_starts.begin() + hi + 1;
+    return static_cast<int>(std::upper_bound(first, last, t) - m_starts.begin()) - 1;
+}
+
+void KeyedTiming::index_buckets(double from, double to) {
+    const int n = span_count();
+    const auto first = static_cast<int>(std::clamp(std::floor(from * n), 0.0, double(n)));
+    const auto last = static_cast<int>(std::clamp(std::ceil(to * n), 0.0, double(n)));
+    for (int b = first; b <= last; ++b)
+        m_bucket[static_cast<std::size_t>(b)] = search(static_cast<double>(b) / n, 0, n - 1);
 }
 
 void KeyedTiming::place_span(int i) {
@@ -108,7 +126,7 @@ void KeyedTiming::place_span(int i) {
     s.inv_width = 1.0 / (end - s.start);
     s.p0 = m_keys[k].place;
     s.p1 = m_keys[k + 1].place;
-    s.profile = m_given[k];
+    m_profiles[k] = m_given[k];
     m_starts[k] = s.start;
 }
 
@@ -124,14 +142,15 @@ void KeyedTiming::renormalize() {
         s.inv_width = 1.0 / (end - s.start);
         m_starts[k] = s.start;
     }
+    index_buckets(0.0, 1.0);
 }
 
 void KeyedTiming::smooth_key(int i) {
     const auto k = static_cast<std::size_t>(i);
     m_continuity[k] = KeyContinuity::free;
     if (i <= 0 || i >= span_count() || !m_keys[k].smooth) return;
-    Span& left = m_spans[k - 1];
-    Span& right = m_spans[k];
+    const Span& left = m_spans[k - 1];
+    const Span& right = m_spans[k];
     const TimingFunction& given_left = m_given[k - 1];
     const TimingFunction& given_right = m_given[k];
     const double width_left = m_keys[k].time - m_keys[k - 1].time;
@@ -158,14 +177,14 @@ void KeyedTiming::smooth_key(int i) {
     bool clamped = false;
     if (target) {
         if (free_left) {
-            CubicBezierProfile& b = left.profile.cubic_bezier;
+            CubicBezierProfile& b = m_profiles[k - 1].cubic_bezier;
             const double slope = *target * width_left / delta_left;
             const double y2 = 1.0 - slope * (1.0 - b.x2);
             b.y2 = std::clamp(y2, -max_bezier_y, max_bezier_y);
             clamped = clamped || b.y2 != y2;
         }
         if (free_right) {
-            CubicBezierProfile& b = right.profile.cubic_bezier;
+            CubicBezierProfile& b = m_profiles[k].cubic_bezier;
             const double slope = *target * width_right / delta_right;
             const double y1 = slope * b.x1;
             b.y1 = std::clamp(y1, -max_bezier_y, max_bezier_y);
@@ -187,12 +206,12 @@ KeySpeeds KeyedTiming::speeds(int i) const {
     KeySpeeds out;
     if (i > 0) {
         const Span& s = m_spans[k - 1];
-        out.before = world_speed(end_velocity(s.profile), s.p1 - s.p0,
+        out.before = world_speed(end_velocity(m_profiles[k - 1]), s.p1 - s.p0,
                                  m_keys[k].time - m_keys[k - 1].time);
     }
     if (i < span_count()) {
         const Span& s = m_spans[k];
-        out.after = world_speed(start_velocity(s.profile), s.p1 - s.p0,
+        out.after = world_speed(start_velocity(m_profiles[k]), s.p1 - s.p0,
                                 m_keys[k + 1].time - m_keys[k].time);
     }
     out.continuity = m_continuity[k];
@@ -202,16 +221,26 @@ KeySpeeds KeyedTiming::speeds(int i) const {
 }
 
 int KeyedTiming::span_at(double t) const {
-    // The last span start <= t; t below every start (only t < 0, clamped by evaluate) is span 0.
-    const auto it = std::upper_bound(m_starts.begin() + 1, m_starts.end(), t);
-    return static_cast<int>(it - m_starts.begin()) - 1;
+    // Bucket b covers t in [b / n, (b + 1) / n): its span lies between the spans holding its two
+    // ends. t outside [0, 1] is clamped by evaluate(); here it lands in the first or last bucket.
+    const int n = span_count();
+    const double scaled = t * n;
+    const int b = scaled <= 0.0 ? 0 : scaled >= n - 1 ? n - 1 : static_cast<int>(scaled);
+    int lo = m_bucket[static_cast<std::size_t>(b)];
+    int hi = m_bucket[static_cast<std::size_t>(b) + 1];
+    // t * n may round into the next bucket when t is within an ulp of b / n: widen by one.
+    if (lo > 0 && m_starts[static_cast<std::size_t>(lo)] > t) --lo;
+    if (hi + 1 < n && m_starts[static_cast<std::size_t>(hi) + 1] <= t) ++hi;
+    if (lo == hi) return lo;
+    return search(t, lo, hi);
 }
 
 TimingSample KeyedTiming::evaluate(double t) const {
     t = clamp_unit(t);
-    const Span& s = m_spans[static_cast<std::size_t>(span_at(t))];
+    const auto i = static_cast<std::size_t>(span_at(t));
+    const Span& s = m_spans[i];
     const double tau = (t - s.start) * s.inv_width;
-    const TimingSample local = mp::evaluate(s.profile, tau);
+    const TimingSample local = mp::evaluate(m_profiles[i], tau);
     const double delta = s.p1 - s.p0;
     TimingSample out;
     // s(1) = 1 lands on the next key's place exactly (p0 + delta may round off it).
@@ -227,10 +256,14 @@ TimingSample KeyedTiming::evaluate(double t) const {
 void KeyedTiming::update_key(int i, const ResolvedKey& key) {
     const auto k = static_cast<std::size_t>(i);
     const bool duration_changed = k + 1 == m_keys.size() && key.time != m_keys[k].time;
+    const double old_start = i < span_count() ? m_starts[k] : 1.0;
     m_keys[k] = key;
     if (i > 0) place_span(i - 1);
     if (i < span_count()) place_span(i);
-    if (duration_changed) renormalize();
+    if (duration_changed)
+        renormalize();
+    else if (i < span_count()) // the buckets the moved boundary swept over
+        index_buckets(std::min(old_start, m_starts[k]), std::max(old_start, m_starts[k]));
     for (int j = std::max(0, i - 1); j <= std::min(key_count() - 1, i + 1); ++j)
         smooth_key(j);
 }

@@ -72,9 +72,13 @@ public:
     double duration() const { return m_keys.back().time; }
     const ResolvedKey& key(int i) const { return m_keys[static_cast<std::size_t>(i)]; }
     // The profile of span i as evaluated: the given one with the smooth keys' handle slopes.
-    const TimingFunction& span_profile(int i) const { return m_spans[static_cast<std::size_t>(i)].profile; }
+    const TimingFunction& span_profile(int i) const {
+        return m_profiles[static_cast<std::size_t>(i)];
+    }
     // The profile of span i as given.
-    const TimingFunction& given_profile(int i) const { return m_given[static_cast<std::size_t>(i)]; }
+    const TimingFunction& given_profile(int i) const {
+        return m_given[static_cast<std::size_t>(i)];
+    }
 
     // Normalized time t in [0, 1] over the whole motion (clamped; NaN counts as 0) -> s, the
     // place (fraction of the path length, clamped to [0, 1]); v = ds/dt and a = d2s/dt2 in
@@ -82,7 +86,9 @@ public:
     // span starting there is used (so s is that key's place exactly); t = 1 is the last key's
     // place exactly. With one span from 0 to 1, s(t) is the span profile's s(t) bitwise.
     TimingSample evaluate(double t) const;
-    // The span holding normalized time t (binary search).
+    // The span holding normalized time t: a binary search over the key times, narrowed first by a
+    // bucket index (span_count() equal buckets of t, each knowing the first span that overlaps
+    // it), so evenly spread keys need one or two comparisons and bunched keys a binary search.
     int span_at(double t) const;
 
     // Speeds on both sides of key i and what smoothing made of them.
@@ -96,17 +102,23 @@ public:
     void update_span(int i, const TimingFunction& profile);
 
 private:
+    // What evaluate() reads, 32 bytes per span; the profiles are apart (a TimingFunction holds
+    // every profile's parameters) so that the hot data of 10 000 spans stays in cache.
     struct Span {
         double start = 0.0;     // normalized time of its first key
         double inv_width = 1.0; // 1 / normalized width
         double p0 = 0.0, p1 = 0.0;
-        TimingFunction profile;
     };
     std::vector<ResolvedKey> m_keys;
     std::vector<TimingFunction> m_given;
     std::vector<Span> m_spans;
+    std::vector<TimingFunction> m_profiles; // as evaluated (smoothed)
     std::vector<double> m_starts; // m_spans[i].start, contiguous for the binary search
+    std::vector<int> m_bucket;    // m_bucket[b]: the span holding t = b / span_count()
     std::vector<KeyContinuity> m_continuity;
+
+    int search(double t, int lo, int hi) const; // the span holding t among spans lo..hi
+    void index_buckets(double from, double to); // m_bucket for the t in [from, to]
 
     void place_span(int i);  // times and places of span i from the keys, profile as given
     void smooth_key(int i);  // adjusts the handles beside key i when it is smooth

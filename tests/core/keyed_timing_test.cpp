@@ -215,3 +215,32 @@ TEST(KeyedSceneJson, Version1ReadsAsOneSpan) {
 }
 
 } // namespace
+
+namespace {
+
+// The bucketed search finds the same span as a plain search for every t, uneven keys included.
+TEST(KeyedTiming, SpanAtMatchesALinearScan) {
+    std::mt19937_64 rng(12);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<mp::ResolvedKey> keys{{0.0, 0.0, false}};
+    double time = 0.0;
+    for (int i = 0; i < 300; ++i) {
+        time += i % 50 < 40 ? 1e-3 * (1.0 + unit(rng)) : 5.0 * unit(rng) + 1e-6; // bunched, sparse
+        keys.push_back({time, unit(rng), false});
+    }
+    const mp::KeyedTiming k(keys, std::vector<mp::TimingFunction>(keys.size() - 1));
+    auto scan = [&](double t) {
+        int i = 0;
+        while (i + 1 < k.span_count() && k.key(i + 1).time / k.duration() <= t)
+            ++i;
+        return i;
+    };
+    for (int j = 0; j < 20000; ++j) {
+        const double t = j < 300 ? keys[static_cast<std::size_t>(j)].time / time : unit(rng);
+        ASSERT_EQ(k.span_at(t), scan(t)) << t;
+    }
+    EXPECT_EQ(k.span_at(0.0), 0);
+    EXPECT_EQ(k.span_at(1.0), k.span_count() - 1);
+}
+
+} // namespace
