@@ -20,8 +20,8 @@ namespace mp {
 
 namespace {
 
-// Double-double arithmetic: value = hi + lo with |lo| <= ulp(hi) / 2 (Dekker, Knuth TwoSum,
-// TwoProduct through fma).
+// Double-double arithmetic: value = hi + lo with |lo| <= ulp(hi) / 2 (Knuth's TwoSum, Dekker's
+// TwoProduct).
 struct DD {
     double hi = 0.0;
     double lo = 0.0;
@@ -38,9 +38,21 @@ DD quick_two_sum(double a, double b) { // |a| >= |b|
     return {s, b - (s - a)};
 }
 
+// Veltkamp's split of a into two 26-bit halves, exact for |a| < 1e300.
+DD split(double a) {
+    constexpr double factor = 134217729.0; // 2^27 + 1
+    const double c = factor * a;
+    const double high = c - (c - a);
+    return {high, a - high};
+}
+
+// Dekker's exact product (std::fma would do it in one instruction, but without -mfma it is a
+// library call costing more than this).
 DD two_prod(double a, double b) {
     const double p = a * b;
-    return {p, std::fma(a, b, -p)};
+    const DD x = split(a), y = split(b);
+    const double error = ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo;
+    return {p, error};
 }
 
 DD operator+(DD x, DD y) {
@@ -89,8 +101,10 @@ struct Shifted {
 Shifted shift(const Cubic& k, double theta0) {
     Shifted s;
     s.a = k.a;
-    s.b = k.a * (3.0 * theta0) + k.b; // 3 theta0 is exact for theta0 in [0, 1] (one more bit)
-    s.c = (k.a * (3.0 * theta0) + k.b * 2.0) * theta0 + k.c;
+    // (a theta0) 3 rather than a (3 theta0): 3 theta0 would round in double (it needs two more
+    // bits), and that rounding, 1e-16, is what near a flat point moves theta by 1e-14.
+    s.b = (k.a * theta0) * 3.0 + k.b;
+    s.c = (s.b + k.b) * theta0 + k.c; // 3 a theta0^2 + 2 b theta0 + c
     s.d = ((k.a * theta0 + k.b) * theta0 + k.c) * theta0;
     return s;
 }
@@ -154,38 +168,106 @@ Status validate(const CubicBezierProfile& p) {
 namespace {
 
 // delta with g(delta) = 0, g = x(theta0 + delta) - t re-expanded (g.d includes -t).
-double solve_delta(const Shifted& g, double theta0) {
+double evaluate_double(const Shifted& g, double delta) {
+    return ((g.a.hi * delta + g.b.hi) * delta + g.c.hi) * delta + (g.d.hi + g.d.lo);
+}
+
+// First guess: the real root of A d^3 + C d + D (B, which is ~0 at the inflection, left out),
+// in the form without cancellation: w = cbrt(-q/2 - sign(q) sqrt(q^2/4 + p^3/27)), d = w - p/(3w).
+double depressed_root(const Shifted& g) {
+    const double a = g.a.hi, c = g.c.hi, d = g.d.hi + g.d.lo;
+    if (a == 0.0) return c != 0.0 ? -d / c : 0.0;
+    const double p = c / a, q = d / a;
+    const double disc = 0.25 * q * q + p * p * p / 27.0;
+    if (!(disc >= 0.0)) return c != 0.0 ? -d / c : std::cbrt(-q);
+    const double w = std::cbrt(-0.5 * q - std::copysign(std::sqrt(disc), q));
+    return w != 0.0 ? w - p / (3.0 * w) : 0.0;
+}
+
+// delta with g(delta) = 0, g = x(theta0 + delta) - t re-expanded (g.d includes -t). Bracketed
+// Newton: in doubles until the step is below 1e-12 of delta (cheap, and near the flat point the
+// re-expanded terms are small, so already accurate), then in double-double until it is within
+// two ulps.
+double solve_delta(const Shifted& g, double theta0, bool allow_precise = true) {
     // g is non-decreasing on [-theta0, 1 - theta0], g(lo) = -t < 0 < 1 - t = g(hi).
     double lo = -theta0, hi = 1.0 - theta0;
-    // First guess: the root of the linear or the cubic term alone, whichever is nearer, clamped.
-    const double d = g.d.hi;
-    double delta = g.c.hi > 0.0 ? -d / g.c.hi : 0.0;
-    const double cubic_guess = g.a.hi != 0.0 ? std::cbrt(-d / g.a.hi) : delta;
-    if (!(std::fabs(delta) <= std::fabs(cubic_guess)) || g.c.hi <= 0.0) delta = cubic_guess;
+    double delta = depressed_root(g);
     if (!(delta > lo && delta < hi)) delta = 0.5 * (lo + hi);
     double step_before = hi - lo;
-    for (int i = 0; i < 200; ++i) {
-        const DD value_dd = evaluate_dd(g, delta);
-        const double f = value_dd.hi + value_dd.lo;
-        if (f == 0.0) break;
+    bool precise = false;
+    for (int i = 0; i < 300; ++i) {
+        double f;
+        if (precise) {
+            const DD value_dd = evaluate_dd(g, delta);
+            f = value_dd.hi + value_dd.lo;
+        } else {
+            f = evaluate_double(g, delta);
+        }
+        if (f == 0.0) {
+            if (precise || !allow_precise) break;
+            precise = true;
+            continue;
+        }
         if (f < 0.0)
             lo = delta;
         else
             hi = delta;
         const double df = derivative(g, delta);
         double next = delta - f / df;
-        // Newton when it stays inside the bracket and halves the step at least every other
-        // iteration; bisection otherwise (a triple root makes Newton converge only linearly).
-        if (!(df > 0.0) || !(next > lo && next < hi) ||
-            std::fabs(next - delta) > 0.5 * step_before) {
-            next = lo + 0.5 * (hi - lo);
+        const double step = std::fabs(next - delta);
+        // Converged (checked before the bracket test, since delta itself has just become one end
+        // of the bracket): in doubles, hand over to double-double; there, stop.
+        if (df > 0.0 && step <= (precise ? 4.5e-16 : 1e-12) * std::fabs(delta)) {
+            if (precise || !allow_precise) {
+                if (next > lo && next < hi) delta = next;
+                break;
+            }
+            precise = true;
+            if (next > lo && next < hi) delta = next;
+            step_before = hi - lo;
+            continue;
         }
+        // Newton when it stays inside the bracket and at least halves the step of the iteration
+        // before; bisection otherwise (a triple root makes Newton converge only linearly).
+        if (!(df > 0.0) || !(next > lo && next < hi) || step > 0.5 * step_before)
+            next = lo + 0.5 * (hi - lo);
         step_before = std::fabs(next - delta);
-        if (next == delta || hi - lo <= 4.0 * std::numeric_limits<double>::denorm_min()) break;
+        if (next == delta) {
+            if (precise || !allow_precise) break;
+            precise = true;
+        }
         delta = next;
-        if (step_before <= 1e-18 * std::max(std::fabs(delta), 1e-300)) break;
     }
     return delta;
+}
+
+// The cubic in plain doubles (lo parts 0), for the fast path.
+Cubic power_basis_double(double p1, double p2) {
+    return {{1.0 + 3.0 * p1 - 3.0 * p2, 0.0}, {3.0 * p2 - 6.0 * p1, 0.0}, {3.0 * p1, 0.0}};
+}
+
+Shifted shift_double(const Cubic& k, double theta0) {
+    const double a = k.a.hi, b = k.b.hi, c = k.c.hi;
+    Shifted s;
+    s.a = {a, 0.0};
+    s.b = {3.0 * a * theta0 + b, 0.0};
+    s.c = {(3.0 * a * theta0 + 2.0 * b) * theta0 + c, 0.0};
+    s.d = {((a * theta0 + b) * theta0 + c) * theta0, 0.0};
+    return s;
+}
+
+TimingSample slopes(double s, const Shifted& gx, const Shifted& gy, double delta) {
+    const double dx = derivative(gx, delta);
+    const double dy = derivative(gy, delta);
+    const double ddx = 6.0 * gx.a.hi * delta + 2.0 * gx.b.hi;
+    const double ddy = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
+    if (!(dx > 0.0)) {
+        const double inf = std::numeric_limits<double>::infinity();
+        // x' = 0 inside: where y' = 0 too the slope is the ratio of the second derivatives.
+        if (dy == 0.0) return {s, ddx != 0.0 ? ddy / ddx : 0.0, 0.0};
+        return {s, std::copysign(inf, dy), 0.0};
+    }
+    return {s, dy / dx, (ddy * dx - dy * ddx) / (dx * dx * dx)};
 }
 
 } // namespace
@@ -210,6 +292,30 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
         const double v = start_slope({1.0 - p.x2, 1.0 - p.y2, 1.0 - p.x1, 1.0 - p.y1});
         return {1.0, v, 0.0};
     }
+    // Fast path in doubles: good enough when the rounding of x(theta) - t (a few ulps of its
+    // terms) moves s by less than 2e-13, i.e. x' is not small and the slope y'/x' not large.
+    {
+        const Cubic xd = power_basis_double(p.x1, p.x2);
+        const Cubic yd = power_basis_double(p.y1, p.y2);
+        const double theta0 = flattest_theta(xd);
+        Shifted gx = shift_double(xd, theta0);
+        gx.d.hi -= t;
+        const double delta = solve_delta(gx, theta0, false);
+        const Shifted gy = shift_double(yd, theta0);
+        const double dx = derivative(gx, delta);
+        const double dy = derivative(gy, delta);
+        constexpr double eps = 1.2e-16;
+        const double error_f =
+            8.0 * eps * (1.0 + std::fabs(xd.a.hi) + std::fabs(xd.b.hi) + std::fabs(xd.c.hi));
+        const double error_theta = dx > 0.0 ? error_f / dx : 1.0;
+        const double error_s = std::fabs(dy) * error_theta +
+                               8.0 * eps *
+                                   (1.0 + std::fabs(yd.a.hi) + std::fabs(yd.b.hi) +
+                                    std::fabs(yd.c.hi));
+        if (error_theta < 1e-10 && error_s < 2e-13)
+            return slopes(evaluate_double(gy, delta), gx, gy, delta);
+    }
+    // Exact path: the re-expansion in double-double.
     const Cubic x = power_basis(p.x1, p.x2);
     const Cubic y = power_basis(p.y1, p.y2);
     const double theta0 = flattest_theta(x);
@@ -219,20 +325,7 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
     // y(theta) in double-double around the same theta0, so s keeps its last bits.
     const Shifted gy = shift(y, theta0);
     const DD s_dd = evaluate_dd(gy, delta);
-    const double s = s_dd.hi + s_dd.lo;
-    const double dx = derivative(gx, delta);
-    const double dy = derivative(gy, delta);
-    const double ddx = 6.0 * gx.a.hi * delta + 2.0 * gx.b.hi;
-    const double ddy = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
-    if (!(dx > 0.0)) {
-        const double inf = std::numeric_limits<double>::infinity();
-        // x' = 0 inside: where y' = 0 too the slope is the ratio of the second derivatives.
-        if (dy == 0.0) return {s, ddx != 0.0 ? ddy / ddx : 0.0, 0.0};
-        return {s, std::copysign(inf, dy), 0.0};
-    }
-    const double v = dy / dx;
-    const double a = (ddy * dx - dy * ddx) / (dx * dx * dx);
-    return {s, v, a};
+    return slopes(s_dd.hi + s_dd.lo, gx, gy, delta);
 }
 
 } // namespace mp

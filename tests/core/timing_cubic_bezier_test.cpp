@@ -26,6 +26,21 @@ long double reference(const CubicBezierProfile& p, double t) {
     return bezier(p.y1, p.y2, 0.5L * (lo + hi));
 }
 
+// A finer reference for nearly flat x: the same bisection in __float128 (113-bit mantissa).
+using Quad = __float128;
+Quad bezier_q(Quad p1, Quad p2, Quad th) {
+    const Quad w = 1 - th;
+    return 3 * w * w * th * p1 + 3 * w * th * th * p2 + th * th * th;
+}
+double reference_quad(const CubicBezierProfile& p, double t) {
+    Quad lo = 0, hi = 1;
+    for (int i = 0; i < 120; ++i) {
+        const Quad mid = (lo + hi) / 2;
+        (bezier_q(p.x1, p.x2, mid) < Quad(t) ? lo : hi) = mid;
+    }
+    return static_cast<double>(bezier_q(p.y1, p.y2, (lo + hi) / 2));
+}
+
 TEST(CubicBezier, EndsAreExact) {
     const CubicBezierProfile p{0.3, -0.4, 0.7, 1.6};
     EXPECT_EQ(mp::evaluate(p, 0.0).s, 0.0);
@@ -64,6 +79,23 @@ TEST(CubicBezier, RandomControlPointsAgainstBisection) {
         const double t = unit(rng);
         EXPECT_NEAR(mp::evaluate(p, t).s, static_cast<double>(reference(p, t)), 1e-12)
             << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+    }
+}
+
+TEST(CubicBezier, NearlyFlatXAndLargeYAgainstQuadBisection) {
+    // x1 near 1 and x2 near 0 make x' nearly 0 at its inflection; y up to +-100 magnifies any
+    // error in theta. The bound of timing.hpp: 1e-12.
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), y(-100.0, 100.0);
+    for (int i = 0; i < 1000; ++i) {
+        const double e1 = std::pow(10.0, -1.0 - 7.0 * unit(rng));
+        const double e2 = std::pow(10.0, -1.0 - 7.0 * unit(rng));
+        const CubicBezierProfile p{1.0 - e1, y(rng), e2, y(rng)};
+        // t near x at the flattest point and anywhere.
+        for (double t : {0.5 + (unit(rng) - 0.5) * 1e-6, 0.5 + (unit(rng) - 0.5) * 1e-12, unit(rng)}) {
+            EXPECT_NEAR(mp::evaluate(p, t).s, reference_quad(p, t), 1e-12)
+                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+        }
     }
 }
 
