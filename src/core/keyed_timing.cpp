@@ -127,6 +127,7 @@ void KeyedTiming::place_span(int i) {
     s.p0 = m_keys[k].place;
     s.p1 = m_keys[k + 1].place;
     m_profiles[k] = m_given[k];
+    s.kind = m_given[k].kind;
     m_starts[k] = s.start;
 }
 
@@ -240,7 +241,24 @@ TimingSample KeyedTiming::evaluate(double t) const {
     const auto i = static_cast<std::size_t>(span_at(t));
     const Span& s = m_spans[i];
     const double tau = (t - s.start) * s.inv_width;
-    const TimingSample local = mp::evaluate(m_profiles[i], tau);
+    TimingSample local;
+    switch (s.kind) { // the profiles without parameters without touching the profile's memory
+    case ProfileKind::linear:
+        local = linear_ease(tau);
+        break;
+    case ProfileKind::sine:
+        local = sine_ease(tau);
+        break;
+    case ProfileKind::min_jerk:
+        local = min_jerk_ease(tau);
+        break;
+    case ProfileKind::hold:
+        local = hold_ease(tau);
+        break;
+    default:
+        local = mp::evaluate(m_profiles[i], tau);
+        break;
+    }
     const double delta = s.p1 - s.p0;
     TimingSample out;
     // s(1) = 1 lands on the next key's place exactly (p0 + delta may round off it).

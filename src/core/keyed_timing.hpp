@@ -108,6 +108,7 @@ private:
         double start = 0.0;     // normalized time of its first key
         double inv_width = 1.0; // 1 / normalized width
         double p0 = 0.0, p1 = 0.0;
+        ProfileKind kind = ProfileKind::linear; // the profiles without parameters need no more
     };
     std::vector<ResolvedKey> m_keys;
     std::vector<TimingFunction> m_given;
