@@ -121,7 +121,8 @@ TimingSample min_jerk_ease(double t);
 // can move theta by cbrt(1e-31 / |a|) ~ 3e-11. tests/core/timing_cubic_bezier_test.cpp checks the
 // solver against a long-double bisection and against the closed form of (1, 0, 0, 1).
 // v = y'(theta*) / x'(theta*) (infinite where x' = 0 and y' != 0, e.g. x1 = 0 at t = 0).
-// Cost: a few double-double Newton steps (no allocation).
+// Cost: a few Newton steps in doubles when their error bound (rounding of x(theta) - t over x',
+// times y') is below 2e-13, else a few in double-double; no allocation.
 inline constexpr double max_bezier_y = 100.0;
 struct CubicBezierProfile {
     double x1 = 0.42;
