@@ -240,7 +240,8 @@ TimingSample KeyedTiming::evaluate(double t) const {
     t = clamp_unit(t);
     const auto i = static_cast<std::size_t>(span_at(t));
     const Span& s = m_spans[i];
-    const double tau = (t - s.start) * s.inv_width;
+    // t = 1 is tau = 1 exactly (the product with the reciprocal width may round below it).
+    const double tau = t >= 1.0 ? 1.0 : (t - s.start) * s.inv_width;
     TimingSample local;
     switch (s.kind) { // the profiles without parameters without touching the profile's memory
     case ProfileKind::linear:

@@ -23,7 +23,14 @@ std::vector<glm::dvec2> velocity_series(const Timing& timing, int n) {
     out.reserve(static_cast<std::size_t>(n) + 1);
     for (int i = 0; i <= n; ++i) {
         const double t = sample_time(i, n);
-        out.emplace_back(t, evaluate(timing, t).v);
+        double v = evaluate(timing, t).v;
+        // A profile end can be vertical (in-circ at 1, a cubic-bezier with x1 = 0): plot the mean
+        // speed over the adjacent interval there instead of an infinity no axis can hold.
+        if (!std::isfinite(v)) {
+            const double other = i > 0 ? sample_time(i - 1, n) : sample_time(1, n);
+            v = (evaluate(timing, t).s - evaluate(timing, other).s) / (t - other);
+        }
+        out.emplace_back(t, v);
     }
     return out;
 }

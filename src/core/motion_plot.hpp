@@ -11,7 +11,8 @@
 
 namespace mp {
 
-// (t, v(t)) of the profile at t = i / n, i = 0..n. n >= 1.
+// (t, v(t)) of the profile at t = i / n, i = 0..n. n >= 1. Where v is infinite (a vertical profile
+// end) the mean speed over the adjacent interval is given, so the series stays finite.
 std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n);
 // (t, s(t)) of the profile at t = i / n, i = 0..n. n >= 1.
 std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n);

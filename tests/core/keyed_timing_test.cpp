@@ -244,3 +244,25 @@ TEST(KeyedTiming, SpanAtMatchesALinearScan) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(KeyedTiming, EveryKeyIsHitExactlyWithUnevenTimes) {
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (int trial = 0; trial < 200; ++trial) {
+        std::vector<mp::ResolvedKey> keys{{0.0, unit(rng), false}};
+        for (int i = 0; i < 5; ++i)
+            keys.push_back({keys.back().time + 0.1 + 3.0 * unit(rng), unit(rng), false});
+        mp::TimingFunction f;
+        f.kind = mp::ProfileKind::min_jerk;
+        const mp::KeyedTiming k(keys, std::vector<mp::TimingFunction>(keys.size() - 1, f));
+        for (int i = 0; i + 1 < k.key_count(); ++i)
+            ASSERT_EQ(k.evaluate(keys[static_cast<std::size_t>(i)].time / k.duration()).s,
+                      keys[static_cast<std::size_t>(i)].place)
+                << trial << " key " << i;
+        ASSERT_EQ(k.evaluate(1.0).s, keys.back().place) << trial;
+    }
+}
+
+} // namespace

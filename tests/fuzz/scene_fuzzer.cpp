@@ -104,13 +104,28 @@ void check_rejection(const mp::Error& error) {
     check(text.find(error.message) != std::string::npos, "describe() drops the message");
 }
 
+// A motion of one span from the path's start to its end with one of the paper's profiles (every
+// version 1 scene): forward only, finite speed, s(0) = 0 and s(1) = 1. Keyed motions (version 2)
+// may go back, rest, jump (hold) or have an infinite speed at a vertical profile end.
+bool is_classic(const mp::MotionSpec& m) {
+    if (m.keys.size() != 2 || m.keys[0].place.point || m.keys[1].place.point) return false;
+    if (m.keys[0].place.fraction != 0.0 || m.keys[1].place.fraction != 1.0) return false;
+    const mp::ProfileKind k = m.spans.front().kind;
+    return k == mp::ProfileKind::linear || k == mp::ProfileKind::sine ||
+           k == mp::ProfileKind::sine_constant || k == mp::ProfileKind::trapezoid;
+}
+
 void check_sample(const mp::Motion& motion, const Bound& bound, const mp::MotionSample& sample,
-                  double t) {
+                  double t, bool classic = true) {
     const double length = motion.length();
     const int n = motion.curve().segment_count();
     check(finite(sample.position), "position is not finite", t);
     check(bound.contains(sample.position), "position leaves the control points' bound", t);
-    check(std::isfinite(sample.v) && sample.v >= -1e-12, "velocity is negative or not finite", t);
+    if (classic)
+        check(std::isfinite(sample.v) && sample.v >= -1e-12, "velocity is negative or not finite",
+              t);
+    else
+        check(!std::isnan(sample.v), "velocity is NaN", t);
     check(sample.s >= 0.0 && sample.s <= 1.0, "s outside [0, 1]", t);
     check(sample.t >= 0.0 && sample.t <= 1.0, "sample t outside [0, 1]", t);
     check(sample.param.u >= 0.0 && sample.param.u <= 1.0, "local u outside [0, 1]", t);
@@ -131,6 +146,7 @@ void check_sample(const mp::Motion& motion, const Bound& bound, const mp::Motion
 
 void check_motion(const mp::Scene& scene) {
     const mp::Motion motion(scene);
+    const bool classic = is_classic(scene.motion);
     const mp::Curve& curve = motion.curve();
     const Bound bound = bound_of(scene.curve);
     const int n = curve.segment_count();
@@ -159,9 +175,9 @@ void check_motion(const mp::Scene& scene) {
     for (int i = 0; i <= steps; ++i) {
         const double t = static_cast<double>(i) / steps;
         const mp::MotionSample sample = motion.at(t);
-        check_sample(motion, bound, sample, t);
-        check(sample.s >= previous_s - 1e-12, "s decreases as t grows", t);
-        if (n > 0) {
+        check_sample(motion, bound, sample, t, classic);
+        if (classic) check(sample.s >= previous_s - 1e-12, "s decreases as t grows", t);
+        if (n > 0 && classic) {
             const double distance = motion.arc_length().distance_at_param(sample.param);
             check(distance >= previous_distance - 1e-9 * motion.length(),
                   "the ball moves backwards along the path", t);
@@ -172,15 +188,20 @@ void check_motion(const mp::Scene& scene) {
 
     const mp::MotionSample start = motion.at(0.0);
     const mp::MotionSample end = motion.at(1.0);
-    check(same_bits(start.position, curve.first_point()), "at(0) is not the first point", 0.0);
-    check(same_bits(end.position, curve.last_point()), "at(1) is not the last point", 1.0);
-    check(end.s == 1.0 && start.s == 0.0, "s(0) != 0 or s(1) != 1");
+    const mp::KeyedTiming& keyed = motion.timing();
+    check(start.s == keyed.key(0).place, "s(0) is not the first key's place");
+    check(end.s == keyed.key(keyed.key_count() - 1).place, "s(1) is not the last key's place");
+    if (classic) {
+        check(same_bits(start.position, curve.first_point()), "at(0) is not the first point", 0.0);
+        check(same_bits(end.position, curve.last_point()), "at(1) is not the last point", 1.0);
+        check(end.s == 1.0 && start.s == 0.0, "s(0) != 0 or s(1) != 1");
+    }
 
     // Outside [0, 1] t is clamped; just inside it the sample is still defined.
     constexpr double inf = std::numeric_limits<double>::infinity();
     for (double t : {-inf, -1.0, -0.0, 1e-300, std::nextafter(1.0, 0.0), 1.0 + 1e-15, 2.0, inf}) {
         const mp::MotionSample sample = motion.at(t);
-        check_sample(motion, bound, sample, t);
+        check_sample(motion, bound, sample, t, classic);
         if (t <= 0.0) check(same_bits(sample.position, start.position), "at(t < 0) != at(0)", t);
         if (t > 1.0) check(same_bits(sample.position, end.position), "at(t > 1) != at(1)", t);
     }
@@ -190,7 +211,7 @@ void check_motion(const mp::Scene& scene) {
     for (double seconds : {0.0, 0.5 * duration, duration, 1e3 * duration + 0.25, 1e9}) {
         for (auto mode : {mp::Motion::Playback::once, mp::Motion::Playback::loop,
                           mp::Motion::Playback::ping_pong})
-            check_sample(motion, bound, motion.at_time(seconds, mode), seconds);
+            check_sample(motion, bound, motion.at_time(seconds, mode), seconds, classic);
     }
     check(same_bits(motion.at_time(0.0, mp::Motion::Playback::loop).position, start.position),
           "loop playback does not start at the first point", 0.0);
@@ -200,12 +221,12 @@ void check_motion(const mp::Scene& scene) {
     int count = 0;
     while (!stepper.done()) {
         last_step = stepper.next();
-        check_sample(motion, bound, last_step, last_step.t);
+        check_sample(motion, bound, last_step, last_step.t, classic);
         ++count;
     }
     check(count == 8, "stepper with 7 steps does not give 8 samples");
-    check(last_step.t == 1.0 && same_bits(last_step.position, curve.last_point()),
-          "stepper stops short of the last point", last_step.t);
+    check(last_step.t == 1.0 && same_bits(last_step.position, end.position),
+          "stepper stops short of the end", last_step.t);
 
     constexpr int plot_points = 32;
     for (const auto& series : {mp::profile_velocity_series(motion.timing(), plot_points),
@@ -214,7 +235,7 @@ void check_motion(const mp::Scene& scene) {
         for (const glm::dvec2& point : series)
             check(finite(point), "plot series not finite");
     }
-    check(std::isfinite(mp::max_velocity_deviation(motion, plot_points)),
+    check(!classic || std::isfinite(mp::max_velocity_deviation(motion, plot_points)),
           "velocity deviation not finite");
 }
 
