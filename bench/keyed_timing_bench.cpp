@@ -47,8 +47,26 @@ void BM_KeyedCubicBezier(benchmark::State& state) {
     run(state, mp::ProfileKind::cubic_bezier);
 }
 
+// Moving one key's place: re-solves the two spans beside it (and the smoothing at their ends),
+// whatever the key count (compare the two sizes).
+void BM_UpdateKey(benchmark::State& state) {
+    mp::KeyedTiming timing = make_keys(static_cast<int>(state.range(0)), mp::ProfileKind::cubic_bezier);
+    const int middle = timing.key_count() / 2;
+    mp::ResolvedKey key = timing.key(middle);
+    key.smooth = true;
+    double place = 0.25;
+    for (auto _ : state) {
+        key.place = place;
+        place = place == 0.25 ? 0.75 : 0.25;
+        timing.update_key(middle, key);
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
 } // namespace
 
+BENCHMARK(BM_UpdateKey)->Arg(100)->Arg(10000);
 BENCHMARK(BM_KeyedSine)->Arg(2)->Arg(10000);
 BENCHMARK(BM_KeyedLinear)->Arg(10000);
 BENCHMARK(BM_KeyedCubicBezier)->Arg(10000);
