@@ -50,7 +50,8 @@ void BM_KeyedCubicBezier(benchmark::State& state) {
 // Moving one key's place: re-solves the two spans beside it (and the smoothing at their ends),
 // whatever the key count (compare the two sizes).
 void BM_UpdateKey(benchmark::State& state) {
-    mp::KeyedTiming timing = make_keys(static_cast<int>(state.range(0)), mp::ProfileKind::cubic_bezier);
+    mp::KeyedTiming timing =
+        make_keys(static_cast<int>(state.range(0)), mp::ProfileKind::cubic_bezier);
     const int middle = timing.key_count() / 2;
     mp::ResolvedKey key = timing.key(middle);
     key.smooth = true;

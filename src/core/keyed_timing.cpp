@@ -56,7 +56,8 @@ Status validate_keys(const std::vector<ResolvedKey>& keys,
         if (!std::isfinite(t))
             return Error{"", path + "/time", "must be a finite number, got " + format_number(t)};
         if (i == 0 && t != 0.0)
-            return Error{"", path + "/time", "the first key must be at time 0, got " + format_number(t)};
+            return Error{"", path + "/time",
+                         "the first key must be at time 0, got " + format_number(t)};
         if (i > 0 && !(t > keys[i - 1].time))
             return Error{"", path + "/time",
                          "must be greater than the previous key's " +
@@ -164,8 +165,8 @@ void KeyedTiming::smooth_key(int i) {
     // x1 > 0 at its start): its slope is then (1 - y2) / (1 - x2) or y1 / x1.
     const bool free_left = given_left.kind == ProfileKind::cubic_bezier && delta_left != 0.0 &&
                            given_left.cubic_bezier.x2 < 1.0;
-    const bool free_right = given_right.kind == ProfileKind::cubic_bezier &&
-                            delta_right != 0.0 && given_right.cubic_bezier.x1 > 0.0;
+    const bool free_right = given_right.kind == ProfileKind::cubic_bezier && delta_right != 0.0 &&
+                            given_right.cubic_bezier.x1 > 0.0;
     std::optional<double> target;
     if (free_left && free_right) {
         const bool fl = std::isfinite(v_left), fr = std::isfinite(v_right);
@@ -194,8 +195,8 @@ void KeyedTiming::smooth_key(int i) {
     }
     const KeySpeeds now = speeds(i);
     if (!clamped && same_speed(now.before, now.after))
-        m_continuity[k] = now.before == 0.0 && now.after == 0.0 ? KeyContinuity::stop
-                                                                : KeyContinuity::smooth;
+        m_continuity[k] =
+            now.before == 0.0 && now.after == 0.0 ? KeyContinuity::stop : KeyContinuity::smooth;
     else if (!clamped && now.before == 0.0 && now.after == 0.0)
         m_continuity[k] = KeyContinuity::stop;
     else

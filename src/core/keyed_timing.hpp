@@ -58,7 +58,8 @@ struct ResolvedKey {
 // Checks the keys and spans a KeyedTiming can be built from: at least 2 keys, the first at 0,
 // times finite and strictly increasing, places finite in [0, 1], one span per gap, every span's
 // validate(). Error fields are relative to the motion object: "keys/2/time", "spans/0/x1".
-Status validate_keys(const std::vector<ResolvedKey>& keys, const std::vector<TimingFunction>& spans);
+Status validate_keys(const std::vector<ResolvedKey>& keys,
+                     const std::vector<TimingFunction>& spans);
 
 class KeyedTiming {
 public:
@@ -114,16 +115,16 @@ private:
     std::vector<TimingFunction> m_given;
     std::vector<Span> m_spans;
     std::vector<TimingFunction> m_profiles; // as evaluated (smoothed)
-    std::vector<double> m_starts; // m_spans[i].start, contiguous for the binary search
-    std::vector<int> m_bucket;    // m_bucket[b]: the span holding t = b / span_count()
+    std::vector<double> m_starts;           // m_spans[i].start, contiguous for the binary search
+    std::vector<int> m_bucket;              // m_bucket[b]: the span holding t = b / span_count()
     std::vector<KeyContinuity> m_continuity;
 
     int search(double t, int lo, int hi) const; // the span holding t among spans lo..hi
     void index_buckets(double from, double to); // m_bucket for the t in [from, to]
 
-    void place_span(int i);  // times and places of span i from the keys, profile as given
-    void smooth_key(int i);  // adjusts the handles beside key i when it is smooth
-    void renormalize();      // every span's start and width after the duration changed
+    void place_span(int i); // times and places of span i from the keys, profile as given
+    void smooth_key(int i); // adjusts the handles beside key i when it is smooth
+    void renormalize();     // every span's start and width after the duration changed
 };
 
 // The keyed timing at normalized t (KeyedTiming::evaluate), for the callers that plot a profile.

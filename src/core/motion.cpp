@@ -33,7 +33,8 @@ Motion::Motion(const Scene& scene)
     : m_curve(scene.curve), m_arc_length(m_curve, scene.motion.arc_length),
       m_fps(scene.motion.fps) {
     assert(validate(scene).is_ok() && "Motion built from a scene that does not validate");
-    m_timing = KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
+    m_timing =
+        KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
 }
 
 void Motion::update_key(const Scene& scene, int key_index) {
@@ -59,9 +60,10 @@ void Motion::update_point(const Scene& scene, int point_index) {
     m_arc_length.update_segments(m_curve, range);
     // Every fraction after the moved point shifts with the length: point keys are resolved again.
     const auto& keys = scene.motion.keys;
-    if (std::any_of(keys.begin(), keys.end(), [](const Key& k) { return k.place.point.has_value(); }))
-        m_timing = KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length),
-                               scene.motion.spans);
+    if (std::any_of(keys.begin(), keys.end(),
+                    [](const Key& k) { return k.place.point.has_value(); }))
+        m_timing =
+            KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
 }
 
 MotionSample Motion::at(double t) const {

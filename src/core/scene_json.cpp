@@ -328,8 +328,10 @@ Status read_profile(const Json& j, const std::string& prefix, TimingFunction& ti
     // them so that switching the profile loses nothing).
     const bool bezier = *kind == ProfileKind::cubic_bezier;
     CubicBezierProfile& b = timing.cubic_bezier;
-    for (auto [name, target] : {std::pair<const char*, double*>{"x1", &b.x1}, {"y1", &b.y1},
-                                {"x2", &b.x2}, {"y2", &b.y2}}) {
+    for (auto [name, target] : {std::pair<const char*, double*>{"x1", &b.x1},
+                                {"y1", &b.y1},
+                                {"x2", &b.x2},
+                                {"y2", &b.y2}}) {
         if (const Json* m = member(j, name)) {
             Expected<double> x = read_number(*m, prefix + name);
             if (!x) return x.error();
@@ -507,8 +509,8 @@ Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
     Expected<double> v = read_number(*version, "/version");
     if (!v) return v.error();
     if (*v != 1.0 && *v != 2.0)
-        return at("/version", "unsupported version " + num(*v) +
-                                  " (this build reads versions 1 and 2)");
+        return at("/version",
+                  "unsupported version " + num(*v) + " (this build reads versions 1 and 2)");
     if (Status s = check_object(j, "", {"version", "curve", "motion"}); !s) return s;
 
     const Json* curve = member(j, "curve");

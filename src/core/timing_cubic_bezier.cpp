@@ -151,9 +151,11 @@ Status validate(const CubicBezierProfile& p) {
     auto bad_x = [](double x) { return !std::isfinite(x) || x < 0.0 || x > 1.0; };
     auto bad_y = [](double y) { return !std::isfinite(y) || std::fabs(y) > max_bezier_y; };
     if (bad_x(p.x1))
-        return Error{"", "x1", "must be between 0 and 1 (a time handle), got " + format_number(p.x1)};
+        return Error{"", "x1",
+                     "must be between 0 and 1 (a time handle), got " + format_number(p.x1)};
     if (bad_x(p.x2))
-        return Error{"", "x2", "must be between 0 and 1 (a time handle), got " + format_number(p.x2)};
+        return Error{"", "x2",
+                     "must be between 0 and 1 (a time handle), got " + format_number(p.x2)};
     if (bad_y(p.y1))
         return Error{"", "y1",
                      "must be a finite number within +-" + format_number(max_bezier_y) + ", got " +
@@ -308,10 +310,9 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
         const double error_f =
             8.0 * eps * (1.0 + std::fabs(xd.a.hi) + std::fabs(xd.b.hi) + std::fabs(xd.c.hi));
         const double error_theta = dx > 0.0 ? error_f / dx : 1.0;
-        const double error_s = std::fabs(dy) * error_theta +
-                               8.0 * eps *
-                                   (1.0 + std::fabs(yd.a.hi) + std::fabs(yd.b.hi) +
-                                    std::fabs(yd.c.hi));
+        const double error_s =
+            std::fabs(dy) * error_theta +
+            8.0 * eps * (1.0 + std::fabs(yd.a.hi) + std::fabs(yd.b.hi) + std::fabs(yd.c.hi));
         if (error_theta < 1e-10 && error_s < 2e-13)
             return slopes(evaluate_double(gy, delta), gx, gy, delta);
     }

@@ -13,12 +13,12 @@ namespace mp {
 namespace {
 
 constexpr std::array<std::string_view, preset_count> names{
-    "ease",        "ease-in",     "ease-out",       "ease-in-out", "in-quad",        "out-quad",
-    "in-out-quad", "in-cubic",    "out-cubic",      "in-out-cubic", "in-quart",      "out-quart",
-    "in-out-quart", "in-quint",   "out-quint",      "in-out-quint", "in-sine",       "out-sine",
-    "in-out-sine", "in-expo",     "out-expo",       "in-out-expo", "in-circ",        "out-circ",
-    "in-out-circ", "in-back",     "out-back",       "in-out-back", "in-elastic",     "out-elastic",
-    "in-out-elastic", "in-bounce", "out-bounce",    "in-out-bounce",
+    "ease",           "ease-in",   "ease-out",   "ease-in-out",   "in-quad",    "out-quad",
+    "in-out-quad",    "in-cubic",  "out-cubic",  "in-out-cubic",  "in-quart",   "out-quart",
+    "in-out-quart",   "in-quint",  "out-quint",  "in-out-quint",  "in-sine",    "out-sine",
+    "in-out-sine",    "in-expo",   "out-expo",   "in-out-expo",   "in-circ",    "out-circ",
+    "in-out-circ",    "in-back",   "out-back",   "in-out-back",   "in-elastic", "out-elastic",
+    "in-out-elastic", "in-bounce", "out-bounce", "in-out-bounce",
 };
 
 // f, f', f'' of a family's "in" curve at u in [0, 1].
@@ -94,7 +94,8 @@ Base base(Family family, Shape shape, double u) {
         const double phi = (10.0 * u - 10.0 - q) * w;
         const double sn = std::sin(phi), cs = std::cos(phi);
         const double k = 10.0 * ln2, m = 10.0 * w;
-        if (u == 1.0) return {1.0, -e * (k * sn + m * cs), -e * ((k * k - m * m) * sn + 2 * k * m * cs)};
+        if (u == 1.0)
+            return {1.0, -e * (k * sn + m * cs), -e * ((k * k - m * m) * sn + 2 * k * m * cs)};
         return {-e * sn, -e * (k * sn + m * cs), -e * ((k * k - m * m) * sn + 2.0 * k * m * cs)};
     }
     case Family::bounce: {

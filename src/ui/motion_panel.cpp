@@ -138,7 +138,8 @@ void draw_motion_panel(PanelContext& ctx) {
     if (ImGui::BeginCombo("##profile", profile_label(m.spans.front().kind))) {
         for (ProfileKind k : {ProfileKind::linear, ProfileKind::sine, ProfileKind::sine_constant,
                               ProfileKind::trapezoid}) {
-            if (ImGui::Selectable(profile_label(k), m.spans.front().kind == k) && m.spans.front().kind != k) {
+            if (ImGui::Selectable(profile_label(k), m.spans.front().kind == k) &&
+                m.spans.front().kind != k) {
                 ctx.doc.apply(std::string("Profile: ") + profile_label(k),
                               [&](Scene& s) { s.motion.spans.front().kind = k; });
                 ctx.committed = true;
@@ -153,7 +154,8 @@ void draw_motion_panel(PanelContext& ctx) {
     const MotionSpec& now = ctx.doc.scene().motion;
     if (now.spans.front().kind == ProfileKind::sine_constant) {
         for (bool k1 : {true, false}) {
-            double value = k1 ? now.spans.front().sine_constant.k1 : now.spans.front().sine_constant.k2;
+            double value =
+                k1 ? now.spans.front().sine_constant.k1 : now.spans.front().sine_constant.k2;
             const char* name = k1 ? "k1" : "k2";
             const bool changed =
                 labelled_slider(name, k1 ? "##k1" : "##k2", &value, 0.0, 1.0, "%.3f");

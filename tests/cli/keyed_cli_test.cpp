@@ -40,8 +40,7 @@ TEST(KeyedInfo, KeysSpansAndSpeeds) {
     EXPECT_EQ(k1["time"], 1.5);
     EXPECT_EQ(k1["frame"], 36.0);
     EXPECT_EQ(k1["place"]["point"], 3);
-    EXPECT_DOUBLE_EQ(k1["distance"].get<double>(),
-                     motion.timing().key(1).place * motion.length());
+    EXPECT_DOUBLE_EQ(k1["distance"].get<double>(), motion.timing().key(1).place * motion.length());
     EXPECT_EQ(k1["smooth"], true);
     // ease-in-out ends at rest and the hold does not move: a stop.
     EXPECT_EQ(k1["continuity"], "stop");
@@ -91,7 +90,8 @@ TEST(KeyedSample, FpsRowsAndUsage) {
     EXPECT_EQ(rows, 41); // frames 0 .. floor(4 s x 10)
     EXPECT_EQ(last.substr(0, last.find(',', last.find(',') + 1)), "40,4");
 
-    const test::ProcessResult both = run_motionpath({"sample", path, "--fps", "10", "--steps", "5"});
+    const test::ProcessResult both =
+        run_motionpath({"sample", path, "--fps", "10", "--steps", "5"});
     EXPECT_EQ(both.exit_code, 2);
     EXPECT_NE(both.err.find("--fps: give --steps N or --fps F, not both"), std::string::npos)
         << both.err;
@@ -109,8 +109,9 @@ TEST(KeyedSample, BadKeysExitTwoNamingThePath) {
     const test::ProcessResult r = run_motionpath({"sample", scene});
     std::filesystem::remove(scene);
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("/motion/keys/2/time: must be greater than the previous key's 1.5, got 1.5"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("/motion/keys/2/time: must be greater than the previous key's 1.5, got 1.5"),
+        std::string::npos)
         << r.err;
 }
 

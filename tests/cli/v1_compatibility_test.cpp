@@ -56,8 +56,8 @@ TEST(Version1Compatibility, EveryShippedSceneSamplesAsBefore) {
         const double tolerance = 1e-12 * motion.length();
         for (std::size_t i = 0; i < before.size(); ++i) {
             ASSERT_EQ(before[i].size(), 6u);
-            EXPECT_EQ(after[i][0], before[i][0]) << name << " row " << i;           // t
-            EXPECT_NEAR(after[i][1], before[i][1], 1e-12) << name << " row " << i;  // s
+            EXPECT_EQ(after[i][0], before[i][0]) << name << " row " << i;              // t
+            EXPECT_NEAR(after[i][1], before[i][1], 1e-12) << name << " row " << i;     // s
             EXPECT_NEAR(after[i][3], before[i][3], tolerance) << name << " row " << i; // x
             EXPECT_NEAR(after[i][4], before[i][4], tolerance) << name << " row " << i; // y
             EXPECT_NEAR(after[i][5], before[i][5], 1e-12 * std::max(1.0, std::fabs(before[i][5])))

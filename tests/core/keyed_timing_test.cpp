@@ -26,9 +26,9 @@ TimingFunction bezier(double x1, double y1, double x2, double y2) {
 }
 
 TEST(KeyedTiming, KeysAreHitAtTheirTimes) {
-    const KeyedTiming k({{0.0, 0.1, false}, {1.5, 0.6, false}, {2.0, 0.6, false}, {4.0, 0.2, false}},
-                        {profile(ProfileKind::sine), profile(ProfileKind::hold),
-                         profile(ProfileKind::min_jerk)});
+    const KeyedTiming k(
+        {{0.0, 0.1, false}, {1.5, 0.6, false}, {2.0, 0.6, false}, {4.0, 0.2, false}},
+        {profile(ProfileKind::sine), profile(ProfileKind::hold), profile(ProfileKind::min_jerk)});
     EXPECT_EQ(k.evaluate(0.0).s, 0.1);
     EXPECT_EQ(k.evaluate(1.5 / 4.0).s, 0.6);
     EXPECT_EQ(k.evaluate(2.0 / 4.0).s, 0.6);
@@ -193,10 +193,12 @@ TEST(KeyedSceneJson, Version2RoundTripsAndNamesPaths) {
       {"profile": "trapezoid", "t1": 0.2, "t2": 0.7}]}})";
     const Expected<Scene> e = parse_scene(bad, "bad.json");
     ASSERT_FALSE(e);
-    EXPECT_EQ(e.error().describe(),
-              "bad.json: /motion/keys/2/time: must be greater than the previous key's 1.5, got 1.5");
+    EXPECT_EQ(
+        e.error().describe(),
+        "bad.json: /motion/keys/2/time: must be greater than the previous key's 1.5, got 1.5");
 
-    const std::string duration = R"({"version": 2, "curve": {"kind": "linear", "points": [[0,0],[1,0]]},
+    const std::string duration =
+        R"({"version": 2, "curve": {"kind": "linear", "points": [[0,0],[1,0]]},
       "motion": {"keys": [{"time": 0, "at": 0}, {"time": 2, "at": 1}], "duration": 3,
       "spans": [{"profile": "preset", "name": "out-bounce"}]}})";
     EXPECT_EQ(parse_scene(duration).error().field, "/motion/duration");

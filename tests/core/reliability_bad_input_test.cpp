@@ -243,12 +243,14 @@ std::string version_1_text(const mp::Scene& scene) {
     text = text.substr(0, motion);
     text.replace(text.find("\"version\": 2"), 12, "\"version\": 1");
     text += "  \"motion\": {\n    \"profile\": \"" + std::string(mp::to_string(timing.kind)) +
-            "\",\n    \"k1\": " + num(timing.sine_constant.k1) + ",\n    \"k2\": " +
-            num(timing.sine_constant.k2) + ",\n    \"t1\": " + num(timing.trapezoid.t1) +
-            ",\n    \"t2\": " + num(timing.trapezoid.t2) + ",\n    \"v\": " +
-            num(timing.trapezoid.v) + ",\n    \"derived\": \"" +
-            std::string(mp::to_string(timing.derived)) + "\",\n    \"duration\": " +
-            num(scene.motion.duration()) + ",\n    \"arc_length\": { \"method\": \"" +
+            "\",\n    \"k1\": " + num(timing.sine_constant.k1) +
+            ",\n    \"k2\": " + num(timing.sine_constant.k2) +
+            ",\n    \"t1\": " + num(timing.trapezoid.t1) +
+            ",\n    \"t2\": " + num(timing.trapezoid.t2) +
+            ",\n    \"v\": " + num(timing.trapezoid.v) + ",\n    \"derived\": \"" +
+            std::string(mp::to_string(timing.derived)) +
+            "\",\n    \"duration\": " + num(scene.motion.duration()) +
+            ",\n    \"arc_length\": { \"method\": \"" +
             std::string(mp::to_string(scene.motion.arc_length.method)) +
             "\", \"resolution\": " + num(scene.motion.arc_length.resolution) + " }\n  }\n}\n";
     return text;

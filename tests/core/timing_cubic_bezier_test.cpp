@@ -92,7 +92,8 @@ TEST(CubicBezier, NearlyFlatXAndLargeYAgainstQuadBisection) {
         const double e2 = std::pow(10.0, -1.0 - 7.0 * unit(rng));
         const CubicBezierProfile p{1.0 - e1, y(rng), e2, y(rng)};
         // t near x at the flattest point and anywhere.
-        for (double t : {0.5 + (unit(rng) - 0.5) * 1e-6, 0.5 + (unit(rng) - 0.5) * 1e-12, unit(rng)}) {
+        for (double t :
+             {0.5 + (unit(rng) - 0.5) * 1e-6, 0.5 + (unit(rng) - 0.5) * 1e-12, unit(rng)}) {
             EXPECT_NEAR(mp::evaluate(p, t).s, reference_quad(p, t), 1e-12)
                 << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
         }
