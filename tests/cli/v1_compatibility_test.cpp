@@ -1,6 +1,9 @@
 // Version 1 scenes sample as they did before keyed timing: tests/data/v1_samples/ holds the
 // `motionpath sample` output of every shipped scene made by the build before the change
-// (exact and --method table); positions must agree within 1e-12 of the path length.
+// (exact and --method table), run again through the binary; positions must agree within 1e-12
+// of the path length (they are identical today).
+#include "process_support.hpp"
+
 #include "cli/cli.hpp"
 #include "core/motion.hpp"
 #include "core/scene_json.hpp"
@@ -47,8 +50,13 @@ TEST(Version1Compatibility, EveryShippedSceneSamplesAsBefore) {
         Scene s = std::move(scene).value();
         if (table) s.motion.arc_length.method = ArcLengthMethod::table;
         const Motion motion(s);
-        std::stringstream now;
-        cli::write_sample_csv(motion, 100, now);
+        // The real command, as the data was made: `motionpath sample SCENE [--method table]`.
+        std::vector<std::string> args{
+            "sample", (fs::path(MOTIONPATH_SOURCE_DIR) / "assets/scenes" / scene_name).string()};
+        if (table) args.insert(args.end(), {"--method", "table"});
+        const test::ProcessResult run = test::run_motionpath(args);
+        ASSERT_EQ(run.exit_code, 0) << run.err;
+        std::stringstream now(run.out);
         std::ifstream before_file(entry.path());
         const auto before = read_csv(before_file);
         const auto after = read_csv(now);
