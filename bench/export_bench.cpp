@@ -22,7 +22,7 @@ std::optional<mp::Scene> ten_second_scene() {
         auto scene = mp::read_scene_file(root / "assets" / "scenes" / "demo.json");
         if (!scene) continue;
         mp::Scene s = *scene;
-        s.motion.duration = 10.0;
+        s.motion.set_duration(10.0);
         return s;
     }
     return {};

@@ -94,7 +94,7 @@ int export_command(std::span<const std::string_view> args, std::ostream& out, st
         err << "motionpath export: " << scene.error().describe() << "\n";
         return exit_bad_input;
     }
-    if (Status s = exporting::validate(o, scene->motion.duration); !s) {
+    if (Status s = exporting::validate(o, scene->motion.duration()); !s) {
         err << "motionpath export: " << s.error().describe() << "\n";
         return exit_bad_input;
     }

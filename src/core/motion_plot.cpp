@@ -16,20 +16,27 @@ double sample_time(int i, int n) {
     return i == n ? 1.0 : static_cast<double>(i) / n;
 }
 
-} // namespace
-
-std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n) {
+template <class Timing>
+std::vector<glm::dvec2> velocity_series(const Timing& timing, int n) {
     assert(n >= 1 && "a series needs at least one interval");
     std::vector<glm::dvec2> out;
     out.reserve(static_cast<std::size_t>(n) + 1);
     for (int i = 0; i <= n; ++i) {
         const double t = sample_time(i, n);
-        out.emplace_back(t, evaluate(timing, t).v);
+        double v = evaluate(timing, t).v;
+        // A profile end can be vertical (in-circ at 1, a cubic-bezier with x1 = 0): plot the mean
+        // speed over the adjacent interval there instead of an infinity no axis can hold.
+        if (!std::isfinite(v)) {
+            const double other = i > 0 ? sample_time(i - 1, n) : sample_time(1, n);
+            v = (evaluate(timing, t).s - evaluate(timing, other).s) / (t - other);
+        }
+        out.emplace_back(t, v);
     }
     return out;
 }
 
-std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n) {
+template <class Timing>
+std::vector<glm::dvec2> distance_series(const Timing& timing, int n) {
     assert(n >= 1 && "a series needs at least one interval");
     std::vector<glm::dvec2> out;
     out.reserve(static_cast<std::size_t>(n) + 1);
@@ -38,6 +45,21 @@ std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, in
         out.emplace_back(t, evaluate(timing, t).s);
     }
     return out;
+}
+
+} // namespace
+
+std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n) {
+    return velocity_series(timing, n);
+}
+std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n) {
+    return distance_series(timing, n);
+}
+std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n) {
+    return velocity_series(timing, n);
+}
+std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n) {
+    return distance_series(timing, n);
 }
 
 std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {
@@ -65,7 +87,7 @@ double max_velocity_deviation(const Motion& motion, int n) {
 }
 
 double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
-                              const TimingFunction& timing) {
+                              const KeyedTiming& timing) {
     double worst = 0.0;
     for (const glm::dvec2& m : measured)
         worst = std::max(worst, std::fabs(m.y - evaluate(timing, m.x).v));

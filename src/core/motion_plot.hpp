@@ -12,10 +12,14 @@
 
 namespace mp {
 
-// (t, v(t)) of the profile at t = i / n, i = 0..n. n >= 1.
+// (t, v(t)) of the profile at t = i / n, i = 0..n. n >= 1. Where v is infinite (a vertical profile
+// end) the mean speed over the adjacent interval is given, so the series stays finite.
 std::vector<glm::dvec2> profile_velocity_series(const TimingFunction& timing, int n);
 // (t, s(t)) of the profile at t = i / n, i = 0..n. n >= 1.
 std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, int n);
+// The same for the whole keyed motion: t normalized over the motion, s the place, v = ds/dt.
+std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n);
+std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n);
 
 // The speed the ball really has: from the motion's positions at t = i / n it takes the chord
 // |P(t_{i+1}) - P(t_i)| / (L (t_{i+1} - t_i)) and reports it at the midpoint (t_i + t_{i+1}) / 2,
@@ -28,11 +32,11 @@ std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n);
 double max_velocity_deviation(const Motion& motion, int n);
 // The same from a measured series already computed (no motion evaluations).
 double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
-                              const TimingFunction& timing);
+                              const KeyedTiming& timing);
 
 // Everything the plots show that does not depend on the current t: computed once per motion.
 struct PlotSeries {
-    TimingFunction timing;                     // for the value under the cursor
+    KeyedTiming timing;                        // for the value under the cursor
     std::vector<glm::dvec2> profile_velocity;  // (t, v(t)), profile_velocity_series
     std::vector<glm::dvec2> profile_distance;  // (t, s(t)), profile_distance_series
     std::vector<glm::dvec2> measured_velocity; // measured_velocity_series: chords of positions

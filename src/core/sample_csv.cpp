@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <condition_variable>
 #include <mutex>
 #include <ostream>
@@ -166,6 +167,21 @@ void write_sample_csv(const Motion& motion, int steps, std::ostream& out, int th
         append_sample_rows(motion, steps, first,
                            std::min(first + ParallelSampleWriter::rows_per_block, steps + 1), text);
         out.write(text.data(), static_cast<std::streamsize>(text.size()));
+    }
+}
+
+void write_frame_csv(const Motion& motion, double fps, std::ostream& out) {
+    assert(fps > 0.0);
+    CsvWriter csv(out);
+    csv.line("frame,seconds,t,s,u,x,y,v");
+    const double d = motion.duration();
+    const auto last = static_cast<long>(std::floor(d * fps));
+    for (long n = 0; n <= last; ++n) {
+        const double seconds = frame_time(n, fps);
+        const MotionSample m = motion.at(std::min(seconds / d, 1.0));
+        const double row[] = {static_cast<double>(n), seconds,      m.t,           m.s,
+                              m.param.global(),       m.position.x, m.position.y, m.v};
+        csv.row(row);
     }
 }
 

@@ -50,4 +50,8 @@ private:
 // a fixed number of blocks per thread, whatever the row count. `motion` must not change meanwhile.
 void write_sample_csv(const Motion& motion, int steps, std::ostream& out, int threads = 1);
 
+// One row per frame: the header "frame,seconds,t,s,u,x,y,v", frame n at n / fps seconds
+// (frame_time, computed from n, never accumulated), n = 0 .. floor(duration fps). fps > 0.
+void write_frame_csv(const Motion& motion, double fps, std::ostream& out);
+
 } // namespace mp

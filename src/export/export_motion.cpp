@@ -78,7 +78,7 @@ std::string ExportResult::summary() const {
 
 Expected<ExportResult> export_motion(const Scene& scene, const ExportOptions& options,
                                      std::span<const double> breakpoints) {
-    if (Status s = validate(options, scene.motion.duration); !s) return s.error();
+    if (Status s = validate(options, scene.motion.duration()); !s) return s.error();
     const Motion motion(scene);
     const ExportFraming framing =
         frame_export(scene, motion, options.width, options.height, options.fps);
@@ -89,7 +89,7 @@ Expected<ExportResult> export_motion(const Scene& scene, const ExportOptions& op
     KeyFitOptions fit;
     fit.tolerance = options.tolerance;
     if (options.format == ExportFormat::lottie) fit.max_piece_px = options.lottie_max_piece_px;
-    const std::vector<double> default_breaks = timing_breakpoints(scene.motion.timing);
+    const std::vector<double> default_breaks = timing_breakpoints(motion.timing());
     const bool keyed = options.format == ExportFormat::lottie ||
                        options.format == ExportFormat::css || options.format == ExportFormat::svg;
     MotionKeys keys;

@@ -57,7 +57,7 @@ struct ExportResult {
 
 // Builds the file in memory and evaluates it. Precondition: validate(scene) and
 // validate(options) are ok. `breakpoints`: normalized times where the timing is not smooth;
-// empty means timing_breakpoints(scene.motion.timing).
+// empty means timing_breakpoints(the motion's keyed timing).
 Expected<ExportResult> export_motion(const Scene& scene, const ExportOptions& options,
                                      std::span<const double> breakpoints = {});
 

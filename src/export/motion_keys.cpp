@@ -146,6 +146,21 @@ std::vector<double> timing_breakpoints(const TimingFunction& timing) {
     case ProfileKind::trapezoid:
         out = {timing.trapezoid.t1, timing.trapezoid.t2};
         break;
+    default: // hold, cubic-bezier, min-jerk and the presets are smooth inside the span
+        break;
+    }
+    std::erase_if(out, [](double t) { return !(t > 0.0 && t < 1.0); });
+    return out;
+}
+
+std::vector<double> timing_breakpoints(const KeyedTiming& timing) {
+    std::vector<double> out;
+    const double d = timing.duration();
+    for (int i = 0; i < timing.span_count(); ++i) {
+        const double a = timing.key(i).time / d, b = timing.key(i + 1).time / d;
+        if (i > 0) out.push_back(a); // a key: speed may jump, the profile changes
+        for (double inner : timing_breakpoints(timing.span_profile(i)))
+            out.push_back(a + (b - a) * inner);
     }
     std::erase_if(out, [](double t) { return !(t > 0.0 && t < 1.0); });
     return out;

@@ -55,6 +55,9 @@ struct MotionKeys {
 // Normalized times where the built-in profiles are not smooth (or change formula): trapezoid t1,
 // t2 (eq. 13-17), sine-constant k1, k2 (eq. 4-12); none for linear and sine. Only in (0, 1).
 std::vector<double> timing_breakpoints(const TimingFunction& timing);
+// The same over a keyed motion, in normalized time of the whole motion: every inner key time and
+// each span's own breakpoints placed inside the span.
+std::vector<double> timing_breakpoints(const KeyedTiming& timing);
 
 // Cuts [0, 1] at the breakpoints, where the speed changes sign, and where s(t) crosses a joint
 // of the curve's segments, then fits each interval as above. Uses only motion.at(t) (s and v),

@@ -602,7 +602,7 @@ void Editor::draw_right_panel() {
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
     draw_motion_plots(m_model.derived().plot(), cursor, m_model.live_velocity(),
-                      m_doc.scene().motion.duration, avail.x, avail.y);
+                      m_doc.scene().motion.duration(), avail.x, avail.y);
     ImGui::End();
 }
 

@@ -35,7 +35,7 @@ Status DerivedData::rebuild(const Scene& scene, const SceneChange& change) {
         return Status::ok();
     }
     // A point run and/or the timing: the curve keeps its segment count.
-    if (change.motion) m_motion->update_timing(scene.motion);
+    if (change.motion) m_motion->update_timing(scene);
     if (!change.points.empty()) {
         const SegmentRange range = segments_touched_by_points(scene.curve, change.points);
         m_motion->update_segments(scene, range);
@@ -94,7 +94,7 @@ double EditorModel::shown_time() const {
 
 void EditorModel::advance(double now) {
     m_now = now;
-    m_playback.update(now, m_doc.scene().motion.duration);
+    m_playback.update(now, m_doc.scene().motion.duration());
     m_clock_time = m_playback.time(now);
     const Motion* m = motion();
     m_has_sample = m != nullptr && !m_doc.scene().curve.points.empty();

@@ -126,7 +126,7 @@ TEST(BrowserChromium, HoldAndReversalPlayBack) {
     const auto chromium = find_program("chromium");
     if (!chromium) GTEST_SKIP() << "chromium not installed: the browser test is skipped";
     Scene scene = asset_scene("bezier");
-    scene.motion.duration = 2.0;
+    scene.motion.set_duration(2.0);
     const Motion motion(scene);
     const double fps = 30.0;
     const ExportFraming framing = frame_export(scene, motion, 800, 600, fps);
@@ -149,7 +149,7 @@ TEST(BrowserChromium, HoldAndReversalPlayBack) {
     const long frames = framing.last_frame() + 1;
     Positions expected;
     for (long n = 0; n < frames; ++n) {
-        const double s = timing(framing.frame_seconds(n) / scene.motion.duration).s;
+        const double s = timing(framing.frame_seconds(n) / scene.motion.duration()).s;
         expected.push_back(framing.to_pixels(
             motion.curve().position(motion.arc_length().param_at_distance(s * motion.length()))));
     }

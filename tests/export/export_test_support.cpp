@@ -35,10 +35,10 @@ std::vector<NamedScene> export_test_scenes() {
     for (std::size_t c = 0; c < curves.size(); ++c)
         for (std::size_t p = 0; p < profiles.size(); ++p) {
             Scene s = asset_scene(curves[c]);
-            s.motion.timing.kind = profiles[p];
-            s.motion.timing.sine_constant = {0.3, 0.65};
-            s.motion.timing.trapezoid = {0.25, 0.7, 2.0 / (1.0 + 0.7 - 0.25)};
-            s.motion.duration = 2.0 + 0.5 * static_cast<double>((c + p) % 5);
+            s.motion.spans.front().kind = profiles[p];
+            s.motion.spans.front().sine_constant = {0.3, 0.65};
+            s.motion.spans.front().trapezoid = {0.25, 0.7, 2.0 / (1.0 + 0.7 - 0.25)};
+            s.motion.set_duration(2.0 + 0.5 * static_cast<double>((c + p) % 5));
             out.push_back({curves[c] + "/" + std::string(to_string(profiles[p])), s});
         }
     return out;

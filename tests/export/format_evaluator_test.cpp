@@ -95,7 +95,7 @@ TEST(FormatEvaluators, EveryFormatOfTheSceneSetReadsBackWithinItsError) {
             ASSERT_TRUE(r.has_value())
                 << ns.name << " " << to_string(f) << ": " << r.error().describe();
             EXPECT_EQ(r->frames,
-                      static_cast<long>(std::floor(ns.scene.motion.duration * 50.0 + 1e-9)) + 1);
+                      static_cast<long>(std::floor(ns.scene.motion.duration() * 50.0 + 1e-9)) + 1);
             const bool per_frame = f == ExportFormat::ae_keys || f == ExportFormat::csv;
             // Keyed formats: the fit tolerance of the path length (the hermite asset's chord-table
             // motion included: keys follow where its ball really is).

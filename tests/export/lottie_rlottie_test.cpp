@@ -106,7 +106,7 @@ TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
     GTEST_SKIP() << "rlottie not installed (librlottie-dev): the Lottie player test is skipped";
 #else
     Scene scene = asset_scene("catmull-rom");
-    scene.motion.duration = 3.0;
+    scene.motion.set_duration(3.0);
     const Motion motion(scene);
     const ExportFraming framing = frame_export(scene, motion, 800, 600, 30.0);
     const TimingSource timing = [](double t) {
@@ -130,7 +130,7 @@ TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
     const long frames = framing.last_frame() + 1;
     Positions expected;
     for (long n = 0; n < frames; ++n) {
-        const double s = timing(framing.frame_seconds(n) / scene.motion.duration).s;
+        const double s = timing(framing.frame_seconds(n) / scene.motion.duration()).s;
         expected.push_back(framing.to_pixels(
             motion.curve().position(motion.arc_length().param_at_distance(s * motion.length()))));
     }

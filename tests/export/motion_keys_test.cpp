@@ -37,10 +37,10 @@ double keyed_s(const MotionKeys& k, double t) {
 
 TEST(MotionKeys, TrapezoidIsExactWithKeysAtItsPhaseBoundaries) {
     Scene s = asset_scene("linear"); // 4 straight segments
-    s.motion.timing.kind = ProfileKind::trapezoid;
-    s.motion.timing.trapezoid = {0.25, 0.7, 2.0 / (1.0 + 0.7 - 0.25)};
+    s.motion.spans.front().kind = ProfileKind::trapezoid;
+    s.motion.spans.front().trapezoid = {0.25, 0.7, 2.0 / (1.0 + 0.7 - 0.25)};
     Fixture f(s);
-    const auto breaks = timing_breakpoints(s.motion.timing);
+    const auto breaks = timing_breakpoints(s.motion.spans.front());
     ASSERT_EQ(breaks, (std::vector<double>{0.25, 0.7}));
     const MotionKeys k = fit_motion_keys(f.motion, f.framing, breaks, {});
     // Quadratic, linear, quadratic phases (eq. 13-17) are cubics: no subdivision beyond the
@@ -62,7 +62,7 @@ TEST(MotionKeys, TrapezoidIsExactWithKeysAtItsPhaseBoundaries) {
 TEST(MotionKeys, SineIsWithinToleranceAndKeysAreBackToBack) {
     for (const double tol : {1e-3, 1e-5, 1e-7}) {
         Scene s = asset_scene("catmull-rom");
-        s.motion.timing.kind = ProfileKind::sine;
+        s.motion.spans.front().kind = ProfileKind::sine;
         Fixture f(s);
         KeyFitOptions o;
         o.tolerance = tol;
@@ -83,13 +83,13 @@ TEST(MotionKeys, SineIsWithinToleranceAndKeysAreBackToBack) {
 
 TEST(MotionKeys, EachKeyPathIsThePieceOfOneSegmentItCovers) {
     Scene s = asset_scene("hermite");
-    s.motion.timing.kind = ProfileKind::sine_constant;
+    s.motion.spans.front().kind = ProfileKind::sine_constant;
     // The asset uses the paper's chord table; keys move by true arc length, which only the exact
     // method matches inside a key (docs/export.md, "arc-length method").
     s.motion.arc_length.method = ArcLengthMethod::exact;
     Fixture f(s);
     const MotionKeys k =
-        fit_motion_keys(f.motion, f.framing, timing_breakpoints(s.motion.timing), {});
+        fit_motion_keys(f.motion, f.framing, timing_breakpoints(s.motion.spans.front()), {});
     for (const MotionKey& key : k.keys) {
         // Its ends are the core's positions at s0 and s1, and its middle lies on that segment.
         const auto at_s = [&](double sv) {
@@ -108,7 +108,7 @@ TEST(MotionKeys, EachKeyPathIsThePieceOfOneSegmentItCovers) {
 
 TEST(MotionKeys, LottiePiecesAreSplitToTheirMaximumLength) {
     Scene s = asset_scene("bezier");
-    s.motion.timing.kind = ProfileKind::linear;
+    s.motion.spans.front().kind = ProfileKind::linear;
     Fixture f(s);
     KeyFitOptions o;
     o.max_piece_px = 16.0;

@@ -28,7 +28,7 @@ TEST(VideoFfmpeg, Mp4HasEveryFrameAndTheBallWhereTheCoreIs) {
         GTEST_SKIP() << "ffmpeg/ffprobe not installed: the video test is skipped";
     TempDir dir;
     Scene scene = asset_scene("catmull-rom");
-    scene.motion.duration = 2.5;
+    scene.motion.set_duration(2.5);
     const auto scene_file = dir.path() / "scene.json";
     ASSERT_TRUE(write_scene_file(scene_file, scene).is_ok());
     const auto video = dir.path() / "preview.mp4";

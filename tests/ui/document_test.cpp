@@ -14,7 +14,7 @@ namespace {
 
 MotionSpec five_seconds() {
     MotionSpec m;
-    m.duration = 5.0;
+    m.set_duration(5.0);
     return m;
 }
 
@@ -172,7 +172,7 @@ TEST(Document, HistoryIsBounded) {
     Document doc(two_points(), {});
     for (int i = 0; i < static_cast<int>(Document::max_undo_steps) + 50; ++i) {
         MotionSpec m;
-        m.duration = 1.0 + i;
+        m.set_duration(1.0 + i);
         (void)doc.apply("step", SetMotion{m});
     }
     int undone = 0;

@@ -53,7 +53,7 @@ Scene scene_of(CurveKind kind) {
     Scene s;
     s.curve = test::random_walk(kind, 12, 42);
     if (kind != CurveKind::hermite) s.curve.tangents.clear();
-    s.motion.timing.kind = ProfileKind::sine_constant;
+    s.motion.spans.front().kind = ProfileKind::sine_constant;
     return s;
 }
 
@@ -106,13 +106,13 @@ TEST(EditorModel, EveryEditRebuildsBitwiseLikeAFullBuild) {
         check_edit(kind, SetAlpha{0.8}, "alpha");
         check_edit(kind, ClearPoints{}, "clear");
         MotionSpec trapezoid = s.motion;
-        trapezoid.timing.kind = ProfileKind::trapezoid;
+        trapezoid.spans.front().kind = ProfileKind::trapezoid;
         check_edit(kind, SetMotion{trapezoid}, "profile");
         MotionSpec k1 = s.motion;
-        k1.timing.sine_constant.k1 = 0.35;
+        k1.spans.front().sine_constant.k1 = 0.35;
         check_edit(kind, SetMotion{k1}, "profile parameter k1", true);
         MotionSpec longer = s.motion;
-        longer.duration = 7.5;
+        longer.set_duration(7.5);
         check_edit(kind, SetMotion{longer}, "duration");
         MotionSpec table = s.motion;
         table.arc_length.method = ArcLengthMethod::table;
@@ -156,7 +156,7 @@ TEST(EditorModel, TheReadOutShowsTheWrappedTime) {
     model.document().reset(scene_of(CurveKind::catmull_rom), {});
     model.rebuild();
     ASSERT_NE(model.motion(), nullptr);
-    const double d = model.scene().motion.duration;
+    const double d = model.scene().motion.duration();
     model.playback().set_mode(Motion::Playback::loop);
     model.playback().play(10.0);
     model.advance(10.0 + 5.0 * d + 0.25 * d);

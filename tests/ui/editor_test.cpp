@@ -369,7 +369,7 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
     EXPECT_DOUBLE_EQ(e.plot_data().length, moved.length);
     // The profile changed: its series follow.
     MotionSpec linear = e.document().scene().motion;
-    linear.timing.kind = ProfileKind::linear;
+    linear.spans.front().kind = ProfileKind::linear;
     (void)e.document().apply("profile", SetMotion{linear});
     ui.frames(e, 1);
     for (const glm::dvec2& q : e.plot_data().profile_velocity)
@@ -509,19 +509,19 @@ TEST_F(EditorTest, ASliderDragIsOneUndoStepThroughThePanelsEdits) {
     ui.frames(e, 2);
     ui.click(e, canvas_at(e, 0.2, 0.5));
     ui.click(e, canvas_at(e, 0.8, 0.5));
-    const double before = e.document().scene().motion.duration;
+    const double before = e.document().scene().motion.duration();
     const std::optional<glm::dvec2> at = find_panel_widget(e, ui, "##duration");
     ASSERT_TRUE(at) << "the Duration field is in the left panel";
     ui.drag(e, *at, *at + glm::dvec2(60.0, 0.0), 12);
     ui.frames(e, 2);
-    const double after = e.document().scene().motion.duration;
+    const double after = e.document().scene().motion.duration();
     EXPECT_GT(after, before + 0.2) << "dragging right lengthens the motion";
     EXPECT_EQ(e.document().undo_label(), "Duration") << "one step for the whole drag";
     EXPECT_FALSE(e.document().editing());
     ASSERT_TRUE(e.motion() != nullptr);
     EXPECT_EQ(e.motion()->duration(), after) << "the motion follows (timing-only rebuild)";
     ui.tap(e, 'Z', true);
-    EXPECT_EQ(e.document().scene().motion.duration, before);
+    EXPECT_EQ(e.document().scene().motion.duration(), before);
     EXPECT_EQ(e.document().undo_label(), "Add point") << "undo took the whole drag back at once";
 }
 
