@@ -5,6 +5,7 @@
 #include "widgets.hpp"
 
 #include "core/format_number.hpp"
+#include "export/svg_import.hpp"
 #include "core/motion_plot.hpp"
 #include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
@@ -167,6 +168,46 @@ void Editor::export_samples_csv(const std::filesystem::path& path) {
         say(info_message("Exported 201 samples (t, s, u, x, y, v) to " + path.string()));
 }
 
+void Editor::export_motion(const std::filesystem::path& path, exporting::ExportFormat format) {
+    const Scene& scene = m_doc.scene();
+    if (motion() == nullptr) {
+        say(error_message("Nothing to export: the scene has no valid motion"));
+        return;
+    }
+    if (Status complete = check_curve_complete(scene.curve); !complete) {
+        say(error_message("Nothing to export: " + complete.error().message));
+        return;
+    }
+    exporting::ExportOptions options;
+    options.format = format;
+    options.fps = scene.motion.fps;
+    Expected<exporting::ExportResult> r = exporting::export_motion_file(scene, options, path);
+    if (!r)
+        say(error_message("Export failed: " + r.error().describe()));
+    else
+        say(info_message("Exported " + path.filename().string() + ". " + r->summary()));
+}
+
+void Editor::import_svg(const std::filesystem::path& path) {
+    Expected<Scene> imported = exporting::import_svg_file(path);
+    if (!imported) {
+        say(error_message("Import failed: " + imported.error().describe()));
+        return;
+    }
+    const std::size_t points = imported->curve.points.size();
+    Expected<bool> r = m_doc.apply("Import SVG path", SetCurve{std::move(imported->curve)});
+    if (!r) {
+        say(error_message("Import refused: " + r.error().describe()));
+        return;
+    }
+    m_tools.on_document_changed(m_doc);
+    on_edit_committed();
+    m_fit_pending = true;
+    say(info_message("Imported " + path.filename().string() + ": a Bezier of " +
+                         std::to_string(points) + " points",
+                     "Undo brings the previous curve back"));
+}
+
 void Editor::on_file_chosen(const std::filesystem::path& path) {
     switch (m_file_dialog.purpose()) {
     case FileDialog::Purpose::open:
@@ -182,6 +223,12 @@ void Editor::on_file_chosen(const std::filesystem::path& path) {
         // Two frames later, so the closing dialog is not in the picture.
         m_screenshot_path = path;
         m_screenshot_delay = 2;
+        break;
+    case FileDialog::Purpose::export_motion:
+        export_motion(path, m_export_format);
+        break;
+    case FileDialog::Purpose::import_svg:
+        import_svg(path);
         break;
     }
 }
@@ -257,6 +304,32 @@ void Editor::run_action(EditorAction action) {
     case A::export_png:
         m_file_dialog.open(FileDialog::Purpose::export_png,
                            with_extension(m_doc.path(), ".png", "screenshot.png"));
+        break;
+    case A::export_lottie:
+    case A::export_css:
+    case A::export_svg:
+    case A::export_ae_keys:
+    case A::export_frames_csv: {
+        using F = exporting::ExportFormat;
+        m_export_format = action == A::export_lottie ? F::lottie
+                          : action == A::export_css  ? F::css
+                          : action == A::export_svg  ? F::svg
+                          : action == A::export_ae_keys ? F::ae_keys
+                                                        : F::csv;
+        // Never the scene's own name: a Lottie file is .json too.
+        const std::string suffix = m_export_format == F::lottie    ? ".lottie.json"
+                                   : m_export_format == F::ae_keys ? ".ae-keys.txt"
+                                   : m_export_format == F::csv
+                                       ? ".frames.csv"
+                                       : std::string(exporting::default_extension(m_export_format));
+        const std::string stem = m_doc.path().empty() ? "motion" : m_doc.path().stem().string();
+        m_file_dialog.open(FileDialog::Purpose::export_motion,
+                           m_doc.path().empty() ? std::filesystem::path(stem + suffix)
+                                                : m_doc.path().parent_path() / (stem + suffix));
+        break;
+    }
+    case A::import_svg:
+        m_file_dialog.open(FileDialog::Purpose::import_svg, "path.svg");
         break;
     case A::quit:
         request_quit();

@@ -22,6 +22,7 @@
 #include "velocity_plot.hpp"
 
 #include "core/motion.hpp"
+#include "export/export_motion.hpp"
 #include "render/canvas_renderer.hpp"
 #include "view/view_transform.hpp"
 
@@ -66,6 +67,13 @@ public:
     // File > Export samples CSV: 201 samples of the motion (the paper's loop, t = i / 200), in the
     // format of `motionpath sample`. The outcome goes to the status bar.
     void export_samples_csv(const std::filesystem::path& path);
+    // File > Export motion: the motion in another tool's format (Lottie, CSS, SVG, After Effects
+    // keys, frames CSV) at the scene's fps and render's default 800 x 600 framing, written
+    // atomically; the status bar gets the export's own error line (docs/export.md).
+    void export_motion(const std::filesystem::path& path, exporting::ExportFormat format);
+    // File > Import SVG path: the file's first <path> becomes the curve (a Bezier) in one undoable
+    // step; the motion settings stay. A bad file is a status-bar error and changes nothing.
+    void import_svg(const std::filesystem::path& path);
 
     // Window close and File > Quit: asks first when there are unsaved changes.
     void request_quit();
@@ -150,6 +158,7 @@ private:
     Autosave m_autosave;
     RecentFiles m_recent;
     FileDialog m_file_dialog;
+    exporting::ExportFormat m_export_format = exporting::ExportFormat::lottie;
     CanvasStyle m_style;
     ViewTransform m_view;
 

@@ -23,6 +23,10 @@ const char* title(FileDialog::Purpose p) {
         return "Export samples (CSV)";
     case FileDialog::Purpose::export_png:
         return "Export screenshot (PNG)";
+    case FileDialog::Purpose::export_motion:
+        return "Export motion";
+    case FileDialog::Purpose::import_svg:
+        return "Import SVG path";
     }
     return "";
 }
@@ -33,6 +37,8 @@ const char* action(FileDialog::Purpose p) {
         return "Open";
     case FileDialog::Purpose::save_as:
         return "Save";
+    case FileDialog::Purpose::import_svg:
+        return "Import";
     default:
         return "Export";
     }
@@ -44,6 +50,8 @@ const char* extension(FileDialog::Purpose p) {
         return ".csv";
     case FileDialog::Purpose::export_png:
         return ".png";
+    case FileDialog::Purpose::import_svg:
+        return ".svg";
     default:
         return ".json";
     }
@@ -53,6 +61,9 @@ const char* extension(FileDialog::Purpose p) {
 
 void FileDialog::open(Purpose purpose, const std::filesystem::path& initial) {
     m_purpose = purpose;
+    m_extension = purpose == Purpose::export_motion && initial.has_extension()
+                      ? initial.extension().string()
+                      : extension(purpose);
     m_path = initial.string();
     m_request_open = true;
     m_focus_input = true;
@@ -74,7 +85,7 @@ void FileDialog::refresh_listing() {
     for (auto it = std::filesystem::directory_iterator(dir, ec);
          !ec && it != std::filesystem::directory_iterator() && m_listing.size() < 200;
          it.increment(ec)) {
-        if (it->path().extension() == extension(m_purpose)) m_listing.push_back(it->path());
+        if (it->path().extension() == m_extension) m_listing.push_back(it->path());
     }
     std::sort(m_listing.begin(), m_listing.end());
 }
@@ -133,7 +144,7 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         }
         ImGui::EndChild();
     }
-    ImGui::Text("%s files in %s", extension(m_purpose), m_listed_dir.string().c_str());
+    ImGui::Text("%s files in %s", m_extension.c_str(), m_listed_dir.string().c_str());
     ImGui::BeginChild("##listing", ImVec2(0, list_h), true);
     if (m_listing.empty()) ImGui::TextColored(theme::dim_text, "(none)");
     for (const auto& f : m_listing) {

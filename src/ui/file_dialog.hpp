@@ -13,9 +13,11 @@ namespace mp {
 
 class FileDialog {
 public:
-    enum class Purpose { open, save_as, export_csv, export_png };
+    enum class Purpose { open, save_as, export_csv, export_png, export_motion, import_svg };
 
-    // Opens the modal on the next draw(), with `initial` in the path field.
+    // Opens the modal on the next draw(), with `initial` in the path field. The directory listing
+    // shows files with the purpose's extension; export_motion takes the extension of `initial`
+    // (the chosen format's: .json, .html, .svg, .txt, .csv).
     void open(Purpose purpose, const std::filesystem::path& initial);
     bool is_open() const { return m_open; }
     Purpose purpose() const { return m_purpose; }
@@ -28,6 +30,7 @@ private:
     void refresh_listing();
 
     Purpose m_purpose = Purpose::open;
+    std::string m_extension; // ".json", ...: what the listing shows
     bool m_open = false;
     bool m_request_open = false;
     bool m_focus_input = false;

@@ -21,6 +21,17 @@ std::vector<EditorAction> draw_menu_bar(const MenuState& state, float* height) {
         ImGui::Separator();
         if (ImGui::MenuItem("Export samples CSV...")) out.push_back(A::export_csv);
         if (ImGui::MenuItem("Export screenshot PNG...")) out.push_back(A::export_png);
+        if (ImGui::BeginMenu("Export motion")) {
+            if (ImGui::MenuItem("Lottie JSON...")) out.push_back(A::export_lottie);
+            if (ImGui::MenuItem("CSS motion path (HTML)...")) out.push_back(A::export_css);
+            if (ImGui::MenuItem("SVG animateMotion...")) out.push_back(A::export_svg);
+            if (ImGui::MenuItem("After Effects keyframes...")) out.push_back(A::export_ae_keys);
+            if (ImGui::MenuItem("Frames CSV (frame, seconds, x, y)..."))
+                out.push_back(A::export_frames_csv);
+            ImGui::EndMenu();
+        }
+        ImGui::Separator();
+        if (ImGui::MenuItem("Import SVG path...")) out.push_back(A::import_svg);
         ImGui::Separator();
         if (ImGui::MenuItem("Quit", "Ctrl+Q")) out.push_back(A::quit);
         ImGui::EndMenu();

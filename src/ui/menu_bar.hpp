@@ -2,7 +2,7 @@
 // EditorAction values, so a menu item and its shortcut cannot drift apart.
 #pragma once
 
-#include "render/canvas_renderer.hpp"
+#include "view/canvas_style.hpp"
 
 #include <optional>
 #include <string>
@@ -17,6 +17,12 @@ enum class EditorAction {
     save_as,
     export_csv,
     export_png,
+    export_lottie, // the motion for other tools (src/export, docs/export.md)
+    export_css,
+    export_svg,
+    export_ae_keys,
+    export_frames_csv,
+    import_svg,
     quit,
     undo,
     redo,

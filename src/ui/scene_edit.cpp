@@ -192,6 +192,13 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 scene.motion = e.motion;
                 return SceneChange{{}, false, true};
             },
+            [&](const SetCurve& e) -> Expected<SceneChange> {
+                Scene probe = scene;
+                probe.curve = e.curve;
+                if (Status s = validate(probe); !s) return s.error();
+                c = e.curve;
+                return curve_changed();
+            },
         },
         edit);
 }

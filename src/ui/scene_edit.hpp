@@ -66,10 +66,16 @@ struct SetAlpha {
 struct SetMotion {
     MotionSpec motion;
 };
+// The whole curve at once (File > Import SVG path); refused when the scene would not validate
+// with it, e.g. a key pinned to a point the new curve does not have.
+struct SetCurve {
+    CurveSpec curve;
+};
 
 using SceneEdit =
     std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
-                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion>;
+                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion,
+                 SetCurve>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed

@@ -260,6 +260,63 @@ TEST_F(EditorTest, ExportsTheMotionAsSamplesFromFirstToLastPoint) {
     EXPECT_EQ(written, cli.str());
 }
 
+TEST_F(EditorTest, ExportsTheMotionForOtherToolsWithItsErrorLine) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.6));
+    ui.click(e, canvas_at(e, 0.5, 0.3));
+    ui.click(e, canvas_at(e, 0.8, 0.5));
+    ui.frames(e, 1);
+    e.export_motion(dir / "ball.lottie.json", exporting::ExportFormat::lottie);
+    ASSERT_EQ(e.status().message().severity, Severity::info) << e.status().message().text;
+    EXPECT_NE(e.status().message().text.find("lottie:"), std::string::npos)
+        << e.status().message().text;
+    std::ifstream in(dir / "ball.lottie.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    EXPECT_NE(text.find("\"ball\""), std::string::npos) << "the ball layer is in the file";
+
+    // A target that cannot be written is an error in the status bar, not a lost scene.
+    const Scene before = e.document().scene();
+    e.export_motion(dir / "no-such-dir" / "x.svg", exporting::ExportFormat::svg);
+    EXPECT_EQ(e.status().message().severity, Severity::error);
+    EXPECT_EQ(e.document().scene(), before);
+}
+
+TEST_F(EditorTest, ImportsAnSvgPathAsOneUndoableStep) {
+    Editor e(test::test_options(dir.path()));
+    ui.frames(e, 2);
+    ui.click(e, canvas_at(e, 0.2, 0.6));
+    ui.click(e, canvas_at(e, 0.5, 0.3));
+    ui.frames(e, 1);
+    const Scene before = e.document().scene();
+    {
+        std::ofstream svg(dir / "path.svg");
+        svg << "<svg xmlns=\"http://www.w3.org/2000/svg\"><path d=\"M 0 0 C 10 0 20 10 30 10\"/>"
+               "</svg>\n";
+    }
+    e.import_svg(dir / "path.svg");
+    ui.frames(e, 1);
+    ASSERT_EQ(e.status().message().severity, Severity::info) << e.status().message().text;
+    const CurveSpec& c = e.document().scene().curve;
+    EXPECT_EQ(c.kind, CurveKind::bezier);
+    ASSERT_EQ(c.points.size(), 4u);
+    EXPECT_EQ(std::fabs(c.points[3].x - c.points[0].x), 30.0);
+    EXPECT_EQ(e.document().scene().motion, before.motion) << "the motion settings stay";
+    ASSERT_TRUE(e.document().undo());
+    EXPECT_EQ(e.document().scene(), before);
+
+    // Malformed SVG: the message names the file and the place, the scene stays as it was.
+    {
+        std::ofstream svg(dir / "bad.svg");
+        svg << "<svg><path d=\"M 0 0 L\"/></svg>\n";
+    }
+    e.import_svg(dir / "bad.svg");
+    EXPECT_EQ(e.status().message().severity, Severity::error);
+    EXPECT_NE(e.status().message().text.find("bad.svg"), std::string::npos)
+        << e.status().message().text;
+    EXPECT_EQ(e.document().scene(), before);
+}
+
 TEST_F(EditorTest, QuitWithUnsavedChangesAsksFirst) {
     Editor clean(test::test_options(dir.path()));
     ui.frames(clean, 2);
