@@ -51,8 +51,10 @@ std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {
         const double t = sample_time(i, n);
         const glm::dvec2 p = motion.at(t).position;
         const double dt = t - previous_t;
-        // A zero-length path does not move: v = 0, not 0/0.
-        const double v = length > 0.0 ? glm::length(p - previous) / (length * dt) : 0.0;
+        // A zero-length path does not move: v = 0, not 0/0. std::hypot, not glm::length: the
+        // squares of a tiny step underflow (at scale 1e-200 the chord would read 0).
+        const glm::dvec2 d = p - previous;
+        const double v = length > 0.0 ? std::hypot(d.x, d.y) / length / dt : 0.0;
         out.emplace_back(0.5 * (previous_t + t), std::isfinite(v) ? v : 0.0);
         previous = p;
         previous_t = t;

@@ -4,6 +4,7 @@
 
 #include "format_number.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -50,15 +51,27 @@ Status validate(const Scene& scene) {
                      "must be between 0 (uniform) and 1 (chordal), got " + num(curve.alpha)};
 
     const MotionSpec& motion = scene.motion;
-    if (!std::isfinite(motion.duration) || motion.duration <= 0.0 || motion.duration > max_duration)
+    if (!std::isfinite(motion.duration) || motion.duration < min_duration ||
+        motion.duration > max_duration)
         return Error{"", "/motion/duration",
-                     "must be more than 0 and at most " + num(max_duration) + " seconds, got " +
-                         num(motion.duration)};
+                     "must be at least " + num(min_duration) + " and at most " + num(max_duration) +
+                         " seconds, got " + num(motion.duration)};
     const double resolution = motion.arc_length.resolution;
     if (!std::isfinite(resolution) || resolution < min_resolution || resolution > max_resolution)
         return Error{"", "/motion/arc_length/resolution",
                      "must be between " + num(min_resolution) + " and " + num(max_resolution) +
                          ", got " + num(resolution)};
+    if (motion.arc_length.method == ArcLengthMethod::table) {
+        // The arc-length table's size (arc_length.cpp: ceil(1 / resolution) intervals a segment).
+        const double steps = std::max(1.0, std::ceil(1.0 / resolution - 1e-9));
+        const double samples = static_cast<double>(segment_count(curve)) * (steps + 1.0);
+        if (samples > max_table_samples)
+            return Error{"", "/motion/arc_length/resolution",
+                         num(resolution) + " makes a table of " + num(samples) + " samples for " +
+                             std::to_string(segment_count(curve)) + " segments, more than the " +
+                             "limit of " + num(max_table_samples) +
+                             "; use a coarser resolution or the exact method"};
+    }
     if (Status s = validate(motion.timing); !s) {
         Error e = s.error();
         e.field = "/motion/" + e.field;

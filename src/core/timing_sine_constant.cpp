@@ -5,6 +5,7 @@
 #include "timing_trig.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace mp {
@@ -17,6 +18,16 @@ constexpr double pi = std::numbers::pi;
 // >= 2/pi for every valid k1, k2, so dividing by it is always safe.
 double total_distance(double k1, double k2) {
     return 2.0 / pi * k1 + (k2 - k1) + 2.0 / pi * (1.0 - k2);
+}
+
+// (pi/2) / section / d: the normalized acceleration at the outer end of a sine section of that
+// length (d/dt of eq. 5 or eq. 10, over eq. 12's d). For a subnormal k1 (5e-324) the true value,
+// about 3e323, is beyond the double range; it is reported as the largest finite double instead of
+// infinity, so every sample field stays a number.
+double peak_acceleration(double section, double inv_d) {
+    const double max = std::numeric_limits<double>::max();
+    const double numerator = 0.5 * pi * inv_d; // <= pi^2 / 4: d >= 2 / pi
+    return section * max >= numerator ? numerator / section : max;
 }
 
 Status check_unit(double value, const char* name) {
@@ -54,11 +65,12 @@ TimingSample evaluate(const SineConstantProfile& p, double t) {
         // sin(x - pi/2) = -cos x; eq. 5 is cos(x - pi/2) = sin x. Written with the half angle
         // (1 - cos x = 2 sin^2(x/2), sin x = 2 sin(x/2) cos(x/2)) so that s keeps its relative
         // accuracy at small t instead of cancelling.
-        const double half = 0.25 * pi * t / k1;
+        // t / k1 first: it is in [0, 1) even for a subnormal k1, where 0.25 pi t would round.
+        const double half = 0.25 * pi * (t / k1);
         const auto [h, c] = detail::quarter_sincos(half);
-        return {4.0 / pi * k1 * h * h * inv_d,                // eq. 4 / eq. 12
-                2.0 * h * c * inv_d,                          // eq. 5 / eq. 12
-                0.5 * pi / k1 * (1.0 - 2.0 * h * h) * inv_d}; // d/dt of eq. 5
+        return {4.0 / pi * k1 * h * h * inv_d,                       // eq. 4 / eq. 12
+                2.0 * h * c * inv_d,                                 // eq. 5 / eq. 12
+                peak_acceleration(k1, inv_d) * (1.0 - 2.0 * h * h)}; // d/dt of eq. 5
     }
     if (t <= k2) {
         // Section B, eq. 7 (s = t + k1/(pi/2) - k1) and eq. 8 (v = 1). With k2 = 1 this section
@@ -70,11 +82,11 @@ TimingSample evaluate(const SineConstantProfile& p, double t) {
     // y = (pi/2) (1 - t) / (1 - k2), the eq. 9 distance still to go is ((1-k2)/(pi/2)) (1 - cos y)
     // and eq. 10 is cos((pi/2)(t - k2)/(1 - k2)) = sin y.
     const double rest = 1.0 - k2;
-    const double half = 0.25 * pi * (1.0 - t) / rest;
+    const double half = 0.25 * pi * ((1.0 - t) / rest);
     const auto [h, c] = detail::quarter_sincos(half);
-    return {1.0 - 4.0 / pi * rest * h * h * inv_d,           // eq. 9 / eq. 12
-            2.0 * h * c * inv_d,                             // eq. 10 / eq. 12
-            -0.5 * pi / rest * (1.0 - 2.0 * h * h) * inv_d}; // d/dt of eq. 10
+    return {1.0 - 4.0 / pi * rest * h * h * inv_d,                  // eq. 9 / eq. 12
+            2.0 * h * c * inv_d,                                    // eq. 10 / eq. 12
+            -peak_acceleration(rest, inv_d) * (1.0 - 2.0 * h * h)}; // d/dt of eq. 10
 }
 
 } // namespace mp

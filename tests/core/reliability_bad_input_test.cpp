@@ -422,7 +422,9 @@ TEST(ReliabilityBadInput, NumbersOutsideTheirDomain) {
         {"/motion/duration", "1e308", false},
         {"/motion/duration", "1e999", false},
         {"/motion/duration", "1e6", true},
-        {"/motion/duration", "1e-300", true},
+        {"/motion/duration", "1e-300", false}, // below min_duration: speeds would overflow
+        {"/motion/duration", "5e-324", false},
+        {"/motion/duration", "0.000001", true},
         {"/motion/arc_length/resolution", "0", false},
         {"/motion/arc_length/resolution", "-0.05", false},
         {"/motion/arc_length/resolution", "0.00009", false},
