@@ -26,6 +26,7 @@ find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_subdirectory(src/core)
+add_subdirectory(src/io)
 if(MOTIONPATH_BUILD_APP)
   add_subdirectory(src/render)
   add_subdirectory(src/cli)

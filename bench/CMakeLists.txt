@@ -4,7 +4,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE motion_core benchmark::benchmark benchmark::benchmark_main
+  target_link_libraries(${name} PRIVATE motion_core motion_io benchmark::benchmark benchmark::benchmark_main
                         motionpath_warnings)
   if(MOTIONPATH_BUILD_APP)
     target_link_libraries(${name} PRIVATE motion_cli)

@@ -12,7 +12,7 @@
 #include <render/offscreen_osmesa.hpp>
 
 #include <core/motion.hpp>
-#include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 
 #include <benchmark/benchmark.h>
 #include <glad/gl.h>

@@ -4,7 +4,7 @@
 //   build/<dir>/bench/sample_bench --benchmark_min_time=0.5
 #include "cli/cli.hpp"
 #include "core/motion.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <benchmark/benchmark.h>
 

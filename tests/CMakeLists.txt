@@ -20,7 +20,7 @@ function(motionpath_add_suite)
   gtest_discover_tests(${arg_NAME} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core LABELS core)
+motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core motion_io LABELS core)
 if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME cli_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli LIBS motion_cli LABELS cli)
   motionpath_add_suite(NAME render_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/render

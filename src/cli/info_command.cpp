@@ -5,7 +5,7 @@
 #include "command_args.hpp"
 
 #include "core/motion.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,7 @@
 #include "png_writer.hpp"
 
+#include "io/file_io.hpp"
+
 // The one definition of stb_image_write in the program. STATIC keeps its symbols and its
 // configuration globals private to this file.
 #define STB_IMAGE_WRITE_STATIC
@@ -36,10 +38,6 @@ void append_bytes(void* context, void* data, int size) {
     out->insert(out->end(), bytes, bytes + size);
 }
 
-std::string system_message(int error) {
-    return std::error_code(error, std::generic_category()).message();
-}
-
 } // namespace
 
 std::vector<std::uint8_t> encode_png(RgbaView image) {
@@ -71,46 +69,9 @@ std::vector<std::uint8_t> encode_png(RgbaView image) {
 
 Status write_bytes_atomically(const std::filesystem::path& path,
                               std::span<const std::uint8_t> bytes) {
-    // A hidden temporary next to the target (same file system, so rename is atomic), unique per
-    // process and call so concurrent writers never share one.
-    static std::atomic<unsigned> counter{0};
-    std::filesystem::path temp = path;
-    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "." + std::string.
-    std::string name(".");
-    name += path.filename().string();
-    for (const std::string& part : {std::to_string(::getpid()), std::to_string(counter++)}) {
-        name += '.';
-        name += part;
-    }
-    name += ".tmp";
-    temp.replace_filename(name);
-    const std::string shown = path.string();
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-    if (fd < 0) return Error{shown, "", "cannot create file: " + system_message(errno)};
-    std::size_t done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) {
-            const int error = n < 0 ? errno : EIO;
-            ::close(fd);
-            ::unlink(temp.c_str());
-            return Error{shown, "", "cannot write file: " + system_message(error)};
-        }
-        done += static_cast<std::size_t>(n);
-    }
-    if (::close(fd) != 0) {
-        const int error = errno;
-        ::unlink(temp.c_str());
-        return Error{shown, "", "cannot write file: " + system_message(error)};
-    }
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
-        const int error = errno;
-        ::unlink(temp.c_str());
-        return Error{shown, "",
-                     "cannot rename the temporary file into place: " + system_message(error)};
-    }
-    return Status::ok();
+    // The one atomic writer (src/io): special files, links and owners are left alone there.
+    return write_file_atomically(
+        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 Status write_png_atomically(const std::filesystem::path& path, RgbaView image) {

@@ -11,7 +11,7 @@
 #include "png_writer.hpp"
 
 #include <core/motion.hpp>
-#include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 #include <render/canvas_renderer.hpp>
 #include <render/offscreen_osmesa.hpp>
 #include <render/plot_renderer.hpp>

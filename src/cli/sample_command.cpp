@@ -4,7 +4,7 @@
 #include "command_args.hpp"
 
 #include "core/motion.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <array>
 #include <charconv>

@@ -1,26 +1,20 @@
-// Scene files: JSON (docs/scene-format.md) <-> Scene. nlohmann-json stays inside this file; its
+// Scene text: JSON (docs/scene-format.md) <-> Scene. nlohmann-json stays inside this file; its
 // exceptions are caught here and become Errors naming the file, the field path and the problem.
+// No file I/O here: reading and writing files is src/io (scene_file.hpp).
 #include "scene_json.hpp"
 
 #include "format_number.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include "message_text.hpp"
+
 #include <algorithm>
 #include <array>
-#include <atomic>
-#include <cerrno>
-#include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <initializer_list>
 #include <optional>
-
-#include <fcntl.h>
-#include <signal.h>
-#include <sys/stat.h>
-#include <unistd.h>
+#include <unordered_set>
 
 namespace mp {
 
@@ -375,22 +369,173 @@ Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
     return Status::ok();
 }
 
-// "[json.exception.parse_error.101] parse error at line 1, column 9: ..." -> "parse error at ...".
+// "[json.exception.parse_error.101] parse error at line 1, column 9: ..." -> "parse error at ...",
+// capped: the "last read" part quotes the input.
 std::string strip_exception_id(const char* what) {
     std::string text = what;
     if (!text.empty() && text.front() == '[') {
         const std::size_t close = text.find("] ");
         if (close != std::string::npos) text.erase(0, close + 2);
     }
-    return text;
+    constexpr std::size_t max_chars = 240;
+    if (text.size() > max_chars) text = text.substr(0, max_chars) + "...";
+    return printable_text(text);
 }
 
 Error overflow_error(std::string_view text) {
     PathTracker tracker;
     Json::sax_parse(text, &tracker);
-    return at(tracker.error_path, "the number " + tracker.error_token +
+    const std::string& token = tracker.error_token;
+    return at(tracker.error_path, "the number " +
+                                      (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
                                       " is too large for a double (it would be infinite; JSON "
                                       "has no infinity or NaN)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The front end: limits checked before any JSON tree is built, so that every file under
+// max_scene_file_bytes costs one pass over its bytes and a bounded tree (docs/reliability.md).
+
+// "line 3, column 7 (byte 41)" of byte `offset`.
+std::string position_of(std::string_view text, std::size_t offset) {
+    std::size_t line = 1, column = 1;
+    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (byte " +
+           std::to_string(offset) + ")";
+}
+
+// On the raw bytes: no NUL anywhere (nlohmann stops reading at one, so "{...}\0garbage" would
+// pass), and no string longer than max_scene_string_bytes (refused before the parser copies a
+// 20 MB token into memory and a message).
+Status check_raw_text(std::string_view text) {
+    bool in_string = false;
+    bool escaped = false;
+    std::size_t string_start = 0;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (c == '\0')
+            return at("", "has a NUL byte at " + position_of(text, i) +
+                              " (a scene is JSON text; nothing may follow it but white space)");
+        if (!in_string) {
+            if (c == '"') {
+                in_string = true;
+                string_start = i;
+            }
+            continue;
+        }
+        if (escaped) {
+            escaped = false;
+        } else if (c == '\\') {
+            escaped = true;
+        } else if (c == '"') {
+            in_string = false;
+            continue;
+        }
+        if (i - string_start > max_scene_string_bytes) {
+            std::size_t end = text.find('"', i);
+            while (end != std::string_view::npos && text[end - 1] == '\\')
+                end = text.find('"', end + 1); // good enough for the length in a message
+            const std::string_view body = text.substr(
+                string_start + 1, (end == std::string_view::npos ? text.size() : end) -
+                                      string_start - 1);
+            return at("", "the string at " + position_of(text, string_start) + ", " +
+                              quoted_text(body) + ", is longer than the limit of " +
+                              std::to_string(max_scene_string_bytes) + " bytes");
+        }
+    }
+    return Status::ok();
+}
+
+// A SAX pass over the text: nesting depth, number of values, duplicate keys. It stops at the first
+// problem, so 33 M nested arrays or 21 M empty ones cost a few microseconds, not a 2 GB tree.
+// A syntax error ends the pass silently: the parse that follows reports it with its position.
+class StructureCheck : public nlohmann::json_sax<Json> {
+public:
+    std::optional<Error> error;
+
+    bool null() override { return value(); }
+    bool boolean(bool) override { return value(); }
+    bool number_integer(number_integer_t) override { return value(); }
+    bool number_unsigned(number_unsigned_t) override { return value(); }
+    bool number_float(number_float_t, const string_t&) override { return value(); }
+    bool string(string_t&) override { return value(); }
+    bool binary(binary_t&) override { return value(); }
+    bool start_object(std::size_t) override { return open(false); }
+    bool start_array(std::size_t) override { return open(true); }
+    bool key(string_t& k) override {
+        Frame& f = m_stack.back();
+        if (!f.keys.insert(k).second) {
+            error = at(path() + "/" + k, "appears twice in the same object (a duplicate key: "
+                                         "which one was meant is unknown)");
+            return false;
+        }
+        f.key = k;
+        return true;
+    }
+    bool end_object() override { return close(); }
+    bool end_array() override { return close(); }
+    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+        return false;
+    }
+
+private:
+    struct Frame {
+        bool array;
+        std::size_t index = 0;
+        std::string key;
+        std::unordered_set<std::string> keys;
+    };
+    std::vector<Frame> m_stack;
+    std::size_t m_values = 0;
+
+    std::string path() const {
+        std::string out;
+        for (const Frame& f : m_stack) {
+            out += '/';
+            out += f.array ? std::to_string(f.index) : f.key;
+        }
+        return out;
+    }
+    bool count() {
+        if (++m_values <= max_scene_json_values) return true;
+        error = at(path(), "the file has more than " + std::to_string(max_scene_json_values) +
+                               " JSON values, more than any scene within the limits holds");
+        return false;
+    }
+    bool value() {
+        if (!count()) return false;
+        if (!m_stack.empty() && m_stack.back().array) ++m_stack.back().index;
+        return true;
+    }
+    bool open(bool array) {
+        if (m_stack.size() >= max_scene_json_depth) {
+            error = at(path(), "nested deeper than " + std::to_string(max_scene_json_depth) +
+                                   " levels (a scene nests 4)");
+            return false;
+        }
+        if (!count()) return false;
+        m_stack.push_back(Frame{array, 0, {}, {}});
+        return true;
+    }
+    bool close() {
+        m_stack.pop_back();
+        if (!m_stack.empty() && m_stack.back().array) ++m_stack.back().index;
+        return true;
+    }
+};
+
+Status check_structure(std::string_view text) {
+    StructureCheck check;
+    Json::sax_parse(text, &check);
+    if (check.error) return *check.error;
+    return Status::ok();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -415,38 +560,6 @@ void write_vectors(std::string& out, const char* name, const std::vector<glm::dv
     out += values.empty() ? "]" : "\n    ]";
 }
 
-Error io_error(const std::filesystem::path& path, const std::string& what, int error_number) {
-    return Error{path.string(), "", what + ": " + std::strerror(error_number)};
-}
-
-std::atomic<unsigned> temp_counter{0};
-
-// The temporary name for saving `filename`: hidden, beside it, unique to this process and call.
-std::string temp_prefix(const std::filesystem::path& filename) {
-    return "." + filename.string() + ".tmp-";
-}
-
-// Removes the temporaries that writers killed mid-save left beside `path` (a kill cannot be
-// cleaned up after by the process itself). Only those whose process is gone: another live
-// process may be saving right now. A reused PID merely postpones the cleanup to a later save.
-void remove_stale_temporaries(const std::filesystem::path& dir, const std::filesystem::path& path) {
-    const std::string prefix = temp_prefix(path.filename());
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-        const std::string name = entry.path().filename().string();
-        if (name.compare(0, prefix.size(), prefix) != 0) continue;
-        const std::string rest = name.substr(prefix.size()); // "<pid>-<counter>"
-        long pid = 0;
-        const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), pid);
-        if (error != std::errc() || end == rest.data() || *end != '-' || pid <= 0) continue;
-        if (pid == ::getpid()) continue;
-        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) {
-            std::error_code ignored;
-            std::filesystem::remove(entry.path(), ignored);
-        }
-    }
-}
-
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -457,8 +570,12 @@ Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_na
 
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
                             SceneReadOptions options) {
+    // Every message leaves here printable: a key with a newline or a terminal escape sequence
+    // is shown escaped, never raw.
     auto with_file = [&](Error e) {
         e.file = std::string(file_name);
+        e.field = printable_text(e.field);
+        e.message = printable_text(e.message);
         return e;
     };
     if (json_text.size() > max_scene_file_bytes)
@@ -468,6 +585,8 @@ Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_na
     if (json_text.find_first_not_of(" \t\r\n") == std::string_view::npos)
         return with_file(at("", "is empty (expected a JSON scene object)"));
     try {
+        if (Status s = check_raw_text(json_text); !s) return with_file(s.error());
+        if (Status s = check_structure(json_text); !s) return with_file(s.error());
         const Json j = Json::parse(json_text);
         Scene scene;
         if (Status s = read_document(j, scene, options); !s) return with_file(s.error());
@@ -480,29 +599,6 @@ Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_na
     } catch (const std::exception& e) {
         return with_file(at("", std::string("cannot be read: ") + e.what()));
     }
-}
-
-Expected<Scene> read_scene_file(const std::filesystem::path& path) {
-    return read_scene_file(path, SceneReadOptions{});
-}
-
-Expected<Scene> read_scene_file(const std::filesystem::path& path, SceneReadOptions options) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec))
-        return Error{path.string(), "", "is a directory, not a scene file"};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return io_error(path, "cannot open", errno);
-    std::string text;
-    char buffer[1 << 16];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-        text.append(buffer, static_cast<std::size_t>(in.gcount()));
-        if (text.size() > max_scene_file_bytes)
-            return Error{path.string(), "",
-                         "is larger than the limit of " + std::to_string(max_scene_file_bytes) +
-                             " bytes"};
-    }
-    if (in.bad()) return io_error(path, "cannot read", errno);
-    return parse_scene(text, path.string(), options);
 }
 
 std::string scene_to_json(const Scene& scene) {
@@ -533,73 +629,6 @@ std::string scene_to_json(const Scene& scene) {
            ", \"resolution\": " + number_text(motion.arc_length.resolution) + " }\n";
     out += "  }\n}\n";
     return out;
-}
-
-Status write_scene_file(const std::filesystem::path& path, const Scene& scene) {
-    return write_file_atomically(path, scene_to_json(scene));
-}
-
-Status write_file_atomically(const std::filesystem::path& requested, std::string_view contents) {
-    namespace fs = std::filesystem;
-    // Saving through a symbolic link replaces the file it points to, not the link.
-    std::error_code ec;
-    fs::path path = requested;
-    if (fs::is_symlink(requested, ec)) {
-        const fs::path target = fs::canonical(requested, ec);
-        if (!ec) path = target;
-    }
-    const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-    // A hidden temporary beside the target: rename() is atomic only within one file system.
-    const fs::path temp =
-        dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-               std::to_string(temp_counter.fetch_add(1)));
-
-    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0) return io_error(requested, "cannot create " + temp.string(), errno);
-    auto fail = [&](const std::string& what) {
-        const int saved = errno;
-        ::close(fd);
-        ::unlink(temp.c_str());
-        return io_error(requested, what, saved);
-    };
-    // Keep the permissions of the file being replaced.
-    struct stat existing {};
-    if (::stat(path.c_str(), &existing) == 0) ::fchmod(fd, existing.st_mode & 07777);
-
-    const char* data = contents.data();
-    std::size_t left = contents.size();
-    while (left > 0) {
-        const ssize_t written = ::write(fd, data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            return fail("cannot write " + temp.string());
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
-    }
-    if (::fsync(fd) != 0) return fail("cannot flush " + temp.string());
-    if (::close(fd) != 0) {
-        const int saved = errno;
-        ::unlink(temp.c_str());
-        return io_error(requested, "cannot close " + temp.string(), saved);
-    }
-    if (::rename(temp.c_str(), path.c_str()) != 0) {
-        const int saved = errno;
-        ::unlink(temp.c_str());
-        return io_error(requested, "cannot replace the file", saved);
-    }
-    // The rename itself is durable only once the directory is flushed.
-    const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (dir_fd >= 0) {
-        const int result = ::fsync(dir_fd);
-        const int saved = errno;
-        ::close(dir_fd);
-        // Some file systems cannot fsync a directory (EINVAL); the data is safe regardless.
-        if (result != 0 && saved != EINVAL)
-            return io_error(requested, "cannot flush the directory", saved);
-    }
-    remove_stale_temporaries(dir, path);
-    return Status::ok();
 }
 
 } // namespace mp

@@ -1,11 +1,11 @@
-// Reading and writing scene files (JSON, format in docs/scene-format.md). The only I/O in core.
+// Scene text (JSON, format in docs/scene-format.md) <-> Scene. Text only: reading and writing
+// files is src/io/scene_file.hpp (read_scene_file, write_scene_file).
 #pragma once
 
 #include "expected.hpp"
 #include "scene.hpp"
 
 #include <cstddef>
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -16,11 +16,19 @@ namespace mp {
 // errors (a typo must not be ignored silently); numbers must be finite (1e999 is caught); the
 // fields of validate(Scene) and check_curve_complete() are enforced; a trapezoid needs two of
 // t1/t2/v (the third is derived and "derived" records which) or all three satisfying eq. 14.
-// Files larger than max_scene_file_bytes are refused unread.
+// Texts larger than max_scene_file_bytes are refused unread. Before any JSON tree is built the
+// text is checked against the front-end limits below (one pass, no tree), so any text costs a
+// bounded amount of memory and time; a NUL byte anywhere and a key that appears twice in one
+// object are refused with their position. Messages quote at most max_quoted_chars of the input,
+// with control characters escaped (message_text.hpp).
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name = "");
-Expected<Scene> read_scene_file(const std::filesystem::path& path);
 
 inline constexpr std::size_t max_scene_file_bytes = 64u << 20;
+// Front-end limits. A scene nests 4 deep ({"curve": {"points": [[x, y]]}}) and holds at most
+// 3 values per point and per tangent; its strings are names ("catmull-rom") and short keys.
+inline constexpr std::size_t max_scene_json_depth = 32;
+inline constexpr std::size_t max_scene_json_values = 6 * max_control_points + 1000;
+inline constexpr std::size_t max_scene_string_bytes = 80;
 
 // The reader's strictness. The default is what a scene file must be; the editor's autosave
 // recovery reads a curve still being built (0 or 1 points, a Bezier short of 4) with
@@ -30,16 +38,10 @@ struct SceneReadOptions {
 };
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
                             SceneReadOptions options);
-Expected<Scene> read_scene_file(const std::filesystem::path& path, SceneReadOptions options);
 
 // Serializes with full round-trip precision (parse_scene(scene_to_json(s)) == s). Writes every
 // field, the unused profile parameters, alpha and tangents included, so nothing is lost when the
 // editor switches kind or profile. Does not validate: write what the document holds.
 std::string scene_to_json(const Scene& scene);
-// Atomic: writes a temporary file in the same directory, fsyncs it, renames it over `path`, and
-// fsyncs the directory. An interrupted save leaves the old file intact.
-Status write_scene_file(const std::filesystem::path& path, const Scene& scene);
-// The same atomic write for any text (the CLI's CSV export and the editor's autosave use it).
-Status write_file_atomically(const std::filesystem::path& path, std::string_view contents);
 
 } // namespace mp

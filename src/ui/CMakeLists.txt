@@ -6,5 +6,5 @@ file(GLOB motion_ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(motion_ui STATIC ${motion_ui_sources})
 add_library(motionpath::ui ALIAS motion_ui)
 target_include_directories(motion_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(motion_ui PUBLIC motion_core motion_render PkgConfig::IMGUI
+target_link_libraries(motion_ui PUBLIC motion_core motion_io motion_render PkgConfig::IMGUI
                       PRIVATE motionpath_warnings)

@@ -1,6 +1,7 @@
 #include "autosave.hpp"
 
-#include "core/scene_json.hpp"
+#include "io/file_io.hpp"
+#include "io/scene_file.hpp"
 
 #include <chrono>
 #include <cstdlib>

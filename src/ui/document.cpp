@@ -1,6 +1,6 @@
 #include "document.hpp"
 
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <utility>
 

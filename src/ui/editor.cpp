@@ -5,7 +5,8 @@
 #include "widgets.hpp"
 
 #include "core/motion_plot.hpp"
-#include "core/scene_json.hpp"
+#include "io/file_io.hpp"
+#include "io/scene_file.hpp"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>

@@ -3,7 +3,7 @@
 #include "process_support.hpp"
 
 #include "core/motion.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

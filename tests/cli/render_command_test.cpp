@@ -6,7 +6,7 @@
 #include <render/view_transform.hpp>
 
 #include <core/motion.hpp>
-#include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 
 // The one stb_image implementation of the cli_tests executable: PNG decoding for the checks.
 #define STB_IMAGE_IMPLEMENTATION

@@ -2,7 +2,7 @@
 // message naming the file, the field path and the problem. expected.json maps every file name to
 // a piece of its expected message ("/motion/t1: must be <= t2 ..."); a file without an entry, or
 // an entry without a file, fails the test too, so the folder and the map cannot drift apart.
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

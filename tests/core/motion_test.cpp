@@ -1,7 +1,7 @@
 // The motion (eq. 1 and the five steps): positions against hand-computed points on straight
 // paths, exact arrival, clamping, playback time, the fixed-step stepper, degenerate scenes.
 #include "core/motion.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

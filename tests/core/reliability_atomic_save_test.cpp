@@ -3,7 +3,7 @@
 // file must read back as exactly one of the two versions, never a torn or empty file. Temporary
 // files of killed writers must not pile up: after one uninterrupted save the directory holds the
 // scene alone.
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

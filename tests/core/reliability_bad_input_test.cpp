@@ -5,7 +5,7 @@
 // cut short at every byte, replaced by every wrong type, removed, or set to a value outside its
 // domain. Table rows at the end cover what has no place in a valid tree (not JSON, too many
 // points, deep nesting).
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -587,23 +587,43 @@ TEST(ReliabilityBadInput, NotJson) {
 }
 
 // Nesting deep enough that recursive code exhausts the 8 MiB stack (serializing 100 000 nested
-// arrays recursively did, at about 75 000 frames), well within the size limit.
+// arrays recursively did, at about 75 000 frames), well within the size limit. The front end
+// refuses it at max_scene_json_depth, naming the path down to there (within the field given).
+::testing::AssertionResult refused_as_too_deep(std::string_view text, std::string_view within) {
+    const mp::Expected<mp::Scene> scene = mp::parse_scene(text, file_name);
+    if (scene) return ::testing::AssertionFailure() << "accepted";
+    const mp::Error& e = scene.error();
+    if (e.field.compare(0, within.size(), within) != 0)
+        return ::testing::AssertionFailure() << "field " << e.field << " not within " << within;
+    if (e.message.find("nested deeper than 32 levels") == std::string::npos)
+        return ::testing::AssertionFailure() << "message " << e.message;
+    // The path is bounded by the limit, not by the input's depth.
+    if (e.field.size() > within.size() + 4 * mp::max_scene_json_depth)
+        return ::testing::AssertionFailure() << "a field of " << e.field.size() << " characters";
+    return refused(text, nullptr);
+}
+
 TEST(ReliabilityBadInput, DeeplyNestedJson) {
     for (std::size_t depth : {1000u, 250000u}) {
         const std::string arrays = std::string(depth, '[') + std::string(depth, ']');
-        EXPECT_TRUE(refused(arrays, "")) << depth << " nested arrays";
+        EXPECT_TRUE(refused_as_too_deep(arrays, "")) << depth << " nested arrays";
         std::string objects;
         for (std::size_t i = 0; i < depth; ++i)
             objects += "{\"a\":";
         objects += '1';
         objects.append(depth, '}');
-        EXPECT_TRUE(refused(objects, nullptr)) << depth << " nested objects";
+        EXPECT_TRUE(refused_as_too_deep(objects, "/a/a/a")) << depth << " nested objects";
         const std::string in_field = "{\"version\": 1, \"curve\": " + arrays + "}";
-        EXPECT_TRUE(refused(in_field, "/curve")) << depth << " nested arrays in /curve";
+        EXPECT_TRUE(refused_as_too_deep(in_field, "/curve")) << depth << " nested arrays in /curve";
         const std::string in_point =
             "{\"version\": 1, \"curve\": {\"kind\": \"linear\", \"points\": [" + arrays + "]}}";
-        EXPECT_TRUE(refused(in_point, "/curve/points/0")) << depth << " nested arrays in a point";
+        EXPECT_TRUE(refused_as_too_deep(in_point, "/curve/points/0"))
+            << depth << " nested arrays in a point";
     }
+    // At the limit itself nesting is only a shape error of the reader.
+    const std::string at_limit = std::string(mp::max_scene_json_depth, '[') +
+                                 std::string(mp::max_scene_json_depth, ']');
+    EXPECT_TRUE(refused(at_limit, ""));
 }
 
 TEST(ReliabilityBadInput, FilesNameTheirPath) {

@@ -1,7 +1,7 @@
 // Scene files: exact round trips (hand-picked awkward values and seeded random scenes), the
 // derived trapezoid parameter, defaults, limits, and the atomic save (including a writer killed
 // with SIGKILL in the middle of saving).
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -267,7 +267,7 @@ TEST(SceneJson, IoErrorsNameTheFileAndTheReason) {
 
     const Expected<Scene> folder = read_scene_file(dir.path());
     ASSERT_FALSE(folder);
-    EXPECT_EQ(folder.error().message, "is a directory, not a scene file");
+    EXPECT_EQ(folder.error().message, "is a directory, not a regular file");
 }
 
 // A scene big enough (a few MB) that a save takes long enough to be interrupted.

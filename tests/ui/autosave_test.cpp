@@ -3,7 +3,7 @@
 
 #include "ui_test_support.hpp"
 
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

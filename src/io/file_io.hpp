@@ -1,0 +1,42 @@
+// Reading and writing whole files, the POSIX way the editor and the CLI need (docs/reliability.md):
+// only regular files are read (a FIFO or a device never blocks or floods the caller), and every
+// write is atomic and leaves what is not an ordinary file alone.
+#pragma once
+
+#include "core/expected.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace mp {
+
+// The whole file, at most `max_bytes` of it (more is an Error naming the limit). Opened with
+// O_NONBLOCK and checked with fstat() after the open, so there is no window in which a FIFO could
+// be swapped in: anything but a regular file (directory, FIFO, device, socket) is refused with
+// what it is. Errors name the file; nothing throws.
+Expected<std::string> read_regular_file(const std::filesystem::path& path, std::size_t max_bytes);
+
+// Atomic: writes a temporary file in the same directory (a short name, ".mp-<pid>-<n>.tmp", so a
+// target name of up to NAME_MAX bytes saves), fsyncs it, renames it over the target and fsyncs
+// the directory. An interrupted write leaves the old file intact; temporaries of killed writers
+// are removed by the next write in that directory.
+// What is replaced:
+//   - a symbolic link is followed: the file it points to is replaced, the link stays;
+//   - an existing target that is not a regular file (FIFO, device, socket, directory) is refused,
+//     as is one with more than one hard link (replacing it would split the links) and one without
+//     any write permission bit (a read-only file is not replaced behind its owner's back);
+//   - the replaced file keeps its permissions, and its owner and group where the process may set
+//     them (root, or a group the user belongs to).
+// Errors name `path` (as given) and the problem.
+Status write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+// True when `path` exists and write_file_atomically would refuse it as read-only (no write bit).
+bool is_read_only_file(const std::filesystem::path& path);
+
+// `path` made absolute against the working directory, without throwing: an Error when the
+// working directory is gone (deleted under the process) or unreadable.
+Expected<std::filesystem::path> absolute_path(const std::filesystem::path& path);
+
+} // namespace mp
