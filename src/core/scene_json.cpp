@@ -418,6 +418,7 @@ Status check_raw_text(std::string_view text) {
     bool in_string = false;
     bool escaped = false;
     std::size_t string_start = 0;
+    std::size_t number_chars = 0; // of the number (or other bare token) being read
     for (std::size_t i = 0; i < text.size(); ++i) {
         const char c = text[i];
         if (c == '\0')
@@ -427,6 +428,20 @@ Status check_raw_text(std::string_view text) {
             if (c == '"') {
                 in_string = true;
                 string_start = i;
+            }
+            const bool bare = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' ||
+                              c == 'e' || c == 'E';
+            number_chars = bare ? number_chars + 1 : 0;
+            if (number_chars > max_scene_number_chars) {
+                const std::size_t start = i + 1 - number_chars;
+                std::size_t end = start;
+                while (end < text.size() && std::string_view("0123456789+-.eE").find(
+                                                text[end]) != std::string_view::npos)
+                    ++end;
+                return at("", "the number at " + position_of(text, start) + ", " +
+                                  quoted_text(text.substr(start, end - start)) +
+                                  ", is longer than the limit of " +
+                                  std::to_string(max_scene_number_chars) + " characters");
             }
             continue;
         }
@@ -472,7 +487,7 @@ public:
     bool key(string_t& k) override {
         Frame& f = m_stack.back();
         if (!f.keys.insert(k).second) {
-            error = at(path() + "/" + k, "appears twice in the same object (a duplicate key: "
+            error = at(path(m_stack.size() - 1) + "/" + k, "appears twice in the same object (a duplicate key: "
                                          "which one was meant is unknown)");
             return false;
         }
@@ -495,9 +510,11 @@ private:
     std::vector<Frame> m_stack;
     std::size_t m_values = 0;
 
-    std::string path() const {
+    // The JSON pointer through the first `frames` open containers (all of them by default).
+    std::string path(std::size_t frames = static_cast<std::size_t>(-1)) const {
         std::string out;
-        for (const Frame& f : m_stack) {
+        for (std::size_t i = 0; i < m_stack.size() && i < frames; ++i) {
+            const Frame& f = m_stack[i];
             out += '/';
             out += f.array ? std::to_string(f.index) : f.key;
         }

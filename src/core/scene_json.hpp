@@ -29,6 +29,8 @@ inline constexpr std::size_t max_scene_file_bytes = 64u << 20;
 inline constexpr std::size_t max_scene_json_depth = 32;
 inline constexpr std::size_t max_scene_json_values = 6 * max_control_points + 1000;
 inline constexpr std::size_t max_scene_string_bytes = 80;
+// Characters of one number: a double needs at most 17 significant digits and an exponent.
+inline constexpr std::size_t max_scene_number_chars = 100;
 
 // The reader's strictness. The default is what a scene file must be; the editor's autosave
 // recovery reads a curve still being built (0 or 1 points, a Bezier short of 4) with
