@@ -21,6 +21,7 @@ function(motionpath_add_suite)
 endfunction()
 
 motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core motion_io LABELS core)
+motionpath_add_suite(NAME io_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/io LIBS motion_io LABELS io)
 if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME cli_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli LIBS motion_cli LABELS cli)
   motionpath_add_suite(NAME render_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/render
