@@ -7,6 +7,7 @@
 #include "frame_timer.hpp"
 #include "key_latch.hpp"
 #include "screenshot.hpp"
+#include "test_report.hpp"
 
 #include "cli/cli.hpp"
 #include "render/canvas_renderer.hpp"
@@ -124,6 +125,8 @@ int run_editor(const mp::app::AppOptions& opts) {
     mp::load_ui_font(15.0f * ui_scale, std::max(fb_scale, 1.0f));
     mp::app::KeyLatch key_latch;
     key_latch.install(window); // before the backend, which chains to it
+    mp::app::TestReport test_report; // MOTIONPATH_TEST_REPORT: the e2e tests' frame log
+    test_report.install(window);     // chains to the latch; the backend chains to it
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
 
@@ -191,6 +194,7 @@ int run_editor(const mp::app::AppOptions& opts) {
         if (opts.report_frame_time) glFinish();
         timer.mark("swap + finish");
         timer.end();
+        test_report.after_frame(frame, editor);
 
         const std::string t = window_title(editor.document());
         if (t != title) glfwSetWindowTitle(window, (title = t).c_str());

@@ -25,9 +25,11 @@ e2e_click "$ax" "$ay"             # anchor 0 (a corner)
 e2e_drag "$bx" "$by" "$hx" "$hy"  # smooth anchor 3: handles 2 and 4 mirrored (1 is filled in)
 e2e_click "$cx" "$cy"             # in handle 5
 e2e_click "$dx" "$dy"             # anchor 6: the second segment is complete
+e2e_wait points '==' 7
 e2e_shot "$E2E_TMP/pen.png"
 e2e_key ctrl+s
-e2e_wait_file "$scene" 5
+e2e_wait dirty '==' 0
+e2e_wait_file "$scene"
 
 python3 - "$scene" <<'PY' || e2e_fail "saved Bezier is not what the pen drew"
 import json, sys
@@ -48,10 +50,11 @@ handles=$(e2e_count "$E2E_TMP/pen.png" $((E2E_W * 24 / 100)) 40 $((E2E_W * 44 / 
 # One more point makes the scene dirty; Ctrl+Q must ask, not quit.
 read -r ex ey < <(e2e_at 0.40 0.60)
 e2e_click "$ex" "$ey"
+e2e_wait dirty '==' 1
 e2e_key ctrl+q
-sleep 1
-kill -0 "$E2E_PID" 2>/dev/null || e2e_fail "quit with unsaved changes did not ask"
+e2e_wait asking '==' 1 # the question is on screen (e2e_until fails if the editor quit instead)
 e2e_key Escape # Cancel
-sleep 0.5
+e2e_wait asking '==' 0
+e2e_frames 3
 kill -0 "$E2E_PID" 2>/dev/null || e2e_fail "cancelling the question quit anyway"
 echo "PASS: pen, mirrored handles, $handles handle pixels, quit asks"

@@ -16,21 +16,82 @@ e2e_require() {
     done
 }
 
+# Timing: nothing here waits a fixed time for the editor. The editor runs with the test hook
+# MOTIONPATH_TEST_REPORT (src/app/test_report.hpp): after every processed frame it appends a line
+# "frame=N keys=K buttons=B mouse=X,Y revision=R ... status=TEXT ." to $E2E_REPORT. Every action
+# below sends real X input with xdotool, then waits until the report shows the editor has received
+# that input (the release counts, the pointer position) and has processed frames after it. The
+# only clock is E2E_GUARD (seconds, default 60): the longest any one wait may take before the test
+# fails as hung; on a loaded machine waits take longer, never fail sooner.
+E2E_GUARD=${E2E_GUARD:-60}
+
 # e2e_init: makes E2E_TMP, a scratch dir removed at exit (kept when E2E_KEEP is set), with a
-# private XDG state dir so no recovery copy or recent-files list of the user's is touched.
+# private XDG state dir so no recovery copy or recent-files list of the user's is touched, and the
+# report file of the test hook.
 e2e_init() {
     E2E_TMP=$(mktemp -d)
     export XDG_STATE_HOME="$E2E_TMP/state"
+    E2E_REPORT="$E2E_TMP/report.txt"
+    export MOTIONPATH_TEST_REPORT="$E2E_REPORT"
+    : >"$E2E_REPORT"
     trap e2e_cleanup EXIT
 }
 
-# e2e_start BINARY ARGS...: starts the editor, waits for its window and sets E2E_PID, E2E_WIN,
-# E2E_W, E2E_H (window size).
+# e2e_line: the last complete report line (empty before the first frame).
+e2e_line() { awk '/ \.$/ { l = $0 } END { print l }' "$E2E_REPORT" 2>/dev/null; }
+
+# e2e_field NAME: NAME's value in the last complete report line.
+e2e_field() {
+    e2e_line | awk -v k="$1" '{
+        for (i = 1; i <= NF; i++) if (index($i, k "=") == 1) { print substr($i, length(k) + 2); exit }
+    }'
+}
+
+# e2e_status: the last status-bar message.
+e2e_status() { e2e_line | sed -e 's/^.* status=//' -e 's/ \.$//'; }
+
+# e2e_until DESCRIPTION COMMAND...: polls COMMAND until it succeeds; fails when the editor died
+# or after E2E_GUARD seconds.
+e2e_until() {
+    local what=$1 start=$SECONDS
+    shift
+    until "$@"; do
+        if [ -n "${E2E_PID:-}" ] && ! kill -0 "$E2E_PID" 2>/dev/null; then
+            e2e_fail "the editor exited while waiting for $what"
+        fi
+        [ $((SECONDS - start)) -lt "$E2E_GUARD" ] || e2e_fail "no $what within $E2E_GUARD s"
+        sleep 0.02
+    done
+}
+
+# e2e_check NAME OP VALUE: the report's NAME compares with VALUE (numbers; OP is an awk operator).
+e2e_check() {
+    local v
+    v=$(e2e_field "$1")
+    [ -n "$v" ] && awk -v a="$v" -v b="$3" "BEGIN { exit !(a $2 b) }"
+}
+
+# e2e_wait NAME OP VALUE: waits until e2e_check NAME OP VALUE holds.
+e2e_wait() { e2e_until "$1 $2 $3" e2e_check "$@"; }
+
+# e2e_frames N: waits until the editor has processed N more frames (idle, it draws at least ten
+# a second).
+e2e_frames() {
+    local f
+    f=$(e2e_field frame)
+    e2e_wait frame '>=' $((${f:-0} + $1))
+}
+
+e2e_mouse_at() { [ "$(e2e_field mouse)" = "$1,$2" ]; }
+
+# e2e_start BINARY ARGS...: starts the editor, waits for its window and its first frames, and sets
+# E2E_PID, E2E_WIN, E2E_W, E2E_H (window size).
 e2e_start() {
+    : >"$E2E_REPORT"
     "$@" >"$E2E_TMP/editor.log" 2>&1 &
     E2E_PID=$!
-    E2E_WIN=$(timeout 20 xdotool search --sync --onlyvisible --pid "$E2E_PID" --name motionpath |
-        head -n 1)
+    E2E_WIN=$(timeout "$E2E_GUARD" xdotool search --sync --onlyvisible --pid "$E2E_PID" \
+        --name motionpath | head -n 1)
     [ -n "$E2E_WIN" ] || e2e_fail "the editor window did not appear"
     eval "$(xdotool getwindowgeometry --shell "$E2E_WIN")"
     E2E_W=$WIDTH
@@ -38,7 +99,7 @@ e2e_start() {
     E2E_X=$X
     E2E_Y=$Y
     xdotool windowfocus "$E2E_WIN" 2>/dev/null || true
-    sleep 0.8 # the first frames: fonts, shaders, layout
+    e2e_wait frame '>=' 3 # fonts, shaders, layout, the first fit of the view
 }
 
 e2e_cleanup() {
@@ -53,6 +114,9 @@ e2e_fail() {
         import -window "$E2E_WIN" "$E2E_TMP/failure.png" 2>/dev/null || true
         [ -n "${E2E_KEEP:-}" ] && echo "kept: $E2E_TMP" >&2
     fi
+    if [ -n "${E2E_REPORT:-}" ] && [ -f "$E2E_REPORT" ]; then
+        echo "last report line: $(e2e_line)" >&2
+    fi
     [ -n "${E2E_TMP:-}" ] && [ -f "$E2E_TMP/editor.log" ] && sed 's/^/editor: /' "$E2E_TMP/editor.log" >&2
     exit 1
 }
@@ -60,31 +124,63 @@ e2e_fail() {
 # Window-relative pixel from fractions of the window: e2e_at 0.3 0.5 -> "384 400".
 e2e_at() { python3 -c "print(round($1 * $E2E_W), round($2 * $E2E_H))"; }
 
-e2e_click() { # x y (window pixels)
+# e2e_move X Y: the pointer to window pixel (X, Y), once the editor has processed a frame with it
+# there (the report's position is the one GLFW gave before that frame's ImGui::NewFrame).
+e2e_move() {
     xdotool mousemove --window "$E2E_WIN" "$1" "$2"
-    sleep 0.15
+    e2e_until "the pointer at $1,$2" e2e_mouse_at "$1" "$2"
+}
+
+e2e_click() { # x y (window pixels)
+    local b
+    e2e_move "$1" "$2"
+    b=$(e2e_field buttons)
     xdotool click 1
-    sleep 0.25
+    e2e_wait buttons '>=' $((b + 1))
+    # A fast click arrives within one event poll: ImGui sees the button down in the frame that
+    # counted the release, and up (the click's end) in the next one.
+    e2e_frames 1
 }
 
 e2e_drag() { # x0 y0 x1 y1 (window pixels), in small steps like a hand
-    local i steps=8
-    xdotool mousemove --window "$E2E_WIN" "$1" "$2"
-    sleep 0.15
+    local i b steps=8
+    e2e_move "$1" "$2"
+    b=$(e2e_field buttons)
     xdotool mousedown 1
-    sleep 0.1
+    e2e_wait dragging '==' 1 # the press started a gesture (a drag of a point or the pen)
     for i in $(seq 1 $steps); do
-        xdotool mousemove --window "$E2E_WIN" $(($1 + ($3 - $1) * i / steps)) $(($2 + ($4 - $2) * i / steps))
-        sleep 0.05
+        e2e_move $(($1 + ($3 - $1) * i / steps)) $(($2 + ($4 - $2) * i / steps))
     done
-    sleep 0.1
     xdotool mouseup 1
-    sleep 0.25
+    e2e_wait buttons '>=' $((b + 1))
+    e2e_wait dragging '==' 0
 }
 
-e2e_key() { xdotool key --clearmodifiers "$@"; sleep 0.3; }
+# e2e_send_keys KEYS...: sends the keys and waits until the editor has received every release
+# and finished the frame that did.
+e2e_send_keys() {
+    local k n=0 arg
+    for arg in "$@"; do
+        n=$((n + $(printf '%s' "$arg" | tr -cd '+' | wc -c) + 1))
+    done
+    k=$(e2e_field keys)
+    xdotool key --clearmodifiers "$@"
+    e2e_wait keys '>=' $((k + n))
+}
 
-e2e_shot() { import -window "$E2E_WIN" "$1"; }
+# e2e_key KEYS...: xdotool key names or chords ("ctrl+s"); waits until every key of them has been
+# released in the editor and one more frame has passed (the key latch holds a tap down for the
+# frame that received it; what the shortcut opens appears in the next).
+e2e_key() {
+    e2e_send_keys "$@"
+    e2e_frames 1
+}
+
+# e2e_shot PNG: the window as the editor last drew it (a frame is finished before the shot).
+e2e_shot() {
+    e2e_frames 1
+    import -window "$E2E_WIN" "$1"
+}
 
 # e2e_count PNG X Y W H COLOUR: pixels within 8% of COLOUR (#rrggbb) in the rectangle.
 e2e_count() {
@@ -92,26 +188,28 @@ e2e_count() {
         -fill white -opaque "$6" -colorspace gray -format '%[fx:round(mean*w*h)]' info:
 }
 
-# e2e_wait_file PATH SECONDS
-e2e_wait_file() {
-    local i
-    for i in $(seq 1 $(($2 * 10))); do
-        [ -s "$1" ] && return 0
-        sleep 0.1
-    done
-    e2e_fail "$1 was not written within $2 s"
+e2e_file_written() { [ -s "$1" ]; }
+
+# e2e_wait_file PATH: the file exists and is not empty.
+e2e_wait_file() { e2e_until "$1 written" e2e_file_written "$1"; }
+
+e2e_exited() { ! kill -0 "$E2E_PID" 2>/dev/null; }
+
+# e2e_quit_with KEYS...: sends keys that end the editor (Ctrl+Q on a saved scene) and waits for
+# its clean exit (it may quit before the keys' releases arrive, so those are not awaited).
+e2e_quit_with() {
+    xdotool key --clearmodifiers "$@"
+    e2e_wait_exit
 }
 
-# e2e_wait_exit SECONDS: the editor process ends with status 0.
+# e2e_wait_exit: the editor process ends with status 0.
 e2e_wait_exit() {
-    local i
-    for i in $(seq 1 $(($1 * 10))); do
-        if ! kill -0 "$E2E_PID" 2>/dev/null; then
-            wait "$E2E_PID" || e2e_fail "the editor exited with status $?"
-            E2E_PID=
-            return 0
-        fi
-        sleep 0.1
+    local pid=$E2E_PID
+    E2E_PID= # its exit is what is awaited here, not a failure
+    local start=$SECONDS
+    while kill -0 "$pid" 2>/dev/null; do
+        [ $((SECONDS - start)) -lt "$E2E_GUARD" ] || { E2E_PID=$pid; e2e_fail "the editor did not quit"; }
+        sleep 0.02
     done
-    e2e_fail "the editor did not quit within $1 s"
+    wait "$pid" || e2e_fail "the editor exited with status $?"
 }

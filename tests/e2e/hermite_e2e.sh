@@ -27,12 +27,15 @@ e2e_click "$x2" "$y2"
 # Drag out of the middle point: the arrow's tip follows the pointer, 90 px right and 30 px up.
 e2e_drag "$x1" "$y1" $((x1 + 90)) $((y1 - 30))
 
+e2e_wait points '==' 3
 e2e_key space # play
-sleep 1.0
+e2e_wait t '>=' 0.3 # the ball well on its way (the report's t is the ball's)
 e2e_key space # pause mid-way
+e2e_wait playing '==' 0
 e2e_shot "$E2E_TMP/playing.png"
 e2e_key ctrl+s
-e2e_wait_file "$scene" 5
+e2e_wait dirty '==' 0
+e2e_wait_file "$scene"
 
 # The saved file: three Hermite points, and the middle tangent is the drawn one. The pixel ->
 # scene scale comes from the file itself (the distance between the outer points).
@@ -69,11 +72,11 @@ cursor_px=$(e2e_count "$E2E_TMP/playing.png" "$plot_x" 40 "$plot_w" $((E2E_H / 2
 
 # Home rewinds: the paused ball sits on the first point.
 e2e_key Home
+e2e_wait t '==' 0
 e2e_shot "$E2E_TMP/rewound.png"
 at_start=$(e2e_count "$E2E_TMP/rewound.png" $((x0 - 6)) $((y0 - 6)) 13 13 "$ball")
 [ "$at_start" -ge 40 ] || e2e_fail "the rewound ball is not on the first point ($at_start pixels)"
 
 # Saved, so Ctrl+Q quits without asking.
-e2e_key ctrl+q
-e2e_wait_exit 5
+e2e_quit_with ctrl+q
 echo "PASS: ball $ball_px px, profile $profile_px px, cursor $cursor_px px, at start $at_start px"

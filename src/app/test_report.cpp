@@ -1,0 +1,83 @@
+#include "test_report.hpp"
+
+#include "core/message_text.hpp"
+#include "ui/editor.hpp"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+
+#include <cstdlib>
+
+namespace mp::app {
+
+namespace {
+
+// GLFW callbacks carry no user data we can spare (ImGui's backend owns the window pointer), so the
+// counters are process-wide; there is one editor window per process.
+struct InputCounts {
+    long keys = 0;
+    long buttons = 0;
+    double mouse_x = -1.0, mouse_y = -1.0;
+    GLFWkeyfun next_key = nullptr;
+    GLFWmousebuttonfun next_button = nullptr;
+    GLFWcursorposfun next_cursor = nullptr;
+};
+InputCounts g_input;
+
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+    if (action == GLFW_RELEASE) ++g_input.keys;
+    if (g_input.next_key) g_input.next_key(window, key, scancode, action, mods);
+}
+
+void on_button(GLFWwindow* window, int button, int action, int mods) {
+    if (action == GLFW_RELEASE) ++g_input.buttons;
+    if (g_input.next_button) g_input.next_button(window, button, action, mods);
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+    g_input.mouse_x = x;
+    g_input.mouse_y = y;
+    if (g_input.next_cursor) g_input.next_cursor(window, x, y);
+}
+
+} // namespace
+
+TestReport::TestReport() {
+    const char* path = std::getenv("MOTIONPATH_TEST_REPORT");
+    if (path == nullptr || path[0] == '\0') return;
+    m_file = std::fopen(path, "a");
+    if (m_file == nullptr)
+        std::perror(("motionpath: MOTIONPATH_TEST_REPORT " + std::string(path)).c_str());
+}
+
+TestReport::~TestReport() {
+    if (m_file) std::fclose(m_file);
+}
+
+void TestReport::install(GLFWwindow* window) {
+    if (!active()) return;
+    g_input.next_key = glfwSetKeyCallback(window, on_key);
+    g_input.next_button = glfwSetMouseButtonCallback(window, on_button);
+    g_input.next_cursor = glfwSetCursorPosCallback(window, on_cursor);
+}
+
+void TestReport::after_frame(int frame, Editor& editor) {
+    if (!active()) return;
+    const Document& doc = editor.document();
+    const Playback& playback = editor.playback();
+    char numbers[512];
+    std::snprintf(numbers, sizeof numbers,
+                  "frame=%d keys=%ld buttons=%ld mouse=%.0f,%.0f revision=%llu dirty=%d points=%zu "
+                  "selected=%d dragging=%d playing=%d t=%.6f modal=%d asking=%d",
+                  frame, g_input.keys, g_input.buttons, g_input.mouse_x, g_input.mouse_y,
+                  static_cast<unsigned long long>(doc.revision()), doc.dirty() ? 1 : 0,
+                  doc.scene().curve.points.size(), editor.tools().selected_point(),
+                  editor.tools().dragging() ? 1 : 0, playback.playing() ? 1 : 0, editor.ball_t(),
+                  editor.modal_open() ? 1 : 0, editor.asking_to_save() ? 1 : 0);
+    const std::string line = std::string(numbers) + " status=" +
+                             printable_text(editor.status().message().text) + " .\n";
+    std::fputs(line.c_str(), m_file);
+    std::fflush(m_file);
+}
+
+} // namespace mp::app
