@@ -45,6 +45,14 @@ std::string continuity_summary(const Curve& curve) {
     return out;
 }
 
+// The scene's path as the document keeps it: absolute, resolved once when it is opened, so a
+// working directory deleted later cannot break Save or autosave (issue 12). When the working
+// directory is already gone the path stays as given.
+std::filesystem::path resolved(const std::filesystem::path& p) {
+    Expected<std::filesystem::path> absolute = absolute_path(p);
+    return absolute ? *absolute : p;
+}
+
 std::filesystem::path with_extension(const std::filesystem::path& p, const char* ext,
                                      const char* fallback) {
     if (p.empty()) return fallback;
@@ -89,7 +97,7 @@ void Editor::start_up() {
         std::error_code ec;
         if (!std::filesystem::exists(path, ec)) {
             if (m_options.scene_given) {
-                m_doc.reset(Scene{}, path);
+                m_doc.reset(Scene{}, resolved(path));
                 say(info_message("New scene: " + path.string() +
                                  " does not exist yet; Save (Ctrl+S) creates it"));
             } else {
@@ -98,7 +106,7 @@ void Editor::start_up() {
         } else {
             Expected<Scene> scene = read_scene_file(path, editor_read_options);
             if (scene) {
-                m_doc.reset(std::move(scene).value(), path);
+                m_doc.reset(std::move(scene).value(), resolved(path));
                 m_recent.add(path);
                 say(info_message("Opened " + path.string()));
             } else {
@@ -138,7 +146,7 @@ void Editor::open_file(const std::filesystem::path& path) {
                           "Your current scene is unchanged"));
         return;
     }
-    m_doc.reset(std::move(scene).value(), path);
+    m_doc.reset(std::move(scene).value(), resolved(path));
     m_recent.add(path);
     m_autosave.clear();
     m_tools.on_document_changed(m_doc);
@@ -194,9 +202,18 @@ void Editor::on_file_chosen(const std::filesystem::path& path) {
     case FileDialog::Purpose::open:
         open_file(path);
         break;
-    case FileDialog::Purpose::save_as:
-        do_save(path);
+    case FileDialog::Purpose::save_as: {
+        // Replacing another existing file needs a yes (issue 12); the scene's own file does not.
+        std::error_code ec;
+        const std::filesystem::path target = resolved(path);
+        if (std::filesystem::exists(target, ec) && target != m_doc.path()) {
+            m_replace_target = target;
+            m_open_replace = true;
+        } else {
+            do_save(target);
+        }
         break;
+    }
     case FileDialog::Purpose::export_csv:
         export_samples_csv(path);
         break;
@@ -664,21 +681,31 @@ void Editor::draw_modals() {
                         m_recovery->scene.curve.points.size());
             ImGui::Spacing();
             if (ImGui::Button("Restore", ImVec2(fs * 8, 0))) {
-                m_doc.reset(std::move(m_recovery->scene), m_recovery->source);
+                m_doc.reset(m_recovery->scene, m_recovery->source);
                 m_doc.mark_dirty();
                 m_tools.on_document_changed(m_doc);
                 m_fit_pending = true;
-                say(info_message("Restored the recovery copy", "Save (Ctrl+S) to keep it"));
+                // This editor's own copy replaces the dead one's (a copy exists at every moment).
+                if (Status s = m_autosave.adopt(*m_recovery, m_doc); !s)
+                    say(warning_message("Restored the recovery copy, but " + s.error().describe(),
+                                        "Save (Ctrl+S) to keep it"));
+                else
+                    say(info_message("Restored the recovery copy", "Save (Ctrl+S) to keep it"));
                 m_recovery.reset();
                 ImGui::CloseCurrentPopup();
             }
             tooltip("Open the recovered scene (it stays unsaved until you save it).");
             ImGui::SameLine();
             if (ImGui::Button("Discard", ImVec2(fs * 8, 0))) {
-                m_autosave.clear();
+                m_autosave.discard(*m_recovery);
                 m_recovery.reset();
                 say(info_message("Discarded the recovery copy"));
                 ImGui::CloseCurrentPopup();
+                // Copies of other editors that are gone are offered one after another.
+                if (auto next = m_autosave.find_recovery(); next && *next) {
+                    m_recovery = std::move(*next).value();
+                    m_open_recovery = true;
+                }
             }
             tooltip("Delete the recovery copy and keep the scene that was opened.");
         } else {
@@ -725,9 +752,39 @@ void Editor::draw_modals() {
     }
 
     if (auto chosen = m_file_dialog.draw(m_recent)) on_file_chosen(*chosen);
+
+    if (m_open_replace) {
+        ImGui::OpenPopup("Replace file?");
+        m_open_replace = false;
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Replace file?", nullptr,
+                               ImGuiWindowFlags_AlwaysAutoResize |
+                                   ImGuiWindowFlags_NoSavedSettings)) {
+        m_replace_visible = true;
+        ImGui::Text("%s already exists. Replace it?", m_replace_target.string().c_str());
+        ImGui::TextColored(theme::dim_text, "Its contents are lost if you replace it.");
+        ImGui::Spacing();
+        if (ImGui::Button("Replace", ImVec2(fs * 7, 0))) {
+            ImGui::CloseCurrentPopup();
+            m_replace_visible = false;
+            do_save(m_replace_target);
+        }
+        ImGui::SameLine();
+        if (ImGui::Button("Cancel", ImVec2(fs * 7, 0)) ||
+            ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+            ImGui::CloseCurrentPopup();
+            m_replace_visible = false;
+            m_pending = Pending::none;
+            say(info_message("Not saved: " + m_replace_target.string() + " was left as it is"));
+        }
+        ImGui::EndPopup();
+    } else {
+        m_replace_visible = false;
+    }
     // Closing the Save As dialog without saving abandons what was waiting for the save.
     if (!m_file_dialog.is_open() && m_pending != Pending::none &&
-        !ImGui::IsPopupOpen("Unsaved changes"))
+        !ImGui::IsPopupOpen("Unsaved changes") && !m_open_replace && !m_replace_visible)
         m_pending = Pending::none;
 
     if (m_open_shortcuts) {

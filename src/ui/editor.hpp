@@ -97,6 +97,8 @@ public:
     bool recovery_offered() const { return m_recovery.has_value(); }
     // True while the "save changes before ...?" question is on screen.
     bool asking_to_save() const { return m_confirm_visible; }
+    // True while Save As asks whether to replace an existing file.
+    bool asking_to_replace() const { return m_replace_visible || m_open_replace; }
 
 private:
     enum class Pending { none, new_scene, open, quit };
@@ -164,6 +166,9 @@ private:
     bool m_open_shortcuts = false;
     bool m_open_about = false;
     std::optional<Autosave::Recovery> m_recovery;
+    std::filesystem::path m_replace_target; // Save As onto an existing file, asked first
+    bool m_open_replace = false;
+    bool m_replace_visible = false;
     bool m_open_recovery = false;
     std::optional<std::filesystem::path> m_screenshot_path;
     int m_screenshot_delay = 0;

@@ -96,8 +96,12 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         m_open = false;
         return std::nullopt;
     }
+    // Without throwing: the working directory may have been deleted under the editor (issue 12).
+    std::error_code cwd_error;
+    const std::filesystem::path cwd = std::filesystem::current_path(cwd_error);
     ImGui::TextColored(theme::dim_text, "Path (relative paths are from %s)",
-                       std::filesystem::current_path().string().c_str());
+                       cwd_error ? "a working directory that no longer exists"
+                                 : cwd.string().c_str());
     if (m_focus_input) {
         ImGui::SetKeyboardFocusHere();
         m_focus_input = false;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace mp {
@@ -276,15 +277,20 @@ TEST_F(EditorTest, ARecoveryCopyIsOfferedOnStart) {
 TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
     EditorOptions o = test::test_options(dir.path());
     o.autosave_interval = 30.0;
-    Editor e(o);
-    ui.frames(e, 2);
-    ui.click(e, canvas_at(e, 0.3, 0.5));
-    EXPECT_FALSE(std::filesystem::exists(dir / "recovery.json"));
+    std::optional<Editor> e(std::in_place, o);
+    ui.frames(*e, 2);
+    ui.click(*e, canvas_at(*e, 0.3, 0.5));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "recovery"));
     ui.advance(31.0);
-    ui.frames(e, 1);
-    const Expected<Scene> copy = read_scene_file(dir / "recovery.json", SceneReadOptions{false});
-    ASSERT_TRUE(copy) << copy.error().describe();
-    EXPECT_EQ(*copy, e.document().scene());
+    ui.frames(*e, 1);
+    // The editor's own copy, offered to another editor only once this one is gone.
+    Autosave other(dir.path());
+    EXPECT_FALSE(other.find_recovery()) << "a live editor's copy";
+    const Scene scene = e->document().scene();
+    e.reset(); // ends like a killed editor: no clean quit, the copy stays
+    const auto copy = other.find_recovery();
+    ASSERT_TRUE(copy && *copy);
+    EXPECT_EQ((*copy)->scene, scene);
 }
 
 TEST_F(EditorTest, ResizingRelayoutsAndKeepsTheCurveFramedUntilTheUserMovesTheView) {
