@@ -84,16 +84,30 @@ e2e_frames() {
 
 e2e_mouse_at() { [ "$(e2e_field mouse)" = "$1,$2" ]; }
 
+e2e_find_window() {
+    E2E_WIN=$(xdotool search --onlyvisible --pid "$E2E_PID" --name motionpath 2>/dev/null |
+        head -n 1) || true
+    [ -n "$E2E_WIN" ]
+}
+
+e2e_window_geometry() {
+    local g
+    g=$(xdotool getwindowgeometry --shell "$E2E_WIN" 2>/dev/null) || return 1
+    eval "$g"
+    [ -n "${WIDTH:-}" ]
+}
+
 # e2e_start BINARY ARGS...: starts the editor, waits for its window and its first frames, and sets
 # E2E_PID, E2E_WIN, E2E_W, E2E_H (window size).
 e2e_start() {
     : >"$E2E_REPORT"
     "$@" >"$E2E_TMP/editor.log" 2>&1 &
     E2E_PID=$!
-    E2E_WIN=$(timeout "$E2E_GUARD" xdotool search --sync --onlyvisible --pid "$E2E_PID" \
-        --name motionpath | head -n 1)
-    [ -n "$E2E_WIN" ] || e2e_fail "the editor window did not appear"
-    eval "$(xdotool getwindowgeometry --shell "$E2E_WIN")"
+    # Polled rather than `search --sync`: xdotool aborts the whole search with BadWindow when any
+    # window on the display vanishes while it looks (GLFW's short-lived helper windows do).
+    E2E_WIN=
+    e2e_until "the editor window" e2e_find_window
+    e2e_until "the window geometry" e2e_window_geometry
     E2E_W=$WIDTH
     E2E_H=$HEIGHT
     E2E_X=$X
