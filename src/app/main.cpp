@@ -228,6 +228,13 @@ int main(int argc, char** argv) {
     std::vector<std::string_view> args(argv + 1, argv + argc);
     if (!args.empty() && mp::cli::is_command(args[0]))
         return mp::cli::run(args, std::cout, std::cerr);
+    // A mistyped command is not a scene name (`motionpath smaple x.json`).
+    if (!args.empty()) {
+        if (auto unknown = mp::cli::unknown_command_message(args[0])) {
+            std::cerr << "motionpath: " << *unknown << "\n" << mp::app::app_usage();
+            return mp::cli::exit_bad_input;
+        }
+    }
 
     std::string error;
     const auto opts = mp::app::parse_app_options(args, &error);

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <iosfwd>
+#include <optional>
+#include <string>
 #include <span>
 #include <string_view>
 
@@ -18,6 +20,12 @@ inline constexpr int exit_bad_input = 2;
 
 // True when `name` is one of the headless commands.
 bool is_command(std::string_view name);
+
+// The first argument of `motionpath WORD ...` that is neither a command nor a scene: a word with
+// no '/' and no '.' that names no existing file ("smaple"). Then the message for it, with the
+// nearest command when one is within two typos: "unknown command 'smaple' (did you mean
+// sample?)"; nothing otherwise (a scene name, existing or to be created).
+std::optional<std::string> unknown_command_message(std::string_view word);
 
 // args[0] is the command name ("sample"), the rest its arguments.
 int run(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

@@ -90,7 +90,9 @@ int info_command(std::span<const std::string_view> args, std::ostream& out, std:
     info["average_speed"] = motion.length() / s.motion.duration;
     info["arc_length"] = {{"method", std::string(to_string(s.motion.arc_length.method))},
                           {"resolution", s.motion.arc_length.resolution}};
-    out << info.dump(2) << "\n";
+    // File names need not be UTF-8 on Linux; JSON output must be: bytes that are not UTF-8 are
+    // printed as U+FFFD instead of making dump() throw.
+    out << info.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
     out.flush();
     if (!out) {
         err << "motionpath info: cannot write the output\n";
