@@ -25,7 +25,8 @@ e2e_require() {
 # fails as hung; on a loaded machine waits take longer, never fail sooner.
 E2E_GUARD=${E2E_GUARD:-60}
 
-# e2e_init: makes E2E_TMP, a scratch dir removed at exit (kept when E2E_KEEP is set), with a
+# e2e_init: makes E2E_TMP, a scratch dir removed at exit (kept when E2E_KEEP is set; with
+# E2E_KEEP=failed only when the test fails), with a
 # private XDG state dir so no recovery copy or recent-files list of the user's is touched, and the
 # report file of the test hook.
 e2e_init() {
@@ -82,7 +83,25 @@ e2e_frames() {
     e2e_wait frame '>=' $((${f:-0} + $1))
 }
 
+# e2e_xdo ARGS...: xdotool; when it fails the test fails with the editor's log and the report (not
+# with a bare X error from `set -e`).
+e2e_xdo() {
+    xdotool "$@" 2>"$E2E_TMP/xdotool.err" && return 0
+    local why
+    why=$(head -c 300 "$E2E_TMP/xdotool.err" | tr '\n' ' ')
+    if [ -n "${E2E_PID:-}" ] && ! kill -0 "$E2E_PID" 2>/dev/null; then
+        e2e_fail "the editor exited (xdotool $*: $why)"
+    fi
+    e2e_fail "xdotool $* failed: $why"
+}
+
 e2e_mouse_at() { [ "$(e2e_field mouse)" = "$1,$2" ]; }
+
+xdpyinfo_quiet() { xdpyinfo >/dev/null 2>&1; }
+
+e2e_started_or_exited() {
+    ! kill -0 "$E2E_PID" 2>/dev/null || [ -n "$(e2e_line)" ]
+}
 
 e2e_find_window() {
     E2E_WIN=$(xdotool search --onlyvisible --pid "$E2E_PID" --name motionpath 2>/dev/null |
@@ -100,9 +119,19 @@ e2e_window_geometry() {
 # e2e_start BINARY ARGS...: starts the editor, waits for its window and its first frames, and sets
 # E2E_PID, E2E_WIN, E2E_W, E2E_H (window size).
 e2e_start() {
-    : >"$E2E_REPORT"
-    "$@" >"$E2E_TMP/editor.log" 2>&1 &
-    E2E_PID=$!
+    local attempt
+    for attempt in 1 2 3; do
+        : >"$E2E_REPORT"
+        "$@" >"$E2E_TMP/editor.log" 2>&1 &
+        E2E_PID=$!
+        # An X server starved of CPU may refuse a connection; that is the machine, not the
+        # editor: wait until the display answers again and start over (at most three times).
+        e2e_until "the editor's first frame or its exit" e2e_started_or_exited
+        kill -0 "$E2E_PID" 2>/dev/null && break
+        grep -q "Failed to open display" "$E2E_TMP/editor.log" || break
+        echo "note: the X display refused the editor (attempt $attempt); starting again" >&2
+        e2e_until "the X display" xdpyinfo_quiet
+    done
     # Polled rather than `search --sync`: xdotool aborts the whole search with BadWindow when any
     # window on the display vanishes while it looks (GLFW's short-lived helper windows do).
     E2E_WIN=
@@ -118,16 +147,19 @@ e2e_start() {
 
 e2e_cleanup() {
     if [ -n "${E2E_PID:-}" ] && kill -0 "$E2E_PID" 2>/dev/null; then kill "$E2E_PID" 2>/dev/null || true; fi
-    [ -n "${E2E_TMP:-}" ] && [ -z "${E2E_KEEP:-}" ] && rm -rf "$E2E_TMP"
+    local keep=${E2E_KEEP:-}
+    [ "$keep" = failed ] && { [ -n "${E2E_FAILED:-}" ] || keep=; }
+    [ -n "${E2E_TMP:-}" ] && [ -z "$keep" ] && rm -rf "$E2E_TMP"
     return 0
 }
 
 e2e_fail() {
     echo "FAIL: $*" >&2
+    E2E_FAILED=1
     if [ -n "${E2E_WIN:-}" ] && [ -n "${E2E_TMP:-}" ]; then
         import -window "$E2E_WIN" "$E2E_TMP/failure.png" 2>/dev/null || true
-        [ -n "${E2E_KEEP:-}" ] && echo "kept: $E2E_TMP" >&2
     fi
+    [ -n "${E2E_KEEP:-}" ] && [ -n "${E2E_TMP:-}" ] && echo "kept: $E2E_TMP" >&2
     if [ -n "${E2E_REPORT:-}" ] && [ -f "$E2E_REPORT" ]; then
         echo "last report line: $(e2e_line)" >&2
     fi
@@ -141,7 +173,7 @@ e2e_at() { python3 -c "print(round($1 * $E2E_W), round($2 * $E2E_H))"; }
 # e2e_move X Y: the pointer to window pixel (X, Y), once the editor has processed a frame with it
 # there (the report's position is the one GLFW gave before that frame's ImGui::NewFrame).
 e2e_move() {
-    xdotool mousemove --window "$E2E_WIN" "$1" "$2"
+    e2e_xdo mousemove --window "$E2E_WIN" "$1" "$2"
     e2e_until "the pointer at $1,$2" e2e_mouse_at "$1" "$2"
 }
 
@@ -149,7 +181,7 @@ e2e_click() { # x y (window pixels)
     local b
     e2e_move "$1" "$2"
     b=$(e2e_field buttons)
-    xdotool click 1
+    e2e_xdo click 1
     e2e_wait buttons '>=' $((b + 1))
     # A fast click arrives within one event poll: ImGui sees the button down in the frame that
     # counted the release, and up (the click's end) in the next one.
@@ -160,12 +192,12 @@ e2e_drag() { # x0 y0 x1 y1 (window pixels), in small steps like a hand
     local i b steps=8
     e2e_move "$1" "$2"
     b=$(e2e_field buttons)
-    xdotool mousedown 1
+    e2e_xdo mousedown 1
     e2e_wait dragging '==' 1 # the press started a gesture (a drag of a point or the pen)
     for i in $(seq 1 $steps); do
         e2e_move $(($1 + ($3 - $1) * i / steps)) $(($2 + ($4 - $2) * i / steps))
     done
-    xdotool mouseup 1
+    e2e_xdo mouseup 1
     e2e_wait buttons '>=' $((b + 1))
     e2e_wait dragging '==' 0
 }
@@ -178,7 +210,7 @@ e2e_send_keys() {
         n=$((n + $(printf '%s' "$arg" | tr -cd '+' | wc -c) + 1))
     done
     k=$(e2e_field keys)
-    xdotool key --clearmodifiers "$@"
+    e2e_xdo key --clearmodifiers "$@"
     e2e_wait keys '>=' $((k + n))
 }
 
@@ -193,7 +225,8 @@ e2e_key() {
 # e2e_shot PNG: the window as the editor last drew it (a frame is finished before the shot).
 e2e_shot() {
     e2e_frames 1
-    import -window "$E2E_WIN" "$1"
+    import -window "$E2E_WIN" "$1" 2>"$E2E_TMP/import.err" ||
+        e2e_fail "import -window failed: $(head -c 300 "$E2E_TMP/import.err")"
 }
 
 # e2e_count PNG X Y W H COLOUR: pixels within 8% of COLOUR (#rrggbb) in the rectangle.

@@ -30,7 +30,8 @@ for run in $(seq 1 "$runs"); do
     for script in "$here"/*_e2e.sh; do
         name=$(basename "$script" .sh)
         t0=$SECONDS
-        if bash "$script" "$work/motionpath" >"$work/$name.log" 2>&1; then
+        # A failed run keeps its scratch dir (report, screenshots, editor log) and says where.
+        if E2E_KEEP=failed bash "$script" "$work/motionpath" >"$work/$name.log" 2>&1; then
             echo "run $run: $name passed ($((SECONDS - t0)) s)"
         else
             ok=0
