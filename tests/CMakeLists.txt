@@ -29,3 +29,14 @@ if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME ui_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/ui LIBS motion_ui LABELS ui)
   add_subdirectory(e2e)
 endif()
+
+# The fuzzers' seed corpora, replayed through the fuzzers' own checks in every build (no libFuzzer
+# needed: the replay supplies main()). A regression a fuzzer once found fails the default run.
+foreach(fuzzer scene_fuzzer arc_length_fuzzer)
+  add_executable(${fuzzer}_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus_replay.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/${fuzzer}.cpp)
+  target_link_libraries(${fuzzer}_corpus_replay PRIVATE motion_core motionpath_warnings)
+  add_test(NAME fuzz_corpus_${fuzzer}
+           COMMAND ${fuzzer}_corpus_replay ${PROJECT_SOURCE_DIR}/tests/corpus/${fuzzer})
+  set_tests_properties(fuzz_corpus_${fuzzer} PROPERTIES LABELS core)
+endforeach()

@@ -1,8 +1,10 @@
 // Long playback (issue 5): 10^7 frames at 60 frames per second (46 hours of looping) must stay
 // finite and on the path. The test plays the way the editor does, taking the elapsed time as
-// frame * dt (never summing dt), and checks every frame against the normalized time derived
-// independently here from the elapsed time modulo the duration. A player that accumulated time,
-// or reduced it with too little precision, drifts by ~1e-4 s by the end and fails.
+// frame * dt (never summing dt), and checks every frame against the normalized time derived here
+// independently of the implementation (issue 12: it used to repeat the implementation's own
+// fmod): the duration is a dyadic 87/32 s and a frame is 1/60 s, so the exact t of frame n is the
+// integer (32 n mod 5220) / 5220, computed without floating point. A player that accumulated
+// time, or reduced it with too little precision, drifts by ~1e-4 s by the end and fails.
 #include "core/motion.hpp"
 #include "core/scene.hpp"
 
@@ -21,9 +23,12 @@ using Playback = mp::Motion::Playback;
 constexpr std::int64_t frame_count = 10'000'000;
 constexpr double frame_step = 1.0 / 60.0; // seconds
 // Every this many frames the sample is also compared in full with at(t) (positions, s, v); the
-// other frames compare t and check that the position is the curve's point at the sample's
-// parameter, which is what keeps the whole run to a few seconds.
+// other frames compare t, and s with the profile evaluated at the exact t, which is what keeps
+// the whole run to a few seconds.
 constexpr std::int64_t full_check_stride = 997;
+
+constexpr std::int64_t duration_32nds = 87; // 2.71875 s
+constexpr std::int64_t period = 60 * duration_32nds; // one duration in units of 1/(60*32) s
 
 mp::Scene playback_scene() {
     mp::Scene scene;
@@ -31,50 +36,60 @@ mp::Scene playback_scene() {
     scene.curve.points = {{1.5, -2.0}, {4.0, 3.25}, {9.0, 2.0}, {7.5, -4.0}, {12.0, -1.0}};
     scene.motion.timing.kind = mp::ProfileKind::sine_constant;
     scene.motion.timing.sine_constant = {0.25, 0.7};
-    // Not a whole number of frames, so the loop seam falls between frames at varying offsets.
-    scene.motion.duration = 2.7;
+    // 163.125 frames: not a whole number, so the loop seam falls between frames at varying
+    // offsets; exactly representable, so the reference below is exact.
+    scene.motion.duration = duration_32nds / 32.0;
     return scene;
 }
 
-// The normalized time the player should show `seconds` after the start.
-double expected_t(double seconds, double duration, Playback mode) {
+// The normalized time the player should show at `frame`, exactly, as a fraction num / period:
+// frame / 60 seconds is 32 frame / (60 * 32), and the duration is period / (60 * 32).
+struct ExactT {
+    std::int64_t num;
+    double value() const { return static_cast<double>(num) / static_cast<double>(period); }
+};
+ExactT expected_t(std::int64_t frame, Playback mode) {
+    const std::int64_t elapsed = 32 * frame;
     switch (mode) {
     case Playback::once:
-        return std::min(seconds / duration, 1.0);
+        return {std::min(elapsed, period)};
     case Playback::loop:
-        return std::fmod(seconds, duration) / duration;
+        return {elapsed % period};
     case Playback::ping_pong: {
-        const double phase = std::fmod(seconds, 2.0 * duration);
-        return phase <= duration ? phase / duration : (2.0 * duration - phase) / duration;
+        const std::int64_t phase = elapsed % (2 * period);
+        return {phase <= period ? phase : 2 * period - phase};
     }
     }
-    return 0.0;
+    return {0};
 }
 
 // The t of a sample and the one derived here may differ by the rounding of two different but
-// equally exact reductions: far below a frame (1 / (60 * 2.7) = 6e-3 in t).
-constexpr double t_tolerance = 1e-12;
+// equally exact reductions: far below a frame (1 / 163.125 = 6e-3 in t). The elapsed time the
+// player gets, frame * (1.0 / 60), is itself off by up to 2e-11 s after 46 hours.
+constexpr double t_tolerance = 1e-10;
 
 void play(Playback mode) {
     const mp::Motion motion(playback_scene());
-    const double duration = motion.duration();
     const double length = motion.length();
+    const mp::TimingFunction timing = playback_scene().motion.timing;
     const mp::MotionSample start = motion.at(0.0), end = motion.at(1.0);
     std::int64_t full_checks = 0;
     for (std::int64_t frame = 0; frame <= frame_count; ++frame) {
         const double seconds = static_cast<double>(frame) * frame_step;
         const mp::MotionSample m = motion.at_time(seconds, mode);
-        const double t = expected_t(seconds, duration, mode);
+        const ExactT exact = expected_t(frame, mode);
+        const double t = exact.value();
         // At the loop seam either end is right: t = 1 - tiny and t = 0 are the same instant.
-        const bool at_seam = mode == Playback::loop && (t < t_tolerance || t > 1.0 - t_tolerance);
+        const bool at_seam = mode == Playback::loop && exact.num == 0;
         if (!(std::abs(m.t - t) <= t_tolerance || (at_seam && (m.t == 0.0 || m.t == 1.0)))) {
             FAIL() << "frame " << frame << " (" << seconds << " s): t = " << m.t << ", expected "
                    << t;
         }
-        if (m.param.segment < 0 || m.param.segment >= motion.curve().segment_count() ||
-            !(m.param.u >= 0.0 && m.param.u <= 1.0) ||
-            m.position != motion.curve().position(m.param)) {
-            FAIL() << "frame " << frame << ": the position is not on the curve";
+        // s is the profile's at the exact time (or at the other end at the seam).
+        const double want_s = at_seam && m.t == 1.0 ? 1.0 : mp::evaluate(timing, t).s;
+        if (!(std::abs(m.s - want_s) <= 1e-9) || !std::isfinite(m.position.x) ||
+            !std::isfinite(m.position.y)) {
+            FAIL() << "frame " << frame << ": s = " << m.s << ", the profile gives " << want_s;
         }
         if (frame % full_check_stride == 0 || frame == frame_count) {
             ++full_checks;

@@ -366,27 +366,43 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
         EXPECT_DOUBLE_EQ(q.y, 1.0);
 }
 
-// Degenerate scenes: every number the plots show stays finite.
+// Degenerate scenes: every number the plots show stays finite. The coincident points are made
+// on purpose (clicking an existing point only selects it, so clicks alone never make them) and
+// the test checks they are there before it plays them.
 TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
-    const glm::dvec2 p = canvas_at(e, 0.5, 0.5);
-    for (int k = 0; k < 3; ++k) {
-        ui.click(e, p); // a point, then clicks on it again (coincident points would follow)
+    const glm::dvec2 at(12.5, -3.0);
+    for (CurveKind kind :
+         {CurveKind::linear, CurveKind::catmull_rom, CurveKind::hermite, CurveKind::bezier}) {
+        SCOPED_TRACE(std::string(to_string(kind)));
+        e.document().apply("coincident", [&](Scene& s) {
+            s.curve.kind = kind;
+            s.curve.points.assign(kind == CurveKind::bezier ? 4 : 3, at);
+            s.curve.tangents.assign(s.curve.points.size(), glm::dvec2(0.0));
+        });
         ui.frames(e, 1);
+        const auto& pts = e.document().scene().curve.points;
+        ASSERT_GE(pts.size(), 3u);
+        for (const glm::dvec2& q : pts)
+            ASSERT_EQ(q, at) << "the points are not coincident";
+        ASSERT_NE(e.motion(), nullptr) << "coincident points are a valid (zero-length) motion";
+        EXPECT_GE(e.motion()->curve().segment_count(), 1);
+        if (!e.playback().playing()) ui.tap(e, test::key_space);
+        ui.advance(0.7);
+        ui.frames(e, 3);
+        auto finite = [](const std::vector<glm::dvec2>& series) {
+            for (const glm::dvec2& q : series)
+                if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
+            return true;
+        };
+        EXPECT_FALSE(e.plot_data().measured_v.empty());
+        EXPECT_TRUE(finite(e.plot_data().profile_v));
+        EXPECT_TRUE(finite(e.plot_data().measured_v));
+        EXPECT_TRUE(finite(e.live_velocity()));
+        // The ball sits on the single point: a zero-length path does not move it.
+        EXPECT_EQ(e.ball_position(), at);
     }
-    ui.tap(e, test::key_space);
-    ui.advance(0.7);
-    ui.frames(e, 3);
-    auto finite = [](const std::vector<glm::dvec2>& s) {
-        for (const glm::dvec2& q : s)
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
-        return true;
-    };
-    EXPECT_TRUE(finite(e.plot_data().profile_v));
-    EXPECT_TRUE(finite(e.plot_data().measured_v));
-    EXPECT_TRUE(finite(e.live_velocity()));
-    EXPECT_TRUE(std::isfinite(e.ball_position().x) && std::isfinite(e.ball_position().y));
 }
 
 } // namespace
