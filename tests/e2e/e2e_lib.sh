@@ -156,8 +156,9 @@ e2e_cleanup() {
 e2e_fail() {
     echo "FAIL: $*" >&2
     E2E_FAILED=1
-    if [ -n "${E2E_WIN:-}" ] && [ -n "${E2E_TMP:-}" ]; then
-        import -window "$E2E_WIN" "$E2E_TMP/failure.png" 2>/dev/null || true
+    if [ -n "${E2E_W:-}" ] && [ -n "${E2E_TMP:-}" ]; then
+        timeout 20 import -window root -crop "${E2E_W}x${E2E_H}+${E2E_X}+${E2E_Y}" +repage \
+            "$E2E_TMP/failure.png" 2>/dev/null || true
     fi
     [ -n "${E2E_KEEP:-}" ] && [ -n "${E2E_TMP:-}" ] && echo "kept: $E2E_TMP" >&2
     if [ -n "${E2E_REPORT:-}" ] && [ -f "$E2E_REPORT" ]; then
@@ -172,8 +173,10 @@ e2e_at() { python3 -c "print(round($1 * $E2E_W), round($2 * $E2E_H))"; }
 
 # e2e_move X Y: the pointer to window pixel (X, Y), once the editor has processed a frame with it
 # there (the report's position is the one GLFW gave before that frame's ImGui::NewFrame).
+# Screen coordinates, not `--window`: under load xdotool has reported BadWindow for the editor's
+# live window, so no action depends on the window id after start-up.
 e2e_move() {
-    e2e_xdo mousemove --window "$E2E_WIN" "$1" "$2"
+    e2e_xdo mousemove $((E2E_X + $1)) $((E2E_Y + $2))
     e2e_until "the pointer at $1,$2" e2e_mouse_at "$1" "$2"
 }
 
@@ -223,10 +226,12 @@ e2e_key() {
 }
 
 # e2e_shot PNG: the window as the editor last drew it (a frame is finished before the shot).
+# The editor's rectangle of the root window: `import -window ID` falls back to asking for a mouse
+# click (and waits forever) when it cannot use the window id.
 e2e_shot() {
     e2e_frames 1
-    import -window "$E2E_WIN" "$1" 2>"$E2E_TMP/import.err" ||
-        e2e_fail "import -window failed: $(head -c 300 "$E2E_TMP/import.err")"
+    timeout 60 import -window root -crop "${E2E_W}x${E2E_H}+${E2E_X}+${E2E_Y}" +repage "$1" \
+        2>"$E2E_TMP/import.err" || e2e_fail "import failed: $(head -c 300 "$E2E_TMP/import.err")"
 }
 
 # e2e_count PNG X Y W H COLOUR: pixels within 8% of COLOUR (#rrggbb) in the rectangle.
