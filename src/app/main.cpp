@@ -124,7 +124,7 @@ int run_editor(const mp::app::AppOptions& opts) {
     mp::apply_dark_theme(ui_scale);
     mp::load_ui_font(15.0f * ui_scale, std::max(fb_scale, 1.0f));
     mp::app::KeyLatch key_latch;
-    key_latch.install(window); // before the backend, which chains to it
+    key_latch.install(window);       // before the backend, which chains to it
     mp::app::TestReport test_report; // MOTIONPATH_TEST_REPORT: the e2e tests' frame log
     test_report.install(window);     // chains to the latch; the backend chains to it
     ImGui_ImplGlfw_InitForOpenGL(window, true);

@@ -74,8 +74,8 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   doc.scene().curve.points.size(), editor.tools().selected_point(),
                   editor.tools().dragging() ? 1 : 0, playback.playing() ? 1 : 0, editor.ball_t(),
                   editor.modal_open() ? 1 : 0, editor.asking_to_save() ? 1 : 0);
-    const std::string line = std::string(numbers) + " status=" +
-                             printable_text(editor.status().message().text) + " .\n";
+    const std::string line =
+        std::string(numbers) + " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);
 }

@@ -4,8 +4,8 @@
 
 #include <iosfwd>
 #include <optional>
-#include <string>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace mp {

@@ -10,10 +10,10 @@ namespace mp {
 inline constexpr int scene_format_version = 1;
 
 // Limits validate() enforces (besides max_control_points and max_coordinate of curve_spec.hpp).
-inline constexpr double max_duration = 1e6;    // seconds
+inline constexpr double max_duration = 1e6; // seconds
 // Shorter durations make speeds (length / duration) overflow a double for large curves; a
 // microsecond is far below one displayed frame.
-inline constexpr double min_duration = 1e-6; // seconds
+inline constexpr double min_duration = 1e-6;   // seconds
 inline constexpr double min_resolution = 1e-4; // table method u step
 inline constexpr double max_resolution = 1.0;
 // The table method stores one distance per sample: segments x (ceil(1 / resolution) + 1) doubles.

@@ -386,10 +386,10 @@ Error overflow_error(std::string_view text) {
     PathTracker tracker;
     Json::sax_parse(text, &tracker);
     const std::string& token = tracker.error_token;
-    return at(tracker.error_path, "the number " +
-                                      (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
-                                      " is too large for a double (it would be infinite; JSON "
-                                      "has no infinity or NaN)");
+    return at(tracker.error_path,
+              "the number " + (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
+                  " is too large for a double (it would be infinite; JSON "
+                  "has no infinity or NaN)");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -429,14 +429,14 @@ Status check_raw_text(std::string_view text) {
                 in_string = true;
                 string_start = i;
             }
-            const bool bare = (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' ||
-                              c == 'e' || c == 'E';
+            const bool bare =
+                (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
             number_chars = bare ? number_chars + 1 : 0;
             if (number_chars > max_scene_number_chars) {
                 const std::size_t start = i + 1 - number_chars;
                 std::size_t end = start;
-                while (end < text.size() && std::string_view("0123456789+-.eE").find(
-                                                text[end]) != std::string_view::npos)
+                while (end < text.size() && std::string_view("0123456789+-.eE").find(text[end]) !=
+                                                std::string_view::npos)
                     ++end;
                 return at("", "the number at " + position_of(text, start) + ", " +
                                   quoted_text(text.substr(start, end - start)) +
@@ -457,9 +457,9 @@ Status check_raw_text(std::string_view text) {
             std::size_t end = text.find('"', i);
             while (end != std::string_view::npos && text[end - 1] == '\\')
                 end = text.find('"', end + 1); // good enough for the length in a message
-            const std::string_view body = text.substr(
-                string_start + 1, (end == std::string_view::npos ? text.size() : end) -
-                                      string_start - 1);
+            const std::string_view body =
+                text.substr(string_start + 1,
+                            (end == std::string_view::npos ? text.size() : end) - string_start - 1);
             return at("", "the string at " + position_of(text, string_start) + ", " +
                               quoted_text(body) + ", is longer than the limit of " +
                               std::to_string(max_scene_string_bytes) + " bytes");
@@ -487,8 +487,9 @@ public:
     bool key(string_t& k) override {
         Frame& f = m_stack.back();
         if (!f.keys.insert(k).second) {
-            error = at(path(m_stack.size() - 1) + "/" + k, "appears twice in the same object (a duplicate key: "
-                                         "which one was meant is unknown)");
+            error = at(path(m_stack.size() - 1) + "/" + k,
+                       "appears twice in the same object (a duplicate key: "
+                       "which one was meant is unknown)");
             return false;
         }
         f.key = k;

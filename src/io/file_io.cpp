@@ -168,9 +168,9 @@ Status write_file_atomically(const fs::path& requested, std::string_view content
     const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
     // A hidden temporary beside the target (rename() is atomic only within one file system), with
     // a short name of its own: the target's name may already be NAME_MAX bytes long.
-    const fs::path temp = dir / (std::string(temp_prefix) + std::to_string(::getpid()) + "-" +
-                                 std::to_string(temp_counter.fetch_add(1)) +
-                                 std::string(temp_suffix));
+    const fs::path temp =
+        dir / (std::string(temp_prefix) + std::to_string(::getpid()) + "-" +
+               std::to_string(temp_counter.fetch_add(1)) + std::string(temp_suffix));
 
     Fd fd(::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666));
     if (fd.get() < 0) return io_error(requested, "cannot create file " + temp.string(), errno);

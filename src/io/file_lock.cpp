@@ -13,7 +13,8 @@ namespace mp {
 Expected<FileLock> FileLock::acquire(const std::filesystem::path& path) {
     const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0600);
     if (fd < 0)
-        return Error{path.string(), "", std::string("cannot create the lock: ") + std::strerror(errno)};
+        return Error{path.string(), "",
+                     std::string("cannot create the lock: ") + std::strerror(errno)};
     if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
         const int saved = errno;
         ::close(fd);

@@ -128,8 +128,8 @@ Expected<Autosave::Recovery> read_copy(const fs::path& copy) {
 Expected<Autosave::Recovery> read_legacy_copy(const fs::path& state) {
     Expected<Scene> scene = read_scene_file(legacy_copy(state), SceneReadOptions{false});
     if (!scene) return scene.error();
-    Autosave::Recovery r{std::move(scene).value(), {}, local_time_of(legacy_copy(state)),
-                         legacy_copy(state)};
+    Autosave::Recovery r{
+        std::move(scene).value(), {}, local_time_of(legacy_copy(state)), legacy_copy(state)};
     std::ifstream in(legacy_source(state));
     std::string line;
     if (in && std::getline(in, line)) r.source = line;
@@ -145,9 +145,10 @@ Autosave::Autosave(std::filesystem::path state_dir, double interval)
     // Unique per editor, also across a reused pid: the start time and a counter (tests run
     // several editors in one process) go into it.
     const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
-    m_id = std::to_string(::getpid()) + "-" +
-           std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(since_epoch).count()) +
-           "-" + std::to_string(editor_counter.fetch_add(1));
+    m_id =
+        std::to_string(::getpid()) + "-" +
+        std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(since_epoch).count()) +
+        "-" + std::to_string(editor_counter.fetch_add(1));
 }
 
 Autosave::~Autosave() {

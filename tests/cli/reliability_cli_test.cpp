@@ -23,8 +23,8 @@ namespace fs = std::filesystem;
 using mp::test::run_motionpath;
 
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() /
-                       ("motionpath-cli-" + name + "-" + std::to_string(::getpid()));
+    const fs::path d =
+        fs::temp_directory_path() / ("motionpath-cli-" + name + "-" + std::to_string(::getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -72,7 +72,8 @@ TEST(CliTypos, AWordThatIsAnExistingFileStaysASceneName) {
 
 TEST(CliInfo, FileNameThatIsNotUtf8IsPrintedWithReplacementCharacters) {
     const fs::path dir = scratch("utf8");
-    const fs::path file = dir / "sc\xff\xfe" "ne.json";
+    const fs::path file = dir / "sc\xff\xfe"
+                                "ne.json";
     ASSERT_TRUE(mp::write_scene_file(file, small_scene()));
     const auto r = run_motionpath({"info", file.string()});
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -88,14 +89,17 @@ TEST(CliInfo, FileNameThatIsNotUtf8IsPrintedWithReplacementCharacters) {
 TEST(CliInfo, TinyDurationIsRefusedNeverNull) {
     const fs::path dir = scratch("tiny");
     const fs::path file = dir / "tiny.json";
-    std::ofstream(file) << R"({"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e12, 0]]},
+    std::ofstream(file)
+        << R"({"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e12, 0]]},
  "motion": {"profile": "linear", "duration": 5e-324}})";
     const auto r = run_motionpath({"info", file.string()});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_NE(r.err.find("/motion/duration: must be at least 0.000001"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("/motion/duration: must be at least 0.000001"), std::string::npos)
+        << r.err;
     EXPECT_EQ(r.out.find("null"), std::string::npos);
     // At the minimum the speed is a number: 1e12 / 1e-6.
-    std::ofstream(file) << R"({"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e12, 0]]},
+    std::ofstream(file)
+        << R"({"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e12, 0]]},
  "motion": {"profile": "linear", "duration": 1e-6}})";
     const auto ok = run_motionpath({"info", file.string()});
     ASSERT_EQ(ok.exit_code, 0) << ok.err;

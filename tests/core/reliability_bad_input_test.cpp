@@ -621,8 +621,8 @@ TEST(ReliabilityBadInput, DeeplyNestedJson) {
             << depth << " nested arrays in a point";
     }
     // At the limit itself nesting is only a shape error of the reader.
-    const std::string at_limit = std::string(mp::max_scene_json_depth, '[') +
-                                 std::string(mp::max_scene_json_depth, ']');
+    const std::string at_limit =
+        std::string(mp::max_scene_json_depth, '[') + std::string(mp::max_scene_json_depth, ']');
     EXPECT_TRUE(refused(at_limit, ""));
 }
 

@@ -36,7 +36,8 @@ TEST(ArcLengthTableSize, LargestPointCountAtFinestResolutionIsRefusedBeforeAlloc
 
 TEST(ArcLengthTableSize, TableJustUnderTheCapIsAccepted) {
     // 1 / 0.05 = 20 intervals, 21 samples a segment: 99 999 x 21 = 2.1 M samples <= 4.19 M.
-    EXPECT_TRUE(mp::validate(many_points(mp::max_control_points, mp::ArcLengthMethod::table, 0.05)));
+    EXPECT_TRUE(
+        mp::validate(many_points(mp::max_control_points, mp::ArcLengthMethod::table, 0.05)));
     // 419 segments at 1e-4 (10 001 samples each) = 4 190 419 <= 4 194 304; 420 is over.
     EXPECT_TRUE(mp::validate(many_points(420, mp::ArcLengthMethod::table, mp::min_resolution)));
     EXPECT_FALSE(mp::validate(many_points(421, mp::ArcLengthMethod::table, mp::min_resolution)));
@@ -53,7 +54,8 @@ TEST(MinimumDuration, SubnormalDurationIsRefusedWithTheLimit) {
     const mp::Status st = mp::validate(s);
     ASSERT_FALSE(st);
     EXPECT_EQ(st.error().field, "/motion/duration");
-    EXPECT_NE(st.error().message.find("at least 0.000001"), std::string::npos) << st.error().message;
+    EXPECT_NE(st.error().message.find("at least 0.000001"), std::string::npos)
+        << st.error().message;
     s.motion.duration = mp::min_duration;
     EXPECT_TRUE(mp::validate(s));
     // At the minimum every speed of the largest curve is still finite.
@@ -90,7 +92,8 @@ TEST(SineConstantAcceleration, FiniteForSubnormalK1) {
         for (double t : {0.0, k1 / 2, k1 * 0.75}) {
             if (!(t < k1)) continue; // halving the smallest subnormal rounds: section B
             const mp::TimingSample s = mp::evaluate(p, t);
-            EXPECT_TRUE(std::isfinite(s.a) && s.a > 0.0) << "k1 " << k1 << " t " << t << " a " << s.a;
+            EXPECT_TRUE(std::isfinite(s.a) && s.a > 0.0)
+                << "k1 " << k1 << " t " << t << " a " << s.a;
             EXPECT_TRUE(std::isfinite(s.v) && s.v >= 0.0) << "k1 " << k1 << " v " << s.v;
             EXPECT_TRUE(s.s >= 0.0 && s.s <= 1.0);
         }

@@ -27,7 +27,7 @@ constexpr double frame_step = 1.0 / 60.0; // seconds
 // the whole run to a few seconds.
 constexpr std::int64_t full_check_stride = 997;
 
-constexpr std::int64_t duration_32nds = 87; // 2.71875 s
+constexpr std::int64_t duration_32nds = 87;          // 2.71875 s
 constexpr std::int64_t period = 60 * duration_32nds; // one duration in units of 1/(60*32) s
 
 mp::Scene playback_scene() {

@@ -117,7 +117,8 @@ TEST(WriteAtomically, DeviceNodeTargetIsRefusedAndStaysADevice) {
     EXPECT_NE(s.error().message.find("character device"), std::string::npos);
     EXPECT_TRUE(fs::is_character_file(node));
     // And the real /dev/null is refused without being touched.
-    struct stat before {}, after {};
+    struct stat before {
+    }, after{};
     ASSERT_EQ(::stat("/dev/null", &before), 0);
     EXPECT_FALSE(mp::write_file_atomically("/dev/null", "x"));
     ASSERT_EQ(::stat("/dev/null", &after), 0);
@@ -193,7 +194,8 @@ TEST(WriteAtomically, NameOfNameMaxBytesSaves) {
     const long name_max = ::pathconf(dir.path().c_str(), _PC_NAME_MAX);
     ASSERT_GT(name_max, 20);
     for (long length : {243L, 250L, name_max}) {
-        const fs::path p = dir.path() / (std::string(static_cast<std::size_t>(length) - 5, 'n') + ".json");
+        const fs::path p =
+            dir.path() / (std::string(static_cast<std::size_t>(length) - 5, 'n') + ".json");
         const mp::Status s = mp::write_scene_file(p, mp::Scene{});
         ASSERT_TRUE(s) << length << ": " << s.error().describe();
         EXPECT_EQ(mp::read_scene_file(p, mp::SceneReadOptions{false}).value(), mp::Scene{});

@@ -181,7 +181,10 @@ TEST(Autosave, TheCopyAndItsSourceAreOneFile) {
 
 TEST(Autosave, AdoptingWritesTheOwnCopyBeforeRemovingTheDeadOne) {
     test::TempDir dir;
-    { Autosave gone(dir.path(), 0.0); ASSERT_TRUE(gone.tick(1.0, dirty_doc(one_point(), {}))); }
+    {
+        Autosave gone(dir.path(), 0.0);
+        ASSERT_TRUE(gone.tick(1.0, dirty_doc(one_point(), {})));
+    }
     Autosave mine(dir.path(), 0.0);
     const auto found = mine.find_recovery();
     ASSERT_TRUE(found && *found);
