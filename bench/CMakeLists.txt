@@ -7,7 +7,7 @@ file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cp
 foreach(source IN LISTS bench_sources)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE motion_core benchmark::benchmark benchmark::benchmark_main
+  target_link_libraries(${name} PRIVATE motion_core motion_io benchmark::benchmark benchmark::benchmark_main
                         motionpath_warnings)
   # The repository, for benchmarks that read assets (__FILE__ may be relative under ccache).
   target_compile_definitions(${name} PRIVATE MOTIONPATH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

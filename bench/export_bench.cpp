@@ -3,6 +3,7 @@
 // our evaluator of every frame (which is most of the cost of the keyed formats).
 //   build/<dir>/bench/export_bench --benchmark_min_time=0.5
 #include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 #include "export/export_motion.hpp"
 
 #include <benchmark/benchmark.h>

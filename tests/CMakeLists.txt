@@ -20,7 +20,8 @@ function(motionpath_add_suite)
   gtest_discover_tests(${arg_NAME} PROPERTIES LABELS "${arg_LABELS}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core LABELS core)
+motionpath_add_suite(NAME core_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/core LIBS motion_core motion_io LABELS core)
+motionpath_add_suite(NAME io_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/io LIBS motion_io LABELS io)
 if(MOTIONPATH_BUILD_APP)
   motionpath_add_suite(NAME cli_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/cli LIBS motion_cli LABELS cli)
   motionpath_add_suite(NAME view_tests DIR ${CMAKE_CURRENT_SOURCE_DIR}/view LIBS motion_view
@@ -40,3 +41,14 @@ if(MOTIONPATH_BUILD_APP)
   add_subdirectory(e2e)
   add_subdirectory(layering)
 endif()
+
+# The fuzzers' seed corpora, replayed through the fuzzers' own checks in every build (no libFuzzer
+# needed: the replay supplies main()). A regression a fuzzer once found fails the default run.
+foreach(fuzzer scene_fuzzer arc_length_fuzzer)
+  add_executable(${fuzzer}_corpus_replay ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus_replay.cpp
+                 ${PROJECT_SOURCE_DIR}/tests/fuzz/${fuzzer}.cpp)
+  target_link_libraries(${fuzzer}_corpus_replay PRIVATE motion_core motionpath_warnings)
+  add_test(NAME fuzz_corpus_${fuzzer}
+           COMMAND ${fuzzer}_corpus_replay ${PROJECT_SOURCE_DIR}/tests/corpus/${fuzzer})
+  set_tests_properties(fuzz_corpus_${fuzzer} PROPERTIES LABELS core)
+endforeach()

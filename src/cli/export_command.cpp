@@ -6,6 +6,7 @@
 #include "command_args.hpp"
 
 #include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 #include <export/export_motion.hpp>
 
 #include <array>

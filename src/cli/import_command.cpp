@@ -4,6 +4,7 @@
 #include "command_args.hpp"
 
 #include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 #include <export/svg_import.hpp>
 
 #include <array>

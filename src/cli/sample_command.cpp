@@ -6,7 +6,7 @@
 
 #include "core/motion.hpp"
 #include "core/sample_csv.hpp"
-#include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <algorithm>
 #include <array>

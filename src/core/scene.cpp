@@ -5,6 +5,7 @@
 #include "format_number.hpp"
 #include "keyed_timing.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -62,10 +63,12 @@ Status validate(const Scene& scene) {
                      "must be more than 0 and at most " + num(max_fps) +
                          " frames per second, got " + num(motion.fps)};
     const double duration = motion.duration();
-    if (!motion.keys.empty() && (!std::isfinite(duration) || duration > max_duration))
+    // Zero or negative durations are left to the key checks below, which name the key at fault.
+    if (!motion.keys.empty() && (!std::isfinite(duration) || duration > max_duration ||
+                                 (duration > 0.0 && duration < min_duration)))
         return Error{"", "/motion/duration",
-                     "must be more than 0 and at most " + num(max_duration) + " seconds, got " +
-                         num(duration)};
+                     "must be at least " + num(min_duration) + " and at most " + num(max_duration) +
+                         " seconds, got " + num(duration)};
     // The places as fractions for validate_keys; point keys are checked here, against the curve.
     std::vector<ResolvedKey> resolved;
     resolved.reserve(motion.keys.size());
@@ -97,6 +100,17 @@ Status validate(const Scene& scene) {
         return Error{"", "/motion/arc_length/resolution",
                      "must be between " + num(min_resolution) + " and " + num(max_resolution) +
                          ", got " + num(resolution)};
+    if (motion.arc_length.method == ArcLengthMethod::table) {
+        // The arc-length table's size (arc_length.cpp: ceil(1 / resolution) intervals a segment).
+        const double steps = std::max(1.0, std::ceil(1.0 / resolution - 1e-9));
+        const double samples = static_cast<double>(segment_count(curve)) * (steps + 1.0);
+        if (samples > max_table_samples)
+            return Error{"", "/motion/arc_length/resolution",
+                         num(resolution) + " makes a table of " + num(samples) + " samples for " +
+                             std::to_string(segment_count(curve)) + " segments, more than the " +
+                             "limit of " + num(max_table_samples) +
+                             "; use a coarser resolution or the exact method"};
+    }
     return Status::ok();
 }
 

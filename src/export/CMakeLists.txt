@@ -6,5 +6,5 @@ file(GLOB motion_export_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 add_library(motion_export STATIC ${motion_export_sources})
 add_library(motionpath::export ALIAS motion_export)
 motionpath_include_root(motion_export export)
-target_link_libraries(motion_export PUBLIC motion_core motion_view
+target_link_libraries(motion_export PUBLIC motion_core motion_io motion_view
                       PRIVATE nlohmann_json::nlohmann_json motionpath_warnings)

@@ -5,6 +5,7 @@
 #include <core/format_number.hpp>
 #include <core/motion.hpp>
 #include <core/scene_json.hpp>
+#include <io/file_io.hpp>
 
 #include <glm/geometric.hpp>
 

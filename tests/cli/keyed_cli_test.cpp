@@ -4,6 +4,7 @@
 
 #include "core/motion.hpp"
 #include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -8,6 +8,7 @@
 #include "core/motion.hpp"
 #include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 #include "export_test_support.hpp"
 
 #include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 
 #include <glm/geometric.hpp>
 

@@ -6,6 +6,7 @@
 
 #include <core/motion.hpp>
 #include <core/scene_json.hpp>
+#include <io/scene_file.hpp>
 
 #include <gtest/gtest.h>
 

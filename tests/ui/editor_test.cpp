@@ -6,6 +6,7 @@
 
 #include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
+#include "io/scene_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,7 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 namespace mp {
@@ -347,15 +349,20 @@ TEST_F(EditorTest, ARecoveryCopyIsOfferedOnStart) {
 TEST_F(EditorTest, AutosaveWritesARecoveryCopyWhileDirty) {
     EditorOptions o = test::test_options(dir.path());
     o.autosave_interval = 30.0;
-    Editor e(o);
-    ui.frames(e, 2);
-    ui.click(e, canvas_at(e, 0.3, 0.5));
-    EXPECT_FALSE(std::filesystem::exists(dir / "recovery.json"));
+    std::optional<Editor> e(std::in_place, o);
+    ui.frames(*e, 2);
+    ui.click(*e, canvas_at(*e, 0.3, 0.5));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "recovery"));
     ui.advance(31.0);
-    ui.frames(e, 1);
-    const Expected<Scene> copy = read_scene_file(dir / "recovery.json", SceneReadOptions{false});
-    ASSERT_TRUE(copy) << copy.error().describe();
-    EXPECT_EQ(*copy, e.document().scene());
+    ui.frames(*e, 1);
+    // The editor's own copy, offered to another editor only once this one is gone.
+    Autosave other(dir.path());
+    EXPECT_FALSE(other.find_recovery()) << "a live editor's copy";
+    const Scene scene = e->document().scene();
+    e.reset(); // ends like a killed editor: no clean quit, the copy stays
+    const auto copy = other.find_recovery();
+    ASSERT_TRUE(copy && *copy);
+    EXPECT_EQ((*copy)->scene, scene);
 }
 
 TEST_F(EditorTest, ResizingRelayoutsAndKeepsTheCurveFramedUntilTheUserMovesTheView) {
@@ -433,27 +440,43 @@ TEST_F(EditorTest, PlotSeriesFollowTheSceneTheyCameFrom) {
         EXPECT_DOUBLE_EQ(q.y, 1.0);
 }
 
-// Degenerate scenes: every number the plots show stays finite.
+// Degenerate scenes: every number the plots show stays finite. The coincident points are made
+// on purpose (clicking an existing point only selects it, so clicks alone never make them) and
+// the test checks they are there before it plays them.
 TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
     Editor e(test::test_options(dir.path()));
     ui.frames(e, 2);
-    const glm::dvec2 p = canvas_at(e, 0.5, 0.5);
-    for (int k = 0; k < 3; ++k) {
-        ui.click(e, p); // a point, then clicks on it again (coincident points would follow)
+    const glm::dvec2 at(12.5, -3.0);
+    for (CurveKind kind :
+         {CurveKind::linear, CurveKind::catmull_rom, CurveKind::hermite, CurveKind::bezier}) {
+        SCOPED_TRACE(std::string(to_string(kind)));
+        CurveSpec coincident;
+        coincident.kind = kind;
+        coincident.points.assign(kind == CurveKind::bezier ? 4 : 3, at);
+        coincident.tangents.assign(coincident.points.size(), glm::dvec2(0.0));
+        ASSERT_TRUE(e.document().apply("coincident", SetCurve{coincident}));
         ui.frames(e, 1);
+        const auto& pts = e.document().scene().curve.points;
+        ASSERT_GE(pts.size(), 3u);
+        for (const glm::dvec2& q : pts)
+            ASSERT_EQ(q, at) << "the points are not coincident";
+        ASSERT_NE(e.motion(), nullptr) << "coincident points are a valid (zero-length) motion";
+        EXPECT_GE(e.motion()->curve().segment_count(), 1);
+        if (!e.playback().playing()) ui.tap(e, test::key_space);
+        ui.advance(0.7);
+        ui.frames(e, 3);
+        auto finite = [](const std::vector<glm::dvec2>& series) {
+            for (const glm::dvec2& q : series)
+                if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
+            return true;
+        };
+        EXPECT_FALSE(e.plot_data().measured_velocity.empty());
+        EXPECT_TRUE(finite(e.plot_data().profile_velocity));
+        EXPECT_TRUE(finite(e.plot_data().measured_velocity));
+        EXPECT_TRUE(finite(e.live_velocity()));
+        // The ball sits on the single point: a zero-length path does not move it.
+        EXPECT_EQ(e.ball_position(), at);
     }
-    ui.tap(e, test::key_space);
-    ui.advance(0.7);
-    ui.frames(e, 3);
-    auto finite = [](const std::vector<glm::dvec2>& s) {
-        for (const glm::dvec2& q : s)
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) return false;
-        return true;
-    };
-    EXPECT_TRUE(finite(e.plot_data().profile_velocity));
-    EXPECT_TRUE(finite(e.plot_data().measured_velocity));
-    EXPECT_TRUE(finite(e.live_velocity()));
-    EXPECT_TRUE(std::isfinite(e.ball_position().x) && std::isfinite(e.ball_position().y));
 }
 
 } // namespace
@@ -462,26 +485,31 @@ TEST_F(EditorTest, DegenerateCurvesKeepThePlotsFinite) {
 namespace mp {
 namespace {
 
-TEST_F(EditorTest, AFileSystemErrorBecomesAStatusMessageNotAnExit) {
-    // A working directory deleted under the editor makes std::filesystem::absolute() throw;
-    // autosave asks it for the absolute path of a scene given by a relative path.
+TEST_F(EditorTest, ADeletedWorkingDirectoryNeitherEndsTheEditorNorStopsAutosave) {
+    // A working directory deleted under the editor makes std::filesystem::absolute() throw. The
+    // scene's path is resolved once at open (io/file_io.hpp absolute_path), so autosave of a
+    // scene named by a relative path keeps working, and nothing leaves the frame as an exception.
     const std::filesystem::path home = std::filesystem::current_path();
     const std::filesystem::path gone = dir / "gone";
     std::filesystem::create_directories(gone);
+    std::filesystem::current_path(gone);
     EditorOptions o = test::test_options(dir / "state", "relative.json");
     o.autosave_interval = 0.5;
     Editor e(o);
-    std::filesystem::current_path(gone);
+    ui.frames(e, 2); // opens the scene (resolving its path) in the first frame
     std::filesystem::remove(gone);
-    ui.frames(e, 2);
     ui.click(e, canvas_at(e, 0.3, 0.5)); // dirty
     ui.advance(1.0);                     // past the autosave interval: it runs this frame
     ui.frames(e, 2);
     std::filesystem::current_path(home);
-    EXPECT_EQ(e.status().message().severity, Severity::error) << e.status().message().text;
-    EXPECT_NE(e.status().message().text.find("Autosave failed"), std::string::npos)
-        << e.status().message().text;
+    EXPECT_NE(e.status().message().severity, Severity::error) << e.status().message().text;
+    EXPECT_EQ(e.document().path(), gone / "relative.json") << "resolved while it existed";
     EXPECT_EQ(e.document().scene().curve.points.size(), 1u) << "the scene is kept";
+    bool copy_written = false;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "state", ec))
+        copy_written = copy_written || entry.path().extension() == ".json";
+    EXPECT_TRUE(copy_written) << "autosave wrote its recovery copy";
     ui.frames(e, 1); // and the editor goes on
 }
 
