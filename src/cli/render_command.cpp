@@ -325,14 +325,13 @@ int render_one(const Scene& scene, const Options& o, std::ostream& err) {
 
 int render_sequence(const Scene& scene, const Options& o, std::ostream& err) {
     const double duration = scene.motion.duration();
-    const double last_frame = std::floor(duration * *o.fps);
-    if (!(last_frame + 1.0 <= static_cast<double>(max_frames))) {
+    if (!(std::floor(duration * *o.fps) + 1.0 <= static_cast<double>(max_frames))) {
         err << "motionpath render: duration " << duration << " s x " << *o.fps
             << " fps is more than " << max_frames << " frames\n";
         return exit_bad_input;
     }
     // Frames 0 .. floor(duration F), frame n at n / F seconds (a 24 fps timeline's frames).
-    const long frames = static_cast<long>(last_frame) + 1;
+    const long frames = last_frame_of(duration, *o.fps) + 1;
     int digits = 4;
     for (long n = frames - 1; n >= 10000; n /= 10)
         ++digits;
@@ -405,8 +404,7 @@ int render_video(const Scene& scene, const Options& o, std::ostream& err) {
             << max_frames << " frames\n";
         return exit_bad_input;
     }
-    const long last = std::abs(exact - std::round(exact)) <= 1e-9 ? std::lround(exact)
-                                                                   : static_cast<long>(exact);
+    const long last = last_frame_of(d, fps);
     auto video = VideoWriter::open(*o.out, *video_format_for(*o.out), o.width, o.height, fps);
     if (!video) {
         err << "motionpath render: " << video.error().describe() << "\n";
@@ -420,7 +418,7 @@ int render_video(const Scene& scene, const Options& o, std::ostream& err) {
     }
     std::vector<std::uint8_t> rgba;
     for (long n = 0; n <= last; ++n) {
-        renderer->render(std::min(1.0, static_cast<double>(n) / fps / d), rgba);
+        renderer->render(std::min(1.0, frame_time(n, fps) / d), rgba);
         if (Status s = (*video)->write_frame(rgba); !s) {
             err << "motionpath render: " << s.error().describe() << "\n";
             return exit_bad_input;

@@ -175,7 +175,7 @@ void write_frame_csv(const Motion& motion, double fps, std::ostream& out) {
     CsvWriter csv(out);
     csv.line("frame,seconds,t,s,u,x,y,v");
     const double d = motion.duration();
-    const auto last = static_cast<long>(std::floor(d * fps));
+    const long last = last_frame_of(d, fps);
     for (long n = 0; n <= last; ++n) {
         const double seconds = frame_time(n, fps);
         const MotionSample m = motion.at(std::min(seconds / d, 1.0));

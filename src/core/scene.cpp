@@ -135,9 +135,19 @@ void MotionSpec::set_duration(double seconds) {
     keys.back().time = seconds; // exactly, whatever the product rounds to
 }
 
+long last_frame_of(double duration, double fps) {
+    if (!(duration > 0.0) || !(fps > 0.0) || !std::isfinite(duration * fps)) return 0;
+    auto n = static_cast<long>(std::floor(duration * fps));
+    // The product rounds once; the frame times decide, one step either way at most.
+    if (frame_time(n + 1, fps) <= duration)
+        ++n;
+    else if (n > 0 && frame_time(n, fps) > duration)
+        --n;
+    return n;
+}
+
 long MotionSpec::last_frame() const {
-    const double frames = std::floor(duration() * fps);
-    return frames > 0.0 ? static_cast<long>(frames) : 0L;
+    return last_frame_of(duration(), fps);
 }
 
 Status check_curve_complete(const CurveSpec& curve) {

@@ -62,7 +62,7 @@ struct MotionSpec {
     // (the editor's duration field). With fewer than 2 keys or a duration <= 0, the keys become
     // (0, place 0) and (seconds, place 1).
     void set_duration(double seconds);
-    // Frame count minus one: floor(duration * fps), computed from the product, never accumulated.
+    // Frame count minus one: last_frame_of(duration(), fps).
     long last_frame() const;
     bool operator==(const MotionSpec&) const = default;
 };
@@ -71,6 +71,11 @@ struct MotionSpec {
 inline double frame_time(long n, double fps) {
     return static_cast<double>(n) / fps;
 }
+// The last frame of a motion of `duration` seconds: the largest n with frame_time(n, fps) <=
+// duration, i.e. floor(duration fps) as the frames themselves compute it, so 0.7 s at 30 fps
+// (20.999999999999996 as a product of doubles) has its frame 21 at 21 / 30 = 0.7 s. 0 when either
+// is not positive. The one frame rule of sample --fps, render --out-dir, videos and exports.
+long last_frame_of(double duration, double fps);
 
 struct Scene {
     CurveSpec curve;

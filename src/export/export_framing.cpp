@@ -20,9 +20,7 @@ ExportStyle renderer_style() {
 }
 
 long ExportFraming::last_frame() const {
-    const double frames = duration * fps;
-    const double nearest = std::round(frames);
-    return static_cast<long>(std::abs(frames - nearest) <= 1e-9 ? nearest : std::floor(frames));
+    return last_frame_of(duration, fps);
 }
 
 ExportFraming frame_export(const Scene& scene, const Motion& motion, int width, int height,

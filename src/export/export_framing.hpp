@@ -30,7 +30,7 @@ struct ExportFraming {
     double fps = 60.0;
     double duration = 1.0; // seconds
 
-    // floor(duration fps); a product within 1e-9 of a whole number counts as that number, so
+    // last_frame_of(duration, fps) (core/scene.hpp): the frame rule of render and sample, so
     // 0.7 s at 30 fps (20.999999999999996 in doubles) has its frame 21.
     long last_frame() const;
     double frame_seconds(long n) const { return static_cast<double>(n) / fps; }

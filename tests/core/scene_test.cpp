@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include <cmath>
 #include <limits>
 #include <string>
@@ -129,6 +131,33 @@ TEST(Scene, DegenerateCurvesValidateButAreNotComplete) {
     EXPECT_EQ(check_curve_complete(scene.curve).error().field, "/curve/points");
     scene.curve.points.push_back({7, 3});
     EXPECT_TRUE(check_curve_complete(scene.curve));
+}
+
+} // namespace
+} // namespace mp
+
+namespace mp {
+namespace {
+
+// The one frame rule: every frame whose time n / fps is within the duration, and no other.
+TEST(FrameRule, LastFrameIsTheLastFrameTimeWithinTheDuration) {
+    EXPECT_EQ(last_frame_of(4.0, 24.0), 96);
+    EXPECT_EQ(last_frame_of(0.7, 30.0), 21) << "0.7 x 30 = 20.999999999999996 in doubles";
+    EXPECT_EQ(last_frame_of(2.3, 10.0), 23) << "2.3 x 10 = 22.999999999999996 in doubles";
+    EXPECT_EQ(last_frame_of(1.0 / 24.0 - 1e-12, 24.0), 0);
+    EXPECT_EQ(last_frame_of(0.0, 24.0), 0);
+    EXPECT_EQ(last_frame_of(3.0, 0.0), 0);
+    std::uint64_t state = 12345;
+    auto next = [&state] {
+        state = state * 6364136223846793005ull + 1442695040888963407ull;
+        return static_cast<double>(state >> 11) / 9007199254740992.0;
+    };
+    for (int i = 0; i < 20000; ++i) {
+        const double d = 1e-3 + 50.0 * next(), fps = 1.0 + 119.0 * next();
+        const long n = last_frame_of(d, fps);
+        ASSERT_LE(frame_time(n, fps), d) << d << " s at " << fps;
+        ASSERT_GT(frame_time(n + 1, fps), d) << d << " s at " << fps;
+    }
 }
 
 } // namespace
