@@ -35,7 +35,21 @@ Status DerivedData::rebuild(const Scene& scene, const SceneChange& change) {
         return Status::ok();
     }
     // A point run and/or the timing: the curve keeps its segment count.
-    if (change.motion) m_motion->update_timing(scene);
+    if (change.motion) {
+        // One key or one span: only its neighbours are re-solved (the same result, bitwise,
+        // tests/ui/key_edits_test.cpp). The fps is kept by those, so they need the same fps.
+        const bool same_fps = scene.motion.fps == m_motion->fps();
+        const int keys = static_cast<int>(scene.motion.keys.size());
+        const int spans = static_cast<int>(scene.motion.spans.size());
+        if (same_fps && change.key >= 0 && change.span < 0 && change.key < keys &&
+            keys == m_motion->timing().key_count())
+            m_motion->update_key(scene, change.key);
+        else if (same_fps && change.span >= 0 && change.key < 0 && change.span < spans &&
+                 spans == m_motion->timing().span_count())
+            m_motion->update_span(scene, change.span);
+        else
+            m_motion->update_timing(scene);
+    }
     if (!change.points.empty()) {
         const SegmentRange range = segments_touched_by_points(scene.curve, change.points);
         m_motion->update_segments(scene, range);

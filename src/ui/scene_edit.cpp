@@ -52,6 +52,15 @@ void SceneChange::merge(const SceneChange& other) {
         points = {std::min(points.first, other.points.first),
                   std::max(points.last, other.points.last)};
     curve = curve || other.curve;
+    if (other.motion) {
+        if (!motion) {
+            key = other.key;
+            span = other.span;
+        } else if (key != other.key || span != other.span) {
+            key = -1; // two different keys or spans, or a key and a span: rebuild the timing
+            span = -1;
+        }
+    }
     motion = motion || other.motion;
 }
 
@@ -192,6 +201,12 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 scene.motion = e.motion;
                 return SceneChange{{}, false, true};
             },
+            [&](const AddKey& e) { return apply_key_edit(scene, e); },
+            [&](const RetimeKey& e) { return apply_key_edit(scene, e); },
+            [&](const MoveKeyPlace& e) { return apply_key_edit(scene, e); },
+            [&](const SetKeySmooth& e) { return apply_key_edit(scene, e); },
+            [&](const DeleteKey& e) { return apply_key_edit(scene, e); },
+            [&](const SetSpan& e) { return apply_key_edit(scene, e); },
         },
         edit);
 }

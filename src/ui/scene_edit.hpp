@@ -6,6 +6,8 @@
 // The curve maths behind them is core/curve_edit.hpp; these only add the bookkeeping.
 #pragma once
 
+#include "key_edits.hpp"
+
 #include "core/curve_edit.hpp"
 #include "core/expected.hpp"
 #include "core/scene.hpp"
@@ -69,7 +71,8 @@ struct SetMotion {
 
 using SceneEdit =
     std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
-                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion>;
+                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion, AddKey,
+                 RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed
@@ -80,6 +83,11 @@ struct SceneChange {
     PointRange points;
     bool curve = false;  // anything else about the curve changed: rebuild it whole
     bool motion = false; // the MotionSpec changed
+    // With `motion`: when only one key (time, place, smooth) or only one span's profile changed,
+    // its index (the model then re-solves its neighbours only, Motion::update_key/update_span);
+    // -1 when more or anything else of the motion changed (the timing is rebuilt).
+    int key = -1;
+    int span = -1;
     bool any() const { return curve || motion || !points.empty(); }
     // The union of two changes (point runs merge into the run that covers both).
     void merge(const SceneChange& other);
