@@ -275,6 +275,12 @@ void Editor::run_action(EditorAction action) {
         break;
     }
     case A::delete_point:
+        if (m_timeline.selected_key() >= 0) { // Delete with a key selected deletes the key
+            const StatusMessage m = m_timeline.delete_selected_key(m_doc);
+            if (m.severity == Severity::info) on_edit_committed();
+            say(m);
+            break;
+        }
         if (auto m = m_tools.delete_selected(m_doc)) {
             if (m->severity == Severity::info) on_edit_committed();
             say(std::move(*m));
@@ -392,8 +398,11 @@ void Editor::frame(double now) {
     for (EditorAction a : actions)
         guarded("That command", [&] { run_action(a); });
     m_model.rebuild();
+    if (keys_free) key_shortcuts(); // after the rebuild: K keys the motion as it is now
+    m_model.rebuild();
     if (m_fit_pending) fit_view();
     m_model.advance(m_now);
+    draw_timeline_window();
     draw_right_panel();
 
     m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
@@ -405,7 +414,8 @@ void Editor::frame(double now) {
 
     // A continuous edit is closed by the widget or gesture that opened it; should one be missed
     // (a widget that vanished while held), close it here so undo is never blocked.
-    if (m_doc.editing() && !ImGui::IsAnyItemActive() && !m_tools.dragging()) {
+    if (m_doc.editing() && !ImGui::IsAnyItemActive() && !m_tools.dragging() &&
+        !m_timeline.dragging()) {
         if (m_doc.end_edit()) on_edit_committed();
     }
 
@@ -433,8 +443,13 @@ void Editor::layout(float menu_height) {
         m_right_width *= f;
     }
     const float body_h = std::max(1.0f, h - m_menu_height - m_status_height);
+    // The timeline takes a strip under the canvas (at most a third of its column).
+    const float timeline_h = std::min(fs * 3.6f, body_h / 3.0f);
     m_canvas_min = {m_left_width, m_menu_height};
-    m_canvas_size = {std::max(1.0f, w - m_left_width - m_right_width), body_h};
+    m_canvas_size = {std::max(1.0f, w - m_left_width - m_right_width),
+                     std::max(1.0f, body_h - timeline_h)};
+    m_timeline_min = {m_left_width, m_menu_height + m_canvas_size.y};
+    m_timeline_size = {m_canvas_size.x, timeline_h};
     m_plot_min = {w - m_right_width, m_menu_height};
     m_plot_size = {m_right_width, body_h};
 
@@ -472,7 +487,7 @@ void section_header(const char* title) {
 
 void Editor::draw_left_panel() {
     ImGui::SetNextWindowPos(ImVec2(0.0f, m_menu_height));
-    ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_canvas_size.y)));
+    ImGui::SetNextWindowSize(ImVec2(m_left_width, static_cast<float>(m_plot_size.y)));
     ImGui::Begin("##controls", nullptr, fixed_window | ImGuiWindowFlags_NoTitleBar);
     PanelContext ctx{m_doc.scene(), m_model.status(),
                      m_tools,       m_model.playback(),
@@ -548,10 +563,14 @@ void Editor::draw_canvas_window() {
 
     // The curve for inserting on it only when it was built from the scene as it is now.
     const Curve* curve = motion() != nullptr && m_model.up_to_date() ? &motion()->curve() : nullptr;
-    CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
-    if (r.message) say(std::move(*r.message));
-    if (r.edit_committed) on_edit_committed();
-    if (r.view_changed) m_view_is_fit = false;
+    // A key's diamond takes the press before the tools do (it sits above the path, off its points).
+    if (!key_diamond_gesture(in.mouse, hovered)) {
+        if (in.left_pressed) m_timeline.clear_key();
+        CanvasTools::Result r = m_tools.update(m_doc, m_view, in, curve);
+        if (r.message) say(std::move(*r.message));
+        if (r.edit_committed) on_edit_committed();
+        if (r.view_changed) m_view_is_fit = false;
+    }
 
     // Overlays: the pointer's scene position, zoom, and a hint on an empty board.
     ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -583,6 +602,7 @@ void Editor::draw_canvas_window() {
         ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
     }
     if (m_tools.dragging()) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+    draw_key_diamonds();
     ImGui::End();
 }
 

@@ -18,6 +18,7 @@
 #include "panels.hpp"
 #include "playback.hpp"
 #include "status_bar.hpp"
+#include "timeline.hpp"
 #include "unsaved_changes.hpp"
 #include "velocity_plot.hpp"
 
@@ -98,6 +99,10 @@ public:
     glm::dvec2 canvas_size() const { return m_canvas_size; }
     glm::dvec2 plot_origin() const { return m_plot_min; }
     glm::dvec2 plot_size() const { return m_plot_size; }
+    // The timeline under the canvas (timeline_view.hpp) and its key selection.
+    glm::dvec2 timeline_origin() const { return m_timeline_min; }
+    glm::dvec2 timeline_size() const { return m_timeline_size; }
+    const KeyTimeline& timeline() const { return m_timeline; }
     // Where a scene point is in logical window pixels.
     glm::dvec2 scene_to_window(glm::dvec2 scene) const;
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
@@ -125,6 +130,12 @@ private:
     void draw_left_panel();
     void draw_canvas_window();
     void draw_right_panel();
+    // K, the frame steps and Delete with a key selected; the timeline; key diamonds on the canvas.
+    void key_shortcuts();
+    void draw_timeline_window();
+    // A press on a key's diamond starts sliding its place; true when the canvas input is taken.
+    bool key_diamond_gesture(glm::dvec2 mouse_px, bool hovered);
+    void draw_key_diamonds();
     void draw_modals();
     void say(StatusMessage m) { m_model.status().set(std::move(m), m_now); }
     // Runs `f`; an exception from it (std::filesystem errors: a deleted working directory, a
@@ -156,6 +167,8 @@ private:
     // Layout (logical pixels).
     glm::dvec2 m_canvas_min{0.0}, m_canvas_size{0.0};
     glm::dvec2 m_plot_min{0.0}, m_plot_size{0.0};
+    glm::dvec2 m_timeline_min{0.0}, m_timeline_size{0.0};
+    KeyTimeline m_timeline;
     float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
     double m_fb_scale = 1.0;
 

@@ -37,6 +37,14 @@ void Playback::rewind(double now) {
     m_at_end = false;
 }
 
+void Playback::pause_at(double seconds, double now) {
+    if (!std::isfinite(seconds)) return;
+    m_playing = false;
+    m_anchor_time = std::max(0.0, seconds);
+    m_anchor_wall = now;
+    m_at_end = false;
+}
+
 double Playback::set_speed(double speed, double now) {
     if (!std::isfinite(speed)) return m_speed;
     m_anchor_time = time(now);

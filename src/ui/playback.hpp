@@ -21,6 +21,9 @@ public:
     void toggle(double now);
     // Back to t = 0; keeps playing if it was.
     void rewind(double now);
+    // Pauses with the motion at `seconds` (the timeline's scrubbing and frame steps); non-finite
+    // values are ignored.
+    void pause_at(double seconds, double now);
     // Speed is clamped to [min_speed, max_speed]; non-finite values are ignored. Returns the value
     // kept.
     double set_speed(double speed, double now);
