@@ -496,6 +496,9 @@ void Editor::draw_left_panel() {
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
+    m_timeline.keep_valid(m_doc.scene().motion);
+    ctx.selected_span = m_timeline.selected_span();
+    ctx.selected_key = m_timeline.selected_key();
     draw_motion_panel(ctx);
     section_header("PLAYBACK");
     draw_playback_panel(ctx, m_model.shown_time());

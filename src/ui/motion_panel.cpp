@@ -6,6 +6,10 @@
 
 #include <imgui.h>
 
+#include "core/format_number.hpp"
+
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace mp {
@@ -22,8 +26,14 @@ const char* profile_label(ProfileKind k) {
         return "Sine - constant - sine";
     case ProfileKind::trapezoid:
         return "Trapezoid velocity";
-    default: // the keyed-timing profiles are set in the scene file; this panel edits the paper's
-        return "Other (set in the file)";
+    case ProfileKind::hold:
+        return "Hold (stay, then jump)";
+    case ProfileKind::cubic_bezier:
+        return "Cubic Bezier (CSS)";
+    case ProfileKind::min_jerk:
+        return "Minimum jerk";
+    case ProfileKind::preset:
+        return "Preset (named ease)";
     }
     return "";
 }
@@ -42,10 +52,36 @@ const char* profile_tooltip(ProfileKind k) {
     case ProfileKind::trapezoid:
         return "Eq. 13-17: velocity ramps up until t1, stays at v until t2, ramps down. The area "
                "is 1, so two of t1, t2, v fix the third.";
-    default:
-        return "A keyed-timing profile (hold, cubic-bezier, min-jerk, preset) from the scene file.";
+    case ProfileKind::hold:
+        return "The ball stays at the span's first key and is at the next key only at its time.";
+    case ProfileKind::cubic_bezier:
+        return "CSS cubic-bezier(x1, y1, x2, y2), solved exactly: x1, x2 in [0, 1]; y may leave "
+               "[0, 1] to overshoot (clamped to the path's ends).";
+    case ProfileKind::min_jerk:
+        return "10 t^3 - 15 t^4 + 6 t^5: rest to rest with the least jerk (Flash and Hogan).";
+    case ProfileKind::preset:
+        return "A named ease: CSS ease, ease-in, ease-out, ease-in-out, and Penner's in/out/in-out "
+               "of quad, cubic, quart, quint, sine, expo, circ, back, elastic, bounce.";
     }
     return "";
+}
+
+// The selected span as the one span of a MotionSpec, so the paper's clamping edits
+// (motion_edits.hpp, which edit spans.front()) apply to it unchanged.
+MotionSpec span_spec(const PanelContext& ctx) {
+    MotionSpec one;
+    one.spans = {ctx.scene.motion.spans[static_cast<std::size_t>(ctx.selected_span)]};
+    return one;
+}
+const TimingFunction& selected(const PanelContext& ctx) {
+    return ctx.scene.motion.spans[static_cast<std::size_t>(ctx.selected_span)];
+}
+
+// A clamped/refused edit of the selected span from a continuous widget, as a live edit.
+void apply_span(PanelContext& ctx, const char* label, const MotionEdit& e) {
+    if (e.message) ctx.say(*e.message);
+    if (!e.accepted || e.motion.spans.front() == selected(ctx)) return;
+    ctx.live(label, SetSpan{ctx.selected_span, e.motion.spans.front()}, ImGui::IsItemActive());
 }
 
 // Returns a clamped/refused edit from a continuous widget (slider, drag) as a live edit; `label`
@@ -71,7 +107,7 @@ bool labelled_slider(const char* label, const char* id, double* value, double lo
 }
 
 void trapezoid_controls(PanelContext& ctx) {
-    const MotionSpec& m = ctx.scene.motion;
+    const MotionSpec m = span_spec(ctx);
     const TrapezoidParameter derived = m.spans.front().derived;
 
     ImGui::AlignTextToFramePadding();
@@ -82,7 +118,7 @@ void trapezoid_controls(PanelContext& ctx) {
         const std::string name(to_string(p));
         if (ImGui::RadioButton(name.c_str(), derived == p) && derived != p) {
             const MotionSpec next = set_trapezoid_derived(m, p);
-            ctx.apply("Derive " + name, SetMotion{next});
+            ctx.apply("Derive " + name, SetSpan{ctx.selected_span, next.spans.front()});
             ctx.say(info_message("Trapezoid: " + name + " is now derived from the other two"));
         }
         tooltip("Which of t1, t2, v is computed from the other two by eq. 15-17 (the constraint "
@@ -90,7 +126,7 @@ void trapezoid_controls(PanelContext& ctx) {
         if (p != TrapezoidParameter::v) ImGui::SameLine();
     }
 
-    const TrapezoidProfile& tp = ctx.scene.motion.spans.front().trapezoid;
+    const TrapezoidProfile tp = m.spans.front().trapezoid;
     const struct {
         TrapezoidParameter p;
         const char* label;
@@ -116,51 +152,213 @@ void trapezoid_controls(PanelContext& ctx) {
             continue;
         }
         const bool changed = labelled_slider(r.label, r.id, &value, r.lo, r.hi, "%.3f");
-        if (changed) apply_motion(ctx, r.label, edit_trapezoid(ctx.scene.motion, r.p, value));
+        if (changed) apply_span(ctx, r.label, edit_trapezoid(m, r.p, value));
         ctx.end_if_released(r.label);
         tooltip(r.tip);
     }
+}
+
+void cubic_bezier_controls(PanelContext& ctx) {
+    const CubicBezierProfile b = selected(ctx).cubic_bezier;
+    const struct {
+        const char* label;
+        const char* id;
+        double value, lo, hi;
+        const char* tip;
+    } rows[] = {
+        {"x1", "##bx1", b.x1, 0.0, 1.0, "First handle's time (CSS: within [0, 1])."},
+        {"y1", "##by1", b.y1, -1.0, 2.0, "First handle's progress (may overshoot)."},
+        {"x2", "##bx2", b.x2, 0.0, 1.0, "Second handle's time (CSS: within [0, 1])."},
+        {"y2", "##by2", b.y2, -1.0, 2.0, "Second handle's progress (may overshoot)."},
+    };
+    for (int i = 0; i < 4; ++i) {
+        double value = rows[i].value;
+        const bool changed =
+            labelled_slider(rows[i].label, rows[i].id, &value, rows[i].lo, rows[i].hi, "%.3f");
+        if (changed && std::isfinite(value)) {
+            TimingFunction next = selected(ctx);
+            double* fields[] = {&next.cubic_bezier.x1, &next.cubic_bezier.y1, &next.cubic_bezier.x2,
+                                &next.cubic_bezier.y2};
+            // x1, x2 outside [0, 1] would make x(theta) non-monotone: clamped (CSS does too).
+            *fields[i] = i % 2 == 0 ? std::clamp(value, 0.0, 1.0) : std::clamp(value, -10.0, 10.0);
+            if (next != selected(ctx))
+                ctx.live(rows[i].label, SetSpan{ctx.selected_span, next}, ImGui::IsItemActive());
+        }
+        ctx.end_if_released(rows[i].label);
+        tooltip(rows[i].tip);
+    }
+}
+
+// The selected key: its frame (typed, clamped between its neighbours), place, smooth toggle and
+// the speeds on both sides.
+void key_controls(PanelContext& ctx) {
+    const MotionSpec& m = ctx.scene.motion;
+    const int ki = ctx.selected_key;
+    if (ki < 0 || ki >= static_cast<int>(m.keys.size())) {
+        ImGui::TextDisabled("No key selected: click a key on the timeline; K adds one");
+        return;
+    }
+    const Key& k = m.keys[static_cast<std::size_t>(ki)];
+    const std::string title = "Key " + std::to_string(ki) + ": " + frame_label(k.time, m.fps);
+    ImGui::TextUnformatted(title.c_str());
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Frame");
+    ImGui::SameLine(label_width());
+    ImGui::SetNextItemWidth(-1.0f);
+    int frame = static_cast<int>(nearest_frame(k.time, m.fps));
+    ImGui::BeginDisabled(ki == 0);
+    if (ImGui::InputInt("##keyframe", &frame, 1, 10, ImGuiInputTextFlags_EnterReturnsTrue)) {
+        const RetimeGesture g = retime_to_frame(m, ki, frame);
+        if (g.message) ctx.say(*g.message);
+        if (g.edit) ctx.apply("Retime key " + std::to_string(ki), *g.edit);
+    }
+    ImGui::EndDisabled();
+    tooltip("The key's frame (seconds = frame / fps; the file keeps seconds). Clamped between the "
+            "neighbouring keys; the first key stays at frame 0.");
+
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Place");
+    ImGui::SameLine(label_width());
+    const std::string place = k.place.point
+                                  ? "control point " + std::to_string(*k.place.point)
+                                  : format_readable(k.place.fraction * 100.0, 4) + " % of the path";
+    ImGui::TextUnformatted(place.c_str());
+    tooltip("Drag the key's diamond on the canvas to move it; near a control point it snaps and "
+            "then follows that point.");
+
+    bool smooth = k.smooth;
+    if (ImGui::Checkbox("Smooth (same speed both sides)", &smooth))
+        ctx.apply(std::string(smooth ? "Smooth" : "Unsmooth") + " key " + std::to_string(ki),
+                  SetKeySmooth{ki, smooth});
+    tooltip("The core matches the speeds using what the neighbouring spans leave free "
+            "(cubic-bezier handle slopes); rest-to-rest neighbours make it a stop.");
+
+    if (ctx.motion != nullptr && ki < ctx.motion->timing().key_count()) {
+        const KeySpeeds sp = ctx.motion->timing().speeds(ki);
+        const double len = ctx.motion->length();
+        const std::string speeds = "Speed " + format_readable(sp.before * len, 4) + " | " +
+                                   format_readable(sp.after * len, 4) + " units/s";
+        if (sp.jump)
+            ImGui::TextColored(theme::warning_text, "%s (jump)", speeds.c_str());
+        else
+            ImGui::TextUnformatted(speeds.c_str());
+        if (k.smooth) {
+            const std::string c(to_string(sp.continuity));
+            ImGui::TextColored(sp.continuity == KeyContinuity::impossible ? theme::warning_text
+                                                                          : theme::dim_text,
+                               "%s", c.c_str());
+        }
+    }
+    if (ki > 0 && ki + 1 < static_cast<int>(m.keys.size()))
+        ImGui::TextDisabled("Delete removes this key");
+    ImGui::Spacing();
+}
+
+// Frames per second: the common rates, or any positive number typed.
+void fps_control(PanelContext& ctx) {
+    const MotionSpec& m = ctx.scene.motion;
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("fps");
+    ImGui::SameLine(label_width());
+    ImGui::SetNextItemWidth(-1.0f);
+    const std::string current = format_readable(m.fps, 6);
+    if (ImGui::BeginCombo("##fps", current.c_str())) {
+        for (double f : {12.0, 24.0, 25.0, 30.0, 48.0, 50.0, 60.0}) {
+            const std::string name = format_readable(f, 6);
+            if (ImGui::Selectable(name.c_str(), f == m.fps) && f != m.fps) {
+                MotionSpec next = m;
+                next.fps = f;
+                ctx.apply("fps " + name, SetMotion{next});
+                ctx.say(info_message("Frames at " + name + " fps (key times keep their seconds)"));
+            }
+        }
+        ImGui::EndCombo();
+    }
+    tooltip("Frame n is at n / fps seconds. Keys keep their times in seconds when this changes.");
 }
 
 } // namespace
 
 void draw_motion_panel(PanelContext& ctx) {
     const MotionSpec& m = ctx.scene.motion;
+    if (m.spans.empty()) return;
+    ctx.selected_span = std::clamp(ctx.selected_span, 0, static_cast<int>(m.spans.size()) - 1);
+    key_controls(ctx);
 
+    const int si = ctx.selected_span;
+    const Key& from = m.keys[static_cast<std::size_t>(si)];
+    const Key& to = m.keys[static_cast<std::size_t>(si) + 1];
+    ImGui::AlignTextToFramePadding();
+    const std::string span_title = "Span " + std::to_string(si) + ": frames " +
+                                   std::to_string(nearest_frame(from.time, m.fps)) + " - " +
+                                   std::to_string(nearest_frame(to.time, m.fps));
+    ImGui::TextUnformatted(span_title.c_str());
+    tooltip("The span between two keys; click a span on the timeline to edit another.");
+
+    const TimingFunction& span = selected(ctx);
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Profile");
     ImGui::SameLine(label_width());
     ImGui::SetNextItemWidth(-1.0f);
-    if (ImGui::BeginCombo("##profile", profile_label(m.spans.front().kind))) {
+    if (ImGui::BeginCombo("##profile", profile_label(span.kind))) {
         for (ProfileKind k : {ProfileKind::linear, ProfileKind::sine, ProfileKind::sine_constant,
-                              ProfileKind::trapezoid}) {
-            if (ImGui::Selectable(profile_label(k), m.spans.front().kind == k) && m.spans.front().kind != k) {
-                MotionSpec next = m;
-                next.spans.front().kind = k;
-                ctx.apply(std::string("Profile: ") + profile_label(k), SetMotion{next});
-                ctx.say(info_message(std::string("Motion profile: ") + profile_label(k)));
+                              ProfileKind::trapezoid, ProfileKind::hold, ProfileKind::cubic_bezier,
+                              ProfileKind::min_jerk, ProfileKind::preset}) {
+            if (ImGui::Selectable(profile_label(k), span.kind == k) && span.kind != k) {
+                TimingFunction next = span;
+                next.kind = k;
+                ctx.apply(std::string("Span ") + std::to_string(si) + ": " + profile_label(k),
+                          SetSpan{si, next});
+                ctx.say(
+                    info_message("Span " + std::to_string(si) + " profile: " + profile_label(k)));
             }
             tooltip(profile_tooltip(k));
         }
         ImGui::EndCombo();
     }
-    tooltip(profile_tooltip(m.spans.front().kind));
+    tooltip(profile_tooltip(span.kind));
 
-    const MotionSpec& now = ctx.scene.motion;
-    if (now.spans.front().kind == ProfileKind::sine_constant) {
+    const TimingFunction now = selected(ctx);
+    if (now.kind == ProfileKind::sine_constant) {
         for (bool k1 : {true, false}) {
-            double value = k1 ? now.spans.front().sine_constant.k1 : now.spans.front().sine_constant.k2;
+            double value = k1 ? now.sine_constant.k1 : now.sine_constant.k2;
             const char* name = k1 ? "k1" : "k2";
             const bool changed =
                 labelled_slider(name, k1 ? "##k1" : "##k2", &value, 0.0, 1.0, "%.3f");
-            if (changed) apply_motion(ctx, name, edit_sine_constant(ctx.scene.motion, k1, value));
+            if (changed) apply_span(ctx, name, edit_sine_constant(span_spec(ctx), k1, value));
             ctx.end_if_released(name);
             tooltip(k1 ? "End of the sine ease-in (normalized time); 0 <= k1 <= k2."
                        : "Start of the sine ease-out (normalized time); k1 <= k2 <= 1.");
         }
-    } else if (now.spans.front().kind == ProfileKind::trapezoid) {
+    } else if (now.kind == ProfileKind::trapezoid) {
         trapezoid_controls(ctx);
+    } else if (now.kind == ProfileKind::cubic_bezier) {
+        cubic_bezier_controls(ctx);
+    } else if (now.kind == ProfileKind::preset) {
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted("Preset");
+        ImGui::SameLine(label_width());
+        ImGui::SetNextItemWidth(-1.0f);
+        const std::string current(to_string(now.preset));
+        if (ImGui::BeginCombo("##preset", current.c_str())) {
+            for (int i = 0; i < preset_count; ++i) {
+                const auto p = static_cast<Preset>(i);
+                const std::string name(to_string(p));
+                if (ImGui::Selectable(name.c_str(), p == now.preset) && p != now.preset) {
+                    TimingFunction next = now;
+                    next.preset = p;
+                    ctx.apply("Span " + std::to_string(si) + " preset: " + name, SetSpan{si, next});
+                    ctx.say(info_message("Span " + std::to_string(si) + " preset: " + name));
+                }
+            }
+            ImGui::EndCombo();
+        }
+        tooltip(
+            "Named eases by their CSS and Penner names (docs/keyed-timing.md has each formula).");
     }
+
+    fps_control(ctx);
 
     double duration = ctx.scene.motion.duration();
     ImGui::AlignTextToFramePadding();

@@ -41,6 +41,9 @@ struct PanelContext {
     std::string_view continuity;    // summary of the curve's joint continuity ("8 x C2, 1 x G1")
     double now = 0.0;
     std::vector<PanelEdit> edits; // out
+    // The timeline's selection (timeline.hpp): the motion panel edits this span and key.
+    int selected_span = 0;
+    int selected_key = -1;
 
     void say(StatusMessage m) { status.set(std::move(m), now); }
     void apply(std::string label, SceneEdit edit) {
@@ -61,8 +64,9 @@ struct PanelContext {
 // tangents when it has none).
 void draw_curve_panel(PanelContext& ctx);
 
-// Profile (linear, sine, sine-constant k1/k2, trapezoid t1/t2/v with the derived one shown),
-// duration, arc-length method and resolution.
+// The selected span's profile (every profile: the paper's with their parameters, hold,
+// cubic-bezier x1, y1, x2, y2, min-jerk, the named presets), the selected key (its frame, place,
+// smooth toggle and the speeds on both sides), fps, duration, arc-length method and resolution.
 void draw_motion_panel(PanelContext& ctx);
 
 // Play/pause, rewind, once/loop/ping-pong, speed, and the time read-out: `shown_time` is the
