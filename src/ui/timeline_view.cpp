@@ -93,6 +93,14 @@ bool draw_timeline(TimelineContext& ctx, glm::dvec2 origin, glm::dvec2 size) {
             dl->AddText(ImVec2(a + key_r * 1.5f, track_top + 1.0f), theme::plot_text, name.c_str());
     }
 
+    // The read-out of the current frame, top right; frame labels stop short of it.
+    const long frame = KeyTimeline::current_frame(spec, ctx.shown_time);
+    const std::string read_out =
+        "frame " + std::to_string(frame) + " / " + std::to_string(spec.last_frame()) + "  (" +
+        format_readable(frame_time(frame, fps), 4) + " s, " + format_readable(fps, 4) + " fps)";
+    const ImVec2 ts = ImGui::CalcTextSize(read_out.c_str());
+    const float read_out_x = lo.x + width - ts.x - fs * 0.5f;
+
     // Frame ticks and labels.
     const double ppf = (scale.x1 - scale.x0) / static_cast<double>(scale.last_frame);
     const long tick = nice_step(ppf, 6.0);
@@ -102,7 +110,7 @@ bool draw_timeline(TimelineContext& ctx, glm::dvec2 origin, glm::dvec2 size) {
         const bool labelled = f % label == 0;
         dl->AddLine(ImVec2(x, track_top - (labelled ? fs * 0.35f : fs * 0.15f)),
                     ImVec2(x, track_top), theme::plot_axis);
-        if (labelled) {
+        if (labelled && x + fs * 2.5f < read_out_x) {
             const std::string t = std::to_string(f);
             dl->AddText(ImVec2(x + 2.0f, lo.y), theme::plot_text, t.c_str());
         }
@@ -161,15 +169,13 @@ bool draw_timeline(TimelineContext& ctx, glm::dvec2 origin, glm::dvec2 size) {
         if (k.smooth) dl->AddCircle(ImVec2(x, key_y), key_r * 1.7f, key_colour, 12, 1.0f);
     }
 
-    // The playhead on the current frame.
-    const long frame = KeyTimeline::current_frame(now, ctx.shown_time);
-    const auto px = static_cast<float>(scale.x_of(static_cast<double>(frame)));
+    // The playhead on the current frame (as this frame's scrub left it).
+    const long head = active && !ctx.timeline.retiming()
+                          ? pointer_frame
+                          : KeyTimeline::current_frame(now, ctx.shown_time);
+    const auto px = static_cast<float>(scale.x_of(static_cast<double>(head)));
     dl->AddLine(ImVec2(px, lo.y + fs * 1.0f), ImVec2(px, track_bottom), theme::cursor, 2.0f);
-    const std::string read_out =
-        "frame " + std::to_string(frame) + " / " + std::to_string(now.last_frame()) + "  (" +
-        format_readable(frame_time(frame, fps), 4) + " s, " + format_readable(fps, 4) + " fps)";
-    const ImVec2 ts = ImGui::CalcTextSize(read_out.c_str());
-    dl->AddText(ImVec2(lo.x + width - ts.x - fs * 0.5f, lo.y), theme::cursor, read_out.c_str());
+    dl->AddText(ImVec2(read_out_x, lo.y), theme::cursor, read_out.c_str());
 
     if (hovered && hovered_key >= 0 && !active) {
         const Key& k = now.keys[static_cast<std::size_t>(hovered_key)];
