@@ -139,6 +139,30 @@ void hover_readout(const Axes& ax, const PlotSeries& data, double duration, bool
     ImGui::EndTooltip();
 }
 
+// The keys: a thin line at each inner key's time, and where the speed jumps at a key a red
+// line with the speeds on both sides marked (velocity plot only). The spans lie between them.
+void key_marks(ImDrawList* dl, const Axes& ax, const KeyedTiming& timing, bool velocity) {
+    const double d = timing.duration();
+    if (!(d > 0.0)) return;
+    constexpr ImU32 key_line = theme::rgba(255, 211, 74, 110);
+    constexpr ImU32 jump_line = theme::rgba(255, 90, 90, 200);
+    for (int i = 0; i < timing.key_count(); ++i) {
+        const double t = timing.key(i).time / d;
+        const KeySpeeds sp = timing.speeds(i);
+        const bool inner = i > 0 && i + 1 < timing.key_count();
+        const bool jump = velocity && inner && sp.jump;
+        const ImVec2 top = ax.at(t, ax.y_max);
+        if (inner || jump)
+            dl->AddLine(ImVec2(top.x, ax.lo.y), ImVec2(top.x, ax.hi.y), jump ? jump_line : key_line,
+                        jump ? 1.5f : 1.0f);
+        if (jump) {
+            // v in normalized time is fractions per second times the duration.
+            for (double v : {sp.before * d, sp.after * d})
+                if (std::isfinite(v)) dl->AddCircle(ax.at(t, v), 4.0f, jump_line, 12, 1.5f);
+        }
+    }
+}
+
 } // namespace
 
 void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
@@ -164,6 +188,7 @@ void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     // frame it, where they do not the thin line stands alone.
     polyline(dl, va, data.profile_velocity, theme::profile_line, 3.5f);
     polyline(dl, va, data.measured_velocity, theme::measured_line, 1.4f);
+    key_marks(dl, va, data.timing, true);
     for (const glm::dvec2& p : live_v)
         if (std::isfinite(p.y)) dl->AddCircleFilled(va.at(p.x, p.y), 1.8f, theme::measured_line);
     if (cursor.valid) {
@@ -181,6 +206,7 @@ void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), 1.1, "Distance-time", "s(t)", duration);
     dl->PushClipRect(sa.lo, sa.hi, true);
     polyline(dl, sa, data.profile_distance, theme::profile_line, 3.0f);
+    key_marks(dl, sa, data.timing, false);
     if (cursor.valid) {
         const ImVec2 c = sa.at(cursor.t, cursor.s);
         cursor_line(dl, c.x, sa);
