@@ -156,4 +156,41 @@ printf '{"version": 1, "curve": {"kind": "linear", "points": [[0, 0], [1e999, 2]
 run "$work/broken.json"
 save status-bad-file "1280x44+0+756"
 quit
+# 8. Keyed timing: four keys (a hold on point 2), stepped to frame 30 with '.', key 1 selected by
+# clicking its marker on the timeline (found by its colour, as keys_e2e.sh does).
+scene keys "s['version'] = 2; m = s['motion']; [m.pop(k, None) for k in ('profile', 'k1', 'k2', 'duration')]; m.update(fps=24, keys=[{'time': 0.0, 'at': 0.0}, {'time': 1.5, 'at': {'point': 2}, 'smooth': True}, {'time': 2.0, 'at': {'point': 2}}, {'time': 4.0, 'at': 1.0}], spans=[{'profile': 'cubic-bezier', 'x1': 0.42, 'y1': 0.0, 'x2': 0.58, 'y2': 1.0}, {'profile': 'hold'}, {'profile': 'preset', 'name': 'in-out-cubic'}])"
+run "$work/keys.json"
+e2e_key Home
+for _ in $(seq 1 30); do xdotool key --clearmodifiers period; sleep 0.05; done
+sleep 0.3
+e2e_shot "$work/raw.png"
+read -r kx ky < <(convert "$work/raw.png" -alpha off txt:- | python3 -c '
+import re, sys
+px = {}
+for line in sys.stdin:
+    m = re.match(r"(\d+),(\d+): \((\d+),(\d+),(\d+)", line)
+    if m:
+        x, y, r, g, b = map(int, m.groups())
+        px[(x, y)] = (r, g, b)
+spans = {(45, 60, 82), (50, 100, 170)}
+rows = {}
+for (x, y), c in px.items():
+    if c in spans:
+        rows[y] = rows.get(y, 0) + 1
+track = [y for y, n in rows.items() if n > 200]
+y0, y1 = min(track), max(track)
+xs = sorted({x for (x, y), c in px.items() if y0 <= y <= y1 and abs(c[0] - 255) < 13 and abs(c[1] - 211) < 13 and abs(c[2] - 74) < 13})
+groups = []
+for x in xs:
+    if groups and x - groups[-1][-1] <= 12:
+        groups[-1].append(x)
+    else:
+        groups.append([x])
+g = groups[1]
+print((g[0] + g[-1]) // 2, (y0 + y1) // 2)
+')
+e2e_click "$kx" "$ky"
+save keys-timeline "" "-resize 90%"
+quit
+
 echo "done: $out"
