@@ -58,6 +58,11 @@ static double diamond_lift(double ui_scale) {
 bool Editor::key_diamond_gesture(glm::dvec2 mouse_px, bool hovered) {
     const Motion* m = motion();
     const ImGuiIO& io = ImGui::GetIO();
+    if (m_timeline.dragging() && ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+        m_timeline.cancel_drag();
+        say(info_message("Key drag cancelled"));
+        return true;
+    }
     if (m_timeline.sliding()) {
         if (m != nullptr && io.MouseDown[0] && m_model.up_to_date()) {
             // The place under the pointer is below the diamond by the lift.

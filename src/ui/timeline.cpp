@@ -128,6 +128,11 @@ std::optional<StatusMessage> KeyTimeline::drag_slide(Document& doc, const Motion
     return std::nullopt;
 }
 
+void KeyTimeline::cancel_drag() {
+    m_drag_key = -1;
+    m_drag.cancel();
+}
+
 bool KeyTimeline::end_drag() {
     m_drag_key = -1;
     return m_drag.commit();

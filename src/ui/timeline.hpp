@@ -63,6 +63,8 @@ public:
                                             double snap_radius);
     // Ends either drag; true when it recorded an undo step.
     bool end_drag();
+    // Escape: ends either drag with the key back where it was (no undo step).
+    void cancel_drag();
     bool dragging() const { return m_drag.open(); }
     bool retiming() const { return m_drag.open() && m_mode == Mode::retime; }
     bool sliding() const { return m_drag.open() && m_mode == Mode::slide; }

@@ -3,6 +3,7 @@
 // change (Motion::update_key / update_span) equals a full rebuild, bitwise.
 #include "ui/editor_model.hpp"
 #include "ui/key_edits.hpp"
+#include "ui/timeline.hpp"
 
 #include "../core/curve_fixtures.hpp"
 
@@ -296,6 +297,63 @@ TEST(KeyEdits, PointKeysFollowTheirPointAndKeepTheirTime) {
     const MotionSample at_key = derived.motion()->at(2.0 / 4.0);
     EXPECT_NEAR(at_key.position.x, moved.x, 1e-7);
     EXPECT_NEAR(at_key.position.y, moved.y, 1e-7);
+}
+
+} // namespace
+} // namespace mp
+
+namespace mp {
+namespace {
+
+TEST(KeyTimeline, ADiamondDragSnapsAndIsOneUndoStepEscapeRestores) {
+    Scene s;
+    s.curve.kind = CurveKind::linear;
+    s.curve.points = {{0.0, 0.0}, {100.0, 0.0}, {100.0, 100.0}};
+    s.motion.keys = {Key{0.0, KeyPlace::at_fraction(0.0), false},
+                     Key{1.0, KeyPlace::at_fraction(0.25), false},
+                     Key{3.0, KeyPlace::at_fraction(1.0), false}};
+    s.motion.spans = std::vector<TimingFunction>(2);
+    Document doc(s, {});
+    const Motion motion(doc.scene());
+    KeyTimeline tl;
+    tl.begin_slide(doc, 1);
+    EXPECT_EQ(tl.selected_key(), 1);
+    EXPECT_EQ(tl.selected_span(), 1);
+    tl.drag_slide(doc, motion, {60.0, 3.0}, 5.0);
+    EXPECT_NEAR(doc.scene().motion.keys[1].place.fraction, 0.3, 1e-7);
+    const auto snapped = tl.drag_slide(doc, motion, {98.0, 2.0}, 5.0);
+    ASSERT_TRUE(snapped);
+    EXPECT_NE(snapped->text.find("on point 1"), std::string::npos);
+    EXPECT_EQ(doc.scene().motion.keys[1].place, KeyPlace::at_point(1));
+    EXPECT_TRUE(tl.end_drag());
+    EXPECT_EQ(doc.undo_label(), "Move key 1");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.scene().motion.keys[1].place, KeyPlace::at_fraction(0.25));
+    EXPECT_FALSE(doc.can_undo()) << "one step for the whole drag";
+
+    tl.begin_retime(doc, 1);
+    tl.drag_retime(doc, 40);
+    EXPECT_EQ(doc.scene().motion.keys[1].time, 40.0 / 24.0);
+    tl.cancel_drag();
+    EXPECT_EQ(doc.scene().motion.keys[1].time, 1.0);
+    EXPECT_FALSE(doc.can_undo());
+}
+
+TEST(KeyTimeline, StepsPauseAndStayOnTheMotionsFrames) {
+    MotionSpec spec; // 3 s at 24 fps: frames 0 .. 72
+    Playback pb;
+    pb.play(0.0);
+    EXPECT_EQ(KeyTimeline::step(pb, 1.0, spec, 0.0, 1), 1);
+    EXPECT_FALSE(pb.playing());
+    EXPECT_EQ(pb.time(5.0), 1.0 / 24.0);
+    EXPECT_EQ(KeyTimeline::step(pb, 1.0, spec, 0.0, -1), 0); // not before frame 0
+    pb.set_mode(Motion::Playback::once);
+    EXPECT_EQ(KeyTimeline::go_to_frame(pb, 1.0, spec, 500), 72);
+    EXPECT_EQ(pb.time(1.0), 3.0);
+    pb.set_mode(Motion::Playback::loop); // the loop's seam is frame 0: the end is shown just short
+    KeyTimeline::go_to_frame(pb, 1.0, spec, 72);
+    EXPECT_LT(pb.time(1.0), 3.0);
+    EXPECT_EQ(KeyTimeline::current_frame(spec, pb.time(1.0)), 72);
 }
 
 } // namespace
