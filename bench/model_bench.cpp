@@ -66,8 +66,44 @@ void BM_ModelDragFrame_Hermite(benchmark::State& state) {
     drag_frame(state, mp::CurveKind::hermite);
 }
 
+// A key marker dragged on the timeline: one RetimeKey per frame on a motion of `keys` keys (one
+// cubic-bezier span each) over a 100-point path. The model re-solves the two spans beside the key
+// (SceneChange::key, Motion::update_key) and the 240-sample plot series; the O(keys) part left is
+// the undo snapshot at the press, not per frame.
+void BM_ModelRetimeKeyFrame(benchmark::State& state) {
+    const int keys = static_cast<int>(state.range(0));
+    mp::Scene scene = long_scene(100, mp::CurveKind::catmull_rom);
+    scene.motion.keys.clear();
+    for (int i = 0; i < keys; ++i)
+        scene.motion.keys.push_back(
+            {static_cast<double>(i), mp::KeyPlace::at_fraction(i / (keys - 1.0)), i % 2 == 1});
+    mp::TimingFunction bez;
+    bez.kind = mp::ProfileKind::cubic_bezier;
+    scene.motion.spans.assign(static_cast<std::size_t>(keys - 1), bez);
+    mp::EditorModel model;
+    model.document().reset(scene, {});
+    model.rebuild();
+    const int index = keys / 2;
+    mp::Document::EditScope drag(model.document(), "Retime key");
+    double now = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        ++frame;
+        now += 1.0 / 60.0;
+        const double t = index + 0.4 * std::sin(0.05 * frame);
+        const mp::Status applied = drag.apply(mp::RetimeKey{index, t});
+        model.rebuild();
+        model.advance(now);
+        benchmark::DoNotOptimize(applied);
+        benchmark::DoNotOptimize(model.sample().position);
+    }
+    drag.cancel();
+    state.counters["keys"] = keys;
+}
+
 } // namespace
 
+BENCHMARK(BM_ModelRetimeKeyFrame)->Arg(100)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelDragFrame_CatmullRom)
     ->Arg(100)
     ->Arg(10'000)
