@@ -3,8 +3,8 @@
 // our evaluator of every frame (which is most of the cost of the keyed formats).
 //   build/<dir>/bench/export_bench --benchmark_min_time=0.5
 #include "core/scene_json.hpp"
-#include "io/scene_file.hpp"
 #include "export/export_motion.hpp"
+#include "io/scene_file.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -18,8 +18,8 @@ namespace {
 // build directory, so relative paths are tried from the working directory too).
 std::optional<mp::Scene> ten_second_scene() {
     const std::filesystem::path repo = std::filesystem::path(__FILE__).parent_path().parent_path();
-    for (const std::filesystem::path& root : {repo, std::filesystem::path("."),
-                                              std::filesystem::path("build/release") / repo}) {
+    for (const std::filesystem::path& root :
+         {repo, std::filesystem::path("."), std::filesystem::path("build/release") / repo}) {
         auto scene = mp::read_scene_file(root / "assets" / "scenes" / "demo.json");
         if (!scene) continue;
         mp::Scene s = *scene;
@@ -33,7 +33,8 @@ void BM_Export(benchmark::State& state) {
     const auto format = static_cast<mp::exporting::ExportFormat>(state.range(0));
     const auto scene = ten_second_scene();
     if (!scene) {
-        state.SkipWithError("assets/scenes/demo.json not found: run from the repository or build dir");
+        state.SkipWithError(
+            "assets/scenes/demo.json not found: run from the repository or build dir");
         return;
     }
     mp::exporting::ExportOptions o;

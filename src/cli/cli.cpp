@@ -20,10 +20,8 @@ struct Command {
 };
 
 constexpr std::array commands{
-    Command{"sample", sample_command},
-    Command{"info", info_command},
-    Command{"render", render_command},
-    Command{"export", export_command},
+    Command{"sample", sample_command}, Command{"info", info_command},
+    Command{"render", render_command}, Command{"export", export_command},
     Command{"import", import_command},
 };
 
@@ -85,7 +83,8 @@ std::optional<std::string> unknown_command_message(std::string_view word) {
 
 int run(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     if (args.empty()) {
-        err << "usage: motionpath [SCENE] | motionpath sample|info|render|export SCENE [options] | motionpath import SVG --out SCENE\n";
+        err << "usage: motionpath [SCENE] | motionpath sample|info|render|export SCENE [options] | "
+               "motionpath import SVG --out SCENE\n";
         return exit_bad_input;
     }
     for (const Command& c : commands) {

@@ -1,5 +1,5 @@
-// The headless commands of `motionpath`: sample, info, render, export, import. Each returns the process exit code:
-// 0 success, 2 bad input or usage (message on `err`), 1 internal error.
+// The headless commands of `motionpath`: sample, info, render, export, import. Each returns the
+// process exit code: 0 success, 2 bad input or usage (message on `err`), 1 internal error.
 #pragma once
 
 #include <iosfwd>

@@ -6,8 +6,8 @@
 #include "command_args.hpp"
 
 #include <core/scene_json.hpp>
-#include <io/scene_file.hpp>
 #include <export/export_motion.hpp>
+#include <io/scene_file.hpp>
 
 #include <array>
 #include <chrono>

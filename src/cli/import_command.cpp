@@ -4,8 +4,8 @@
 #include "command_args.hpp"
 
 #include <core/scene_json.hpp>
-#include <io/scene_file.hpp>
 #include <export/svg_import.hpp>
+#include <io/scene_file.hpp>
 
 #include <array>
 #include <ostream>

@@ -92,7 +92,6 @@ private:
     bool m_ok = false;
 };
 
-
 } // namespace
 
 std::vector<std::uint8_t> encode_png(RgbaView image) {

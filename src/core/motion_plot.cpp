@@ -88,8 +88,7 @@ double max_velocity_deviation(const Motion& motion, int n) {
     return max_velocity_deviation(measured_velocity_series(motion, n), motion.timing());
 }
 
-double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
-                              const KeyedTiming& timing) {
+double max_velocity_deviation(const std::vector<glm::dvec2>& measured, const KeyedTiming& timing) {
     double worst = 0.0;
     for (const glm::dvec2& m : measured)
         worst = std::max(worst, std::fabs(m.y - evaluate(timing, m.x).v));

@@ -31,8 +31,7 @@ std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n);
 // Largest |v_measured - v_profile| over the series above (profile evaluated at the midpoints).
 double max_velocity_deviation(const Motion& motion, int n);
 // The same from a measured series already computed (no motion evaluations).
-double max_velocity_deviation(const std::vector<glm::dvec2>& measured,
-                              const KeyedTiming& timing);
+double max_velocity_deviation(const std::vector<glm::dvec2>& measured, const KeyedTiming& timing);
 
 // Everything the plots show that does not depend on the current t: computed once per motion.
 struct PlotSeries {

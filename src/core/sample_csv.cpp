@@ -179,7 +179,7 @@ void write_frame_csv(const Motion& motion, double fps, std::ostream& out) {
     for (long n = 0; n <= last; ++n) {
         const double seconds = frame_time(n, fps);
         const MotionSample m = motion.at(std::min(seconds / d, 1.0));
-        const double row[] = {static_cast<double>(n), seconds,      m.t,           m.s,
+        const double row[] = {static_cast<double>(n), seconds,      m.t,          m.s,
                               m.param.global(),       m.position.x, m.position.y, m.v};
         csv.row(row);
     }

@@ -453,6 +453,20 @@ Status read_key(const Json& j, const std::string& path, Key& key) {
 }
 
 // Version 2: fps, keys and spans (docs/scene-format.md).
+// /motion/keys or /motion/spans: present, an array, within the point limit (what the array holds
+// is read by the caller). `missing` says what belongs there when it is absent.
+Expected<const Json*> motion_array(const Json& j, const char* name, const char* missing) {
+    const std::string path = std::string("/motion/") + name;
+    const Json* a = member(j, name);
+    if (!a) return at(path, missing);
+    if (!a->is_array())
+        return at(path, "must be an array of " + std::string(name) + ", got " + describe(*a));
+    if (a->size() > max_control_points)
+        return at(path, "has " + std::to_string(a->size()) + " " + name +
+                            ", more than the limit of " + std::to_string(max_control_points));
+    return a;
+}
+
 Status read_motion_v2(const Json& j, MotionSpec& motion) {
     if (Status s = check_object(j, "/motion", {"fps", "keys", "spans", "duration", "arc_length"});
         !s)
@@ -462,38 +476,27 @@ Status read_motion_v2(const Json& j, MotionSpec& motion) {
         if (!x) return x.error();
         motion.fps = *x;
     }
-    const Json* keys = member(j, "keys");
-    if (!keys)
-        return at("/motion/keys", "missing (an array of at least 2 keys {\"time\", \"at\"})");
-    if (!keys->is_array())
-        return at("/motion/keys", "must be an array of keys, got " + describe(*keys));
-    if (keys->size() > max_control_points)
-        return at("/motion/keys", "has " + std::to_string(keys->size()) +
-                                      " keys, more than the limit of " +
-                                      std::to_string(max_control_points));
-    motion.keys.assign(keys->size(), Key{});
-    for (std::size_t i = 0; i < keys->size(); ++i)
-        if (Status s = read_key((*keys)[i], "/motion/keys/" + std::to_string(i), motion.keys[i]);
-            !s)
+    Expected<const Json*> keys_member =
+        motion_array(j, "keys", "missing (an array of at least 2 keys {\"time\", \"at\"})");
+    if (!keys_member) return keys_member.error();
+    const Json& keys = **keys_member;
+    motion.keys.assign(keys.size(), Key{});
+    for (std::size_t i = 0; i < keys.size(); ++i)
+        if (Status s = read_key(keys[i], "/motion/keys/" + std::to_string(i), motion.keys[i]); !s)
             return s;
-    const Json* spans = member(j, "spans");
-    if (!spans)
-        return at("/motion/spans", "missing (an array with one profile per gap between keys)");
-    if (!spans->is_array())
-        return at("/motion/spans", "must be an array of spans, got " + describe(*spans));
-    if (spans->size() > max_control_points)
-        return at("/motion/spans", "has " + std::to_string(spans->size()) +
-                                       " spans, more than the limit of " +
-                                       std::to_string(max_control_points));
-    motion.spans.assign(spans->size(), TimingFunction{});
-    for (std::size_t i = 0; i < spans->size(); ++i) {
+    Expected<const Json*> spans_member =
+        motion_array(j, "spans", "missing (an array with one profile per gap between keys)");
+    if (!spans_member) return spans_member.error();
+    const Json& spans = **spans_member;
+    motion.spans.assign(spans.size(), TimingFunction{});
+    for (std::size_t i = 0; i < spans.size(); ++i) {
         const std::string path = "/motion/spans/" + std::to_string(i);
-        if (Status s = check_object((*spans)[i], path,
+        if (Status s = check_object(spans[i], path,
                                     {"profile", "k1", "k2", "t1", "t2", "v", "derived", "x1", "y1",
                                      "x2", "y2", "name"});
             !s)
             return s;
-        if (Status s = read_profile((*spans)[i], path + "/", motion.spans[i]); !s) return s;
+        if (Status s = read_profile(spans[i], path + "/", motion.spans[i]); !s) return s;
     }
     if (const Json* duration = member(j, "duration")) {
         Expected<double> d = read_number(*duration, "/motion/duration");

@@ -1,5 +1,7 @@
 #include "svg_path.hpp"
 
+#include "quoted_char.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -11,14 +13,6 @@
 namespace mp::exporting {
 
 namespace {
-
-// 'c' (built by appending: GCC 12 warns falsely on "'" + std::string(1, c) + "'").
-std::string quoted(char c) {
-    std::string s = "'";
-    s += c;
-    s += '\'';
-    return s;
-}
 
 bool is_space(char c) {
     return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f';

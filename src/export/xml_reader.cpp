@@ -1,5 +1,7 @@
 #include "xml_reader.hpp"
 
+#include "quoted_char.hpp"
+
 #include <cctype>
 #include <cstdint>
 #include <optional>
@@ -7,14 +9,6 @@
 namespace mp::exporting {
 
 namespace {
-
-// 'c' (built by appending: GCC 12 warns falsely on "'" + std::string(1, c) + "'").
-std::string quoted(char c) {
-    std::string s = "'";
-    s += c;
-    s += '\'';
-    return s;
-}
 
 constexpr int max_nesting = 256;
 

@@ -5,10 +5,10 @@
 #include "widgets.hpp"
 
 #include "core/format_number.hpp"
-#include "export/svg_import.hpp"
 #include "core/motion_plot.hpp"
 #include "core/sample_csv.hpp"
 #include "core/scene_json.hpp"
+#include "export/svg_import.hpp"
 #include "io/file_io.hpp"
 #include "io/scene_file.hpp"
 
@@ -330,9 +330,9 @@ void Editor::run_action(EditorAction action) {
     case A::export_ae_keys:
     case A::export_frames_csv: {
         using F = exporting::ExportFormat;
-        m_export_format = action == A::export_lottie ? F::lottie
-                          : action == A::export_css  ? F::css
-                          : action == A::export_svg  ? F::svg
+        m_export_format = action == A::export_lottie    ? F::lottie
+                          : action == A::export_css     ? F::css
+                          : action == A::export_svg     ? F::svg
                           : action == A::export_ae_keys ? F::ae_keys
                                                         : F::csv;
         // Never the scene's own name: a Lottie file is .json too.

@@ -166,7 +166,8 @@ TEST(SceneJson, AllThreeTrapezoidParametersAreKeptWhenConsistent) {
     const Expected<Scene> s = parse_scene(scene_text(R"({"profile": "trapezoid", "t1": 0.2,
         "t2": 0.8, "v": 1.2500000001, "derived": "t2"})"));
     ASSERT_TRUE(s) << s.error().describe();
-    EXPECT_EQ(s->motion.spans.front().trapezoid.v, 1.2500000001); // within 1e-9 of eq. 14: kept as is
+    EXPECT_EQ(s->motion.spans.front().trapezoid.v,
+              1.2500000001); // within 1e-9 of eq. 14: kept as is
     EXPECT_EQ(s->motion.spans.front().derived, TrapezoidParameter::t2);
     // s(1) = 1 regardless (the evaluation normalizes by the eq. 13 area).
     EXPECT_EQ(evaluate(s->motion.spans.front(), 1.0).s, 1.0);

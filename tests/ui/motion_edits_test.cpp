@@ -36,15 +36,18 @@ TEST(SineConstantEdit, K1AboveK2IsClampedToK2WithTheReason) {
 }
 
 TEST(SineConstantEdit, K2BelowK1AndOutOfRangeAreClamped) {
-    EXPECT_EQ(
-        edit_sine_constant(sine_constant(0.3, 0.6), false, 0.1).motion.spans.front().sine_constant.k2,
-        0.3);
-    EXPECT_EQ(
-        edit_sine_constant(sine_constant(0.3, 0.6), false, 1.7).motion.spans.front().sine_constant.k2,
-        1.0);
-    EXPECT_EQ(
-        edit_sine_constant(sine_constant(0.3, 0.6), true, -2.0).motion.spans.front().sine_constant.k1,
-        0.0);
+    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), false, 0.1)
+                  .motion.spans.front()
+                  .sine_constant.k2,
+              0.3);
+    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), false, 1.7)
+                  .motion.spans.front()
+                  .sine_constant.k2,
+              1.0);
+    EXPECT_EQ(edit_sine_constant(sine_constant(0.3, 0.6), true, -2.0)
+                  .motion.spans.front()
+                  .sine_constant.k1,
+              0.0);
 }
 
 TEST(SineConstantEdit, NaNIsRefused) {
