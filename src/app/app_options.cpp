@@ -1,25 +1,17 @@
 #include "app_options.hpp"
 
-#include <charconv>
+#include "cli/command_args.hpp"
+
+#include <array>
+#include <string>
+#include <vector>
 
 namespace mp::app {
-
-namespace {
-
-bool parse_int(std::string_view s, int lo, int hi, int* out) {
-    int v = 0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc{} || end != s.data() + s.size() || v < lo || v > hi) return false;
-    *out = v;
-    return true;
-}
-
-} // namespace
 
 std::string_view app_usage() {
     return "usage: motionpath [SCENE] [--window-size WxH] [--frames N [--report-frame-time] "
            "[--drag-test]]\n"
-           "       motionpath sample|info|render SCENE [options]   (headless, see README)\n"
+           "       motionpath sample|info|render|export|import ... (headless, see README)\n"
            "\n"
            "  SCENE                 scene file to open (default assets/scenes/demo.json); a file\n"
            "                        that does not exist yet is created by File > Save\n"
@@ -32,49 +24,49 @@ std::string_view app_usage() {
 std::optional<AppOptions> parse_app_options(std::span<const std::string_view> args,
                                             std::string* error) {
     AppOptions o;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view a = args[i];
-        auto value = [&](std::string_view name) -> std::optional<std::string_view> {
-            if (i + 1 >= args.size()) {
-                *error = std::string(name) + " needs a value";
-                return std::nullopt;
-            }
-            return args[++i];
-        };
-        if (a == "--help" || a == "-h") {
-            o.help = true;
-        } else if (a == "--window-size") {
-            auto v = value(a);
-            if (!v) return std::nullopt;
-            const std::size_t x = v->find('x');
-            if (x == std::string_view::npos || !parse_int(v->substr(0, x), 200, 16384, &o.width) ||
-                !parse_int(v->substr(x + 1), 200, 16384, &o.height)) {
-                *error = "--window-size: expected WxH with 200 <= W, H <= 16384, got '" +
-                         std::string(*v) + "'";
-                return std::nullopt;
-            }
-        } else if (a == "--frames") {
-            auto v = value(a);
-            if (!v) return std::nullopt;
-            if (!parse_int(*v, 1, 100000000, &o.frames)) {
-                *error = "--frames: expected a whole number from 1 to 1e8, got '" +
-                         std::string(*v) + "'";
-                return std::nullopt;
-            }
-        } else if (a == "--report-frame-time") {
-            o.report_frame_time = true;
-        } else if (a == "--drag-test") {
-            o.drag_test = true;
-        } else if (!a.empty() && a[0] == '-') {
-            *error = "unknown option '" + std::string(a) + "'";
+    // -h is the one short spelling; the shared tokenizer (cli/command_args.hpp) reads the rest.
+    std::vector<std::string_view> words;
+    for (std::string_view a : args)
+        words.push_back(a == "-h" ? std::string_view("--help") : a);
+    static constexpr std::array<cli::OptionSpec, 5> options{{{"--window-size"},
+                                                             {"--frames"},
+                                                             {"--report-frame-time", false},
+                                                             {"--drag-test", false},
+                                                             {"--help", false}}};
+    const Expected<cli::ParsedArgs> parsed = cli::parse_args(words, options);
+    if (!parsed) {
+        *error = parsed.error().describe();
+        return std::nullopt;
+    }
+    o.help = parsed->has("--help");
+    o.report_frame_time = parsed->has("--report-frame-time");
+    o.drag_test = parsed->has("--drag-test");
+    if (auto v = parsed->value("--window-size")) {
+        const Expected<cli::PixelSize> size = cli::parse_size("--window-size", *v, 16384);
+        if (!size || size->width < 200 || size->height < 200) {
+            *error = "--window-size: expected WxH with 200 <= W, H <= 16384, got '" +
+                     std::string(*v) + "'";
             return std::nullopt;
-        } else if (o.scene_given) {
-            *error = "more than one scene given ('" + o.scene + "' and '" + std::string(a) + "')";
-            return std::nullopt;
-        } else {
-            o.scene = std::string(a);
-            o.scene_given = true;
         }
+        o.width = size->width;
+        o.height = size->height;
+    }
+    if (auto v = parsed->value("--frames")) {
+        const Expected<long long> n = cli::parse_integer("--frames", *v, 1, 100000000);
+        if (!n) {
+            *error = n.error().describe();
+            return std::nullopt;
+        }
+        o.frames = static_cast<int>(*n);
+    }
+    if (parsed->positional.size() > 1) {
+        *error = "more than one scene given ('" + std::string(parsed->positional[0]) + "' and '" +
+                 std::string(parsed->positional[1]) + "')";
+        return std::nullopt;
+    }
+    if (!parsed->positional.empty()) {
+        o.scene = std::string(parsed->positional[0]);
+        o.scene_given = true;
     }
     if ((o.report_frame_time || o.drag_test) && o.frames == 0) {
         *error = "--report-frame-time and --drag-test need --frames N";

@@ -122,6 +122,23 @@ Expected<double> parse_real(std::string_view option, std::string_view text, doub
     return value;
 }
 
+Expected<PixelSize> parse_size(std::string_view option, std::string_view text, int max) {
+    const std::size_t x = text.find_first_of("xX");
+    long long w = 0, h = 0;
+    auto whole = [](std::string_view part, long long& out) {
+        const auto [end, ec] = std::from_chars(part.data(), part.data() + part.size(), out);
+        return ec == std::errc() && end == part.data() + part.size() && !part.empty();
+    };
+    if (x == std::string_view::npos || !whole(text.substr(0, x), w) ||
+        !whole(text.substr(x + 1), h))
+        return usage(option, "expected WIDTHxHEIGHT in pixels (e.g. 800x600), got '" +
+                                 std::string(text) + "'");
+    if (w < 1 || h < 1 || w > max || h > max)
+        return usage(option, "width and height must be between 1 and " + std::to_string(max) +
+                                 " pixels, got " + std::to_string(w) + "x" + std::to_string(h));
+    return PixelSize{static_cast<int>(w), static_cast<int>(h)};
+}
+
 int usage_error(std::ostream& err, std::string_view command, const Error& error,
                 std::string_view usage_text) {
     // The synopsis only; the full text is one --help away.

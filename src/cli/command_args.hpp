@@ -47,6 +47,14 @@ Expected<long long> parse_integer(std::string_view option, std::string_view text
 // Finite decimal number in [lo, hi], the whole text (no trailing characters).
 Expected<double> parse_real(std::string_view option, std::string_view text, double lo, double hi);
 
+// "WIDTHxHEIGHT" in pixels, each in [1, max]: `--size 800x600` of render and export. Errors name
+// the option: "--size: expected WIDTHxHEIGHT in pixels (e.g. 800x600), got 'big'",
+// "--size: width and height must be between 1 and 8192 pixels, got 0x600".
+struct PixelSize {
+    int width = 0, height = 0;
+};
+Expected<PixelSize> parse_size(std::string_view option, std::string_view text, int max);
+
 // The one SCENE argument of sample and info: an error when there is none or more than one.
 Expected<std::string_view> scene_argument(const ParsedArgs& args);
 

@@ -30,19 +30,6 @@ constexpr std::string_view usage =
   --tolerance T   keyed formats: timing fit within T of the path length (default 1e-5)
 )";
 
-Expected<std::pair<int, int>> parse_size(std::string_view text) {
-    const std::size_t x = text.find_first_of("xX");
-    if (x == std::string_view::npos)
-        return Error{"", "--size",
-                     "expected WIDTHxHEIGHT in pixels (e.g. 800x600), got '" + std::string(text) +
-                         "'"};
-    const auto w = parse_integer("--size", text.substr(0, x), 1, exporting::max_export_size);
-    if (!w) return w.error();
-    const auto h = parse_integer("--size", text.substr(x + 1), 1, exporting::max_export_size);
-    if (!h) return h.error();
-    return std::pair<int, int>(static_cast<int>(*w), static_cast<int>(*h));
-}
-
 } // namespace
 
 int export_command(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -79,10 +66,10 @@ int export_command(std::span<const std::string_view> args, std::ostream& out, st
         o.fps = *v;
     }
     if (const auto size = parsed->value("--size")) {
-        const auto wh = parse_size(*size);
+        const auto wh = parse_size("--size", *size, exporting::max_export_size);
         if (!wh) return usage_error(err, "export", wh.error(), usage);
-        o.width = wh->first;
-        o.height = wh->second;
+        o.width = wh->width;
+        o.height = wh->height;
     }
     if (const auto tol = parsed->value("--tolerance")) {
         const Expected<double> v = parse_real("--tolerance", *tol, 1e-12, 0.01);

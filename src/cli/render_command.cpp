@@ -7,6 +7,7 @@
 // Everything the user gives is checked before any file is created; a failure while writing
 // removes every frame this run wrote (and the output directory, if this run created it).
 #include "cli.hpp"
+#include "command_args.hpp"
 #include "frame_writer.hpp"
 #include "png_writer.hpp"
 #include "video_writer.hpp"
@@ -79,83 +80,41 @@ std::optional<double> parse_double(std::string_view text) {
     return v;
 }
 
-std::optional<long> parse_int(std::string_view text) {
-    long v = 0;
-    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || end != text.data() + text.size()) return {};
-    return v;
-}
-
-std::optional<UsageError> parse_size(std::string_view text, Options& o) {
-    const std::size_t x = text.find_first_of("xX");
-    const auto w = x == std::string_view::npos ? std::nullopt : parse_int(text.substr(0, x));
-    const auto h = x == std::string_view::npos ? std::nullopt : parse_int(text.substr(x + 1));
-    if (!w || !h)
-        return UsageError{"--size: expected WIDTHxHEIGHT in pixels (e.g. 800x600), got '" +
-                          std::string(text) + "'"};
-    const long max = OffscreenContext::max_size;
-    if (*w < 1 || *h < 1 || *w > max || *h > max)
-        return UsageError{"--size: width and height must be between 1 and " + std::to_string(max) +
-                          " pixels, got " + std::to_string(*w) + "x" + std::to_string(*h)};
-    o.width = static_cast<int>(*w);
-    o.height = static_cast<int>(*h);
-    return {};
-}
-
+// The shared tokenizer (command_args.hpp) reads the words; the checks here are render's own.
 std::optional<UsageError> parse(std::span<const std::string_view> args, Options& o) {
-    bool have_scene = false;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        std::string_view arg = args[i];
-        if (arg.size() < 2 || arg.substr(0, 2) != "--") {
-            if (have_scene)
-                return UsageError{"unexpected argument '" + std::string(arg) +
-                                  "' (only one SCENE is read)"};
-            o.scene = fs::path(std::string(arg));
-            have_scene = true;
-            continue;
-        }
-        // --name value or --name=value
-        std::string_view name = arg, value;
-        bool inline_value = false;
-        if (const std::size_t eq = arg.find('='); eq != std::string_view::npos) {
-            name = arg.substr(0, eq);
-            value = arg.substr(eq + 1);
-            inline_value = true;
-        }
-        if (name == "--plot") {
-            if (inline_value) return UsageError{"--plot takes no value"};
-            o.plot = true;
-            continue;
-        }
-        const bool takes_value = name == "--out" || name == "--out-dir" || name == "--t" ||
-                                 name == "--fps" || name == "--size";
-        if (!takes_value) return UsageError{"unknown option '" + std::string(name) + "'"};
-        if (!inline_value) {
-            if (i + 1 >= args.size()) return UsageError{std::string(name) + " needs a value"};
-            value = args[++i];
-        }
-        if (value.empty()) return UsageError{std::string(name) + ": empty value"};
-        if (name == "--out") {
-            o.out = fs::path(std::string(value));
-        } else if (name == "--out-dir") {
-            o.out_dir = fs::path(std::string(value));
-        } else if (name == "--t") {
-            const auto t = parse_double(value);
-            if (!t || *t < 0.0 || *t > 1.0)
-                return UsageError{"--t: expected a normalized time in [0, 1], got '" +
-                                  std::string(value) + "'"};
-            o.t = *t;
-            o.t_given = true;
-        } else if (name == "--fps") {
-            const auto fps = parse_double(value);
-            if (!fps || *fps <= 0.0 || *fps > max_fps)
-                return UsageError{"--fps: expected frames per second in (0, " +
-                                  std::to_string(static_cast<int>(max_fps)) + "], got '" +
-                                  std::string(value) + "'"};
-            o.fps = *fps;
-        } else if (auto e = parse_size(value, o)) {
-            return e;
-        }
+    static constexpr std::array<OptionSpec, 6> options{
+        {{"--out"}, {"--out-dir"}, {"--t"}, {"--fps"}, {"--size"}, {"--plot", false}}};
+    const Expected<ParsedArgs> parsed = parse_args(args, options);
+    if (!parsed) return UsageError{parsed.error().describe()};
+    if (parsed->positional.size() > 1)
+        return UsageError{"unexpected argument '" + std::string(parsed->positional[1]) +
+                          "' (only one SCENE is read)"};
+    const bool have_scene = !parsed->positional.empty();
+    if (have_scene) o.scene = fs::path(std::string(parsed->positional[0]));
+    o.plot = parsed->has("--plot");
+    if (auto v = parsed->value("--out")) o.out = fs::path(std::string(*v));
+    if (auto v = parsed->value("--out-dir")) o.out_dir = fs::path(std::string(*v));
+    if (auto v = parsed->value("--t")) {
+        const auto t = parse_double(*v);
+        if (!t || *t < 0.0 || *t > 1.0)
+            return UsageError{"--t: expected a normalized time in [0, 1], got '" + std::string(*v) +
+                              "'"};
+        o.t = *t;
+        o.t_given = true;
+    }
+    if (auto v = parsed->value("--fps")) {
+        const auto fps = parse_double(*v);
+        if (!fps || *fps <= 0.0 || *fps > max_fps)
+            return UsageError{"--fps: expected frames per second in (0, " +
+                              std::to_string(static_cast<int>(max_fps)) + "], got '" +
+                              std::string(*v) + "'"};
+        o.fps = *fps;
+    }
+    if (auto v = parsed->value("--size")) {
+        const Expected<PixelSize> size = parse_size("--size", *v, OffscreenContext::max_size);
+        if (!size) return UsageError{size.error().describe()};
+        o.width = size->width;
+        o.height = size->height;
     }
     if (!have_scene) return UsageError{"missing SCENE"};
     if (o.out.has_value() == o.out_dir.has_value())

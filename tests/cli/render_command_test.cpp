@@ -294,7 +294,7 @@ TEST_F(RenderCommand, BadSizesTimesAndUsageExitTwo) {
         {{"--out-dir", out.string()}, "--out-dir needs --fps"},
         {{"--out-dir", out.string(), "--fps", "0"}, "--fps: expected"},
         {{"--out", (dir / "a.png").string(), "--out-dir", out.string()}, "exactly one of"},
-        {{"--out", (dir / "a.png").string(), "--frobnicate"}, "unknown option '--frobnicate'"},
+        {{"--out", (dir / "a.png").string(), "--frobnicate"}, "--frobnicate: unknown option"},
         {{"--out", (dir / "a.png").string(), "--plot", "--size", "100x100"}, "--plot needs a size"},
     };
     for (const Case& c : cases) {
