@@ -76,7 +76,7 @@ pts=("0.28 0.70" "0.36 0.35" "0.47 0.58" "0.56 0.28" "0.66 0.62")
 # 1. Overview: the demo scene playing.
 run "$root/assets/scenes/demo.json"
 e2e_key space
-sleep 1.6
+e2e_wait t '>=' 0.4 # the ball well on its way (the report's t is the ball's)
 e2e_key space
 save overview "" "-resize 90%"
 quit
@@ -106,19 +106,20 @@ run "$work/hermite.json"
 e2e_key 4
 for p in "0.30 0.66" "0.46 0.36" "0.64 0.62"; do read -r x y < <(e2e_at $p); e2e_click "$x" "$y"; done
 read -r x y < <(e2e_at 0.46 0.36)
-xdotool mousemove --window "$E2E_WIN" "$x" "$y"; sleep 0.15; xdotool mousedown 1; sleep 0.1
-for i in 1 2 3 4 5 6; do xdotool mousemove --window "$E2E_WIN" $((x + 22 * i)) $((y + 6 * i)); sleep 0.05; done
-sleep 0.3
+e2e_move "$x" "$y"
+e2e_xdo mousedown 1
+e2e_wait dragging '==' 1
+for i in 1 2 3 4 5 6; do e2e_move $((x + 22 * i)) $((y + 6 * i)); done
 save hermite-tangent "$board"
-xdotool mouseup 1
-sleep 0.3
+e2e_xdo mouseup 1
+e2e_wait dragging '==' 0
 quit
 
 # 5. The motion profiles, each played to about the middle: controls and plots side by side.
 profile_shot() { # name scene
     run "$work/$2.json"
     e2e_key space
-    sleep 1.7
+    e2e_wait t '>=' 0.42
     e2e_key space
     e2e_shot "$work/raw.png"
     convert "$work/raw.png" \( -clone 0 -crop 272x560+0+22 +repage \) \
@@ -139,14 +140,14 @@ scene table-coarse "s['motion']['arc_length'] = {'method': 'table', 'resolution'
 for which in table-coarse; do
     run "$work/$which.json"
     e2e_key space
-    sleep 2.2
+    e2e_wait t '>=' 0.55
     e2e_key space
     save velocity-graph-table "355x770+925+22"
     quit
 done
 run "$root/assets/scenes/demo.json"
 e2e_key space
-sleep 2.2
+e2e_wait t '>=' 0.55
 e2e_key space
 save velocity-graph-exact "355x770+925+22"
 quit
@@ -161,8 +162,7 @@ quit
 scene keys "s['version'] = 2; m = s['motion']; [m.pop(k, None) for k in ('profile', 'k1', 'k2', 'duration')]; m.update(fps=24, keys=[{'time': 0.0, 'at': 0.0}, {'time': 1.5, 'at': {'point': 2}, 'smooth': True}, {'time': 2.0, 'at': {'point': 2}}, {'time': 4.0, 'at': 1.0}], spans=[{'profile': 'cubic-bezier', 'x1': 0.42, 'y1': 0.0, 'x2': 0.58, 'y2': 1.0}, {'profile': 'hold'}, {'profile': 'preset', 'name': 'in-out-cubic'}])"
 run "$work/keys.json"
 e2e_key Home
-for _ in $(seq 1 30); do xdotool key --clearmodifiers period; sleep 0.05; done
-sleep 0.3
+for _ in $(seq 1 30); do e2e_key period; done
 e2e_shot "$work/raw.png"
 read -r kx ky < <(convert "$work/raw.png" -alpha off txt:- | python3 -c '
 import re, sys
