@@ -33,6 +33,8 @@ Motion::Motion(const Scene& scene)
     : m_curve(scene.curve), m_arc_length(m_curve, scene.motion.arc_length),
       m_fps(scene.motion.fps) {
     assert(validate(scene).is_ok() && "Motion built from a scene that does not validate");
+    if (scene.motion.arc_length.method != ArcLengthMethod::exact)
+        m_exact_reference = ArcLengthTable(m_curve, {ArcLengthMethod::exact, 0.05});
     m_timing =
         KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
 }
@@ -63,6 +65,8 @@ void Motion::update_segments(const Scene& scene, SegmentRange range) {
     if (range.empty()) return;
     m_curve.update_segments(scene.curve, range);
     m_arc_length.update_segments(m_curve, range);
+    if (m_arc_length.options().method != ArcLengthMethod::exact)
+        m_exact_reference.update_segments(m_curve, range);
     // Every fraction after the moved point shifts with the length: point keys are resolved again.
     const auto& keys = scene.motion.keys;
     if (std::any_of(keys.begin(), keys.end(),
@@ -77,6 +81,16 @@ void Motion::update_timing(const Scene& scene) {
     m_timing =
         KeyedTiming(resolve_keys(scene.motion, scene.curve, m_arc_length), scene.motion.spans);
     m_fps = scene.motion.fps;
+}
+
+double Motion::exact_distance_at(CurveParam p) const {
+    const bool exact = m_arc_length.options().method == ArcLengthMethod::exact;
+    return (exact ? m_arc_length : m_exact_reference).distance_at_param(p);
+}
+
+double Motion::exact_length() const {
+    const bool exact = m_arc_length.options().method == ArcLengthMethod::exact;
+    return (exact ? m_arc_length : m_exact_reference).total_length();
 }
 
 MotionSample Motion::at(double t) const {

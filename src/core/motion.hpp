@@ -53,6 +53,15 @@ public:
     double length() const { return m_arc_length.total_length(); }
     double fps() const { return m_fps; }
 
+    // Distance from the start to `p` along the curve by the exact method (Gauss-Legendre
+    // quadrature on the segments), whatever method the lookup uses: the check of where the
+    // lookup put the ball, independent of it. With the exact method this is
+    // arc_length().distance_at_param; with the table a second, exact table is kept for it (built
+    // and updated with the lookup's, O(segments) quadrature more per build).
+    double exact_distance_at(CurveParam p) const;
+    // The path length by the exact method (length() is the lookup's: the table's is short).
+    double exact_length() const;
+
     // t in [0, 1] (clamped; NaN counts as 0). at(0) is the first point and at(1) the curve's last
     // point, bitwise (s = 1 is pinned to segment n - 1, u = 1, whatever the arc-length method).
     // Degenerate curves are defined: with no segment (0 or 1 points, a Bezier short of 4) the
@@ -72,6 +81,8 @@ public:
 private:
     Curve m_curve;
     ArcLengthTable m_arc_length;
+    // Exact reference for exact_distance_at when m_arc_length is not exact; empty otherwise.
+    ArcLengthTable m_exact_reference;
     KeyedTiming m_timing;
     double m_fps = default_fps;
 };

@@ -62,25 +62,53 @@ std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n
     return distance_series(timing, n);
 }
 
-std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {
+namespace {
+
+// Both measured series in one pass over the positions: the ball at t_i = i / n sits at the curve
+// parameter p_i the lookup chose; the distance it has really travelled along the path is the
+// exact arc length D(p_i) (quadrature on the segments, Motion::exact_distance_at), which does not
+// trust the lookup being checked. A chord |P(p_i) - P(p_i-1)| would cut every corner of a linear
+// path and every wiggle shorter than a sample step, and read a speed dip the ball does not have.
+// Either output may be null.
+void measure(const Motion& motion, int n, std::vector<glm::dvec2>* velocity,
+             std::vector<glm::dvec2>* distance) {
     assert(n >= 1 && "a series needs at least one interval");
-    std::vector<glm::dvec2> out;
-    out.reserve(static_cast<std::size_t>(n));
-    const double length = motion.length();
-    glm::dvec2 previous = motion.at(0.0).position;
+    const auto size = static_cast<std::size_t>(n);
+    if (velocity != nullptr) {
+        velocity->clear();
+        velocity->reserve(size);
+    }
+    if (distance != nullptr) {
+        distance->clear();
+        distance->reserve(size + 1);
+        distance->push_back({0.0, 0.0});
+    }
+    // Normalized by the exact length, so that the real path is 1 whatever the lookup's length.
+    const double length = motion.exact_length();
+    // A zero-length path does not move: v = 0, not 0/0. So does a path the lookup takes for one
+    // (a table whose chords all vanish on a loop): the ball stays on the start point and only
+    // its parameter is pinned to the end at t = 1.
+    const double inv_length = length > 0.0 && motion.length() > 0.0 ? 1.0 / length : 0.0;
+    double previous = motion.exact_distance_at(motion.at(0.0).param);
     double previous_t = 0.0;
     for (int i = 1; i <= n; ++i) {
         const double t = sample_time(i, n);
-        const glm::dvec2 p = motion.at(t).position;
-        const double dt = t - previous_t;
-        // A zero-length path does not move: v = 0, not 0/0. std::hypot, not glm::length: the
-        // squares of a tiny step underflow (at scale 1e-200 the chord would read 0).
-        const glm::dvec2 d = p - previous;
-        const double v = length > 0.0 ? std::hypot(d.x, d.y) / length / dt : 0.0;
-        out.emplace_back(0.5 * (previous_t + t), std::isfinite(v) ? v : 0.0);
-        previous = p;
+        const double travelled = motion.exact_distance_at(motion.at(t).param);
+        if (velocity != nullptr) {
+            const double v = (travelled - previous) * inv_length / (t - previous_t);
+            velocity->emplace_back(0.5 * (previous_t + t), std::isfinite(v) ? v : 0.0);
+        }
+        if (distance != nullptr) distance->push_back({t, travelled * inv_length});
+        previous = travelled;
         previous_t = t;
     }
+}
+
+} // namespace
+
+std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n) {
+    std::vector<glm::dvec2> out;
+    measure(motion, n, &out, nullptr);
     return out;
 }
 
@@ -89,9 +117,20 @@ double max_velocity_deviation(const Motion& motion, int n) {
 }
 
 double max_velocity_deviation(const std::vector<glm::dvec2>& measured, const KeyedTiming& timing) {
+    // Sample i is the mean speed over [t_i, t_i+1] = [i / n, (i + 1) / n]: it is compared with
+    // the profile's mean over the same interval, (s(t_i+1) - s(t_i)) / dt, so that the midpoint
+    // rule's O(dt^2) (about 1e-5 for a sine at n = 240) does not hide the lookup's own error.
+    const int n = static_cast<int>(measured.size());
     double worst = 0.0;
-    for (const glm::dvec2& m : measured)
-        worst = std::max(worst, std::fabs(m.y - evaluate(timing, m.x).v));
+    double s0 = evaluate(timing, 0.0).s;
+    for (int i = 0; i < n; ++i) {
+        const double t0 = sample_time(i, n);
+        const double t1 = sample_time(i + 1, n);
+        const double s1 = evaluate(timing, t1).s;
+        const double mean = (s1 - s0) / (t1 - t0);
+        worst = std::max(worst, std::fabs(measured[static_cast<std::size_t>(i)].y - mean));
+        s0 = s1;
+    }
     return worst;
 }
 
@@ -109,28 +148,8 @@ void refresh_plot_series(PlotSeries& s, const Motion& motion, bool timing_change
         s.profile_velocity = profile_velocity_series(motion.timing(), n);
         s.profile_distance = profile_distance_series(motion.timing(), n);
     }
-    // One pass over the positions gives both measured series (the chords of
-    // measured_velocity_series and their running sum), so each position is computed once.
-    s.measured_velocity.clear();
-    s.measured_velocity.reserve(size - 1);
-    s.measured_distance.clear();
-    s.measured_distance.reserve(size);
+    measure(motion, n, &s.measured_velocity, &s.measured_distance);
     const double length = motion.length();
-    double travelled = 0.0;
-    glm::dvec2 previous = motion.at(0.0).position;
-    double previous_t = 0.0;
-    s.measured_distance.push_back({0.0, 0.0});
-    for (int i = 1; i <= n; ++i) {
-        const double t = sample_time(i, n);
-        const glm::dvec2 p = motion.at(t).position;
-        const double chord = glm::length(p - previous);
-        const double v = length > 0.0 ? chord / (length * (t - previous_t)) : 0.0;
-        s.measured_velocity.emplace_back(0.5 * (previous_t + t), std::isfinite(v) ? v : 0.0);
-        travelled += chord;
-        s.measured_distance.push_back({t, length > 0.0 ? travelled / length : 0.0});
-        previous = p;
-        previous_t = t;
-    }
     s.v_max = 1.0;
     for (const auto* series : {&s.profile_velocity, &s.measured_velocity})
         for (const glm::dvec2& p : *series)

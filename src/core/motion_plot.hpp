@@ -21,16 +21,22 @@ std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, in
 std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n);
 std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n);
 
-// The speed the ball really has: from the motion's positions at t = i / n it takes the chord
-// |P(t_{i+1}) - P(t_i)| / (L (t_{i+1} - t_i)) and reports it at the midpoint (t_i + t_{i+1}) / 2,
-// i = 0..n-1, normalized by the path length L so it is directly comparable with v(t).
-// With the exact arc length it lies on v(t) (up to the chord's O(dt^2) shortfall on curved
-// parts); with a coarse table it shows the table's error. A zero-length path gives v = 0.
+// The speed the ball really has: the ball at t_i = i / n sits at the curve parameter p_i the
+// arc-length lookup chose; the distance it really travelled, D(p_i), is the exact arc length
+// from the start to p_i (Motion::exact_distance_at: quadrature on the segments, independent of
+// the lookup being checked). Sample i = 0..n-1 is (D(p_i+1) - D(p_i)) / (L (t_i+1 - t_i)) at the
+// midpoint (t_i + t_i+1) / 2, normalized by the exact length L: the ball's mean speed over the
+// interval, true at corners and on wiggles finer than the sampling (chords cut them). With the
+// exact method it equals the profile's mean speed (s(t_i+1) - s(t_i)) / dt to about 1e-13; with a
+// coarse table it shows the table's error. A zero-length path gives v = 0.
 std::vector<glm::dvec2> measured_velocity_series(const Motion& motion, int n);
 
-// Largest |v_measured - v_profile| over the series above (profile evaluated at the midpoints).
+// Largest |v_measured - profile's mean speed| over the intervals of the series above: sample i
+// is compared with (s(t_i+1) - s(t_i)) / dt on [t_i, t_i+1] = [i / n, (i + 1) / n], the same
+// quantity, so that only the lookup's error remains (not the midpoint rule's O(dt^2)).
 double max_velocity_deviation(const Motion& motion, int n);
-// The same from a measured series already computed (no motion evaluations).
+// The same from a measured series already computed (n = measured.size(); n + 1 profile
+// evaluations, no motion evaluations).
 double max_velocity_deviation(const std::vector<glm::dvec2>& measured, const KeyedTiming& timing);
 
 // Everything the plots show that does not depend on the current t: computed once per motion.
@@ -38,16 +44,17 @@ struct PlotSeries {
     KeyedTiming timing;                        // for the value under the cursor
     std::vector<glm::dvec2> profile_velocity;  // (t, v(t)), profile_velocity_series
     std::vector<glm::dvec2> profile_distance;  // (t, s(t)), profile_distance_series
-    std::vector<glm::dvec2> measured_velocity; // measured_velocity_series: chords of positions
-    // (t_i, sum of chords |P(t_k) - P(t_k-1)| for k <= i, over L): how far the ball really got,
-    // measured on its positions the same way as measured_velocity. 0 on a zero-length path.
+    std::vector<glm::dvec2> measured_velocity; // measured_velocity_series
+    // (t_i, D(p_i) / L): how far along the path the ball really got, the exact arc length at
+    // the parameter the lookup chose (as measured_velocity). 0 on a zero-length path.
     std::vector<glm::dvec2> measured_distance;
     double v_max = 1.0;         // largest v in either velocity series (>= 1, the mean speed)
-    double max_deviation = 0.0; // max |measured - profile| velocity (max_velocity_deviation)
+    double max_deviation = 0.0; // max |measured - profile mean| velocity (max_velocity_deviation)
     double length = 0.0;        // path length L in scene units
 
-    // n intervals per series (clamped to >= 1). Cost: n + 1 Motion::at (one pass gives both
-    // measured series) plus 2 (n + 1) + n profile evaluations.
+    // n intervals per series (clamped to >= 1). Cost: n + 1 Motion::at and as many exact
+    // distances (one 8-point quadrature each; one pass gives both measured series) plus
+    // 3 (n + 1) profile evaluations.
     static PlotSeries compute(const Motion& motion, int n = 240);
     bool operator==(const PlotSeries&) const = default;
 };

@@ -119,15 +119,18 @@ void EditorModel::advance(double now) {
     }
     m_sample = m->at_time(m_clock_time, m_playback.mode());
 
-    // The speed the ball shows on screen, from the positions drawn in consecutive frames. Pairs
-    // across a loop wrap or a ping-pong turn are skipped: there the chord is not the path.
+    // The speed the ball shows on screen, from the places drawn in consecutive frames: the exact
+    // arc length between their curve parameters (a chord would cut a corner between two frames).
+    // Pairs across a loop wrap or a ping-pong turn are skipped: there the ball did not travel
+    // the path between them.
     const double duration = m->duration();
     if (m_prev_valid && m->length() > 0.0 && duration > 0.0) {
         const double dt = std::abs(m_sample.t - m_prev_sample.t);
         const double expected = std::abs(m_clock_time - m_prev_time) / duration;
         if (dt > 1e-9 && std::abs(dt - expected) <= 1e-9 + 1e-6 * expected) {
-            const double v =
-                glm::length(m_sample.position - m_prev_sample.position) / (m->length() * dt);
+            const double travelled = std::abs(m->exact_distance_at(m_sample.param) -
+                                              m->exact_distance_at(m_prev_sample.param));
+            const double v = travelled / (m->exact_length() * dt);
             if (std::isfinite(v)) {
                 if (m_live_v.size() >= max_live_samples) m_live_v.erase(m_live_v.begin());
                 m_live_v.emplace_back(0.5 * (m_sample.t + m_prev_sample.t), v);

@@ -128,13 +128,20 @@ void hover_readout(const Axes& ax, const PlotSeries& data, double duration, bool
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddLine(ImVec2(mouse.x, ax.lo.y), ImVec2(mouse.x, ax.hi.y), theme::plot_axis);
     ImGui::BeginTooltip();
-    text_line("t = " + format_readable(profile[i].x, 3) + "  (" +
-              format_readable(profile[i].x * duration) + " s)");
-    text_line((velocity ? "v(t) = " : "s(t) = ") + format_readable(profile[i].y));
     if (velocity && !data.measured_velocity.empty()) {
-        const std::size_t j = std::min(data.measured_velocity.size() - 1,
-                                       static_cast<std::size_t>(t * data.measured_velocity.size()));
-        text_line("measured = " + format_readable(data.measured_velocity[j].y));
+        // Both speeds at one t: the measured sample nearest the pointer (at its interval's
+        // midpoint) and the profile evaluated at that same t.
+        const auto& measured = data.measured_velocity;
+        const std::size_t j = std::min(measured.size() - 1,
+                                       static_cast<std::size_t>(t * measured.size()));
+        const double tj = measured[j].x;
+        text_line("t = " + format_readable(tj, 3) + "  (" + format_readable(tj * duration) + " s)");
+        text_line("v(t) = " + format_readable(evaluate(data.timing, tj).v));
+        text_line("measured = " + format_readable(measured[j].y));
+    } else {
+        text_line("t = " + format_readable(profile[i].x, 3) + "  (" +
+                  format_readable(profile[i].x * duration) + " s)");
+        text_line((velocity ? "v(t) = " : "s(t) = ") + format_readable(profile[i].y));
     }
     ImGui::EndTooltip();
 }

@@ -73,6 +73,74 @@ TEST(MotionPlot, ACoarseTableShowsItsError) {
     EXPECT_GT(table, 10.0 * exact);
 }
 
+// The 5-point zig-zag of issue 10: chords between 240 samples cut its three corners and read
+// max |on screen - v(t)| = 0.698 with the exact method. The ball's real travel is the arc length
+// between the parameters the lookup chose: true at the corners.
+Scene zig_zag(ArcLengthMethod method, double resolution) {
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points = {{100.0, 100.0}, {200.0, 400.0}, {300.0, 100.0}, {400.0, 400.0},
+                          {500.0, 100.0}};
+    scene.motion.spans.front().kind = ProfileKind::sine;
+    scene.motion.arc_length = {method, resolution};
+    return scene;
+}
+
+// A Catmull-Rom through 61 points on a dense wave: 240 samples cross a wiggle in about one
+// step, so a chord would cut every one of them.
+Scene wiggly(ArcLengthMethod method, double resolution) {
+    Scene scene;
+    scene.curve.kind = CurveKind::catmull_rom;
+    for (int i = 0; i <= 60; ++i)
+        scene.curve.points.push_back({40.0 + 12.0 * i, 300.0 + (i % 2 == 0 ? -90.0 : 90.0)});
+    scene.motion.spans.front().kind = ProfileKind::sine;
+    scene.motion.arc_length = {method, resolution};
+    return scene;
+}
+
+TEST(MotionPlot, TheExactMethodAgreesAtTheCornersOfAZigZag) {
+    const Motion motion(zig_zag(ArcLengthMethod::exact, 0.05));
+    EXPECT_LT(max_velocity_deviation(motion, 240), 1e-6);
+    // Every sample, the ones over a corner included, is the profile's mean speed.
+    const auto measured = measured_velocity_series(motion, 240);
+    ASSERT_EQ(measured.size(), 240u);
+    for (int i = 0; i < 240; ++i) {
+        const double t0 = i / 240.0, t1 = (i + 1) / 240.0;
+        const double mean = (sine_ease(t1).s - sine_ease(t0).s) / (t1 - t0);
+        EXPECT_NEAR(measured[static_cast<std::size_t>(i)].y, mean, 1e-9) << i;
+    }
+}
+
+TEST(MotionPlot, TheExactMethodAgreesOnADenseWigglyCurve) {
+    const Motion motion(wiggly(ArcLengthMethod::exact, 0.05));
+    EXPECT_LT(max_velocity_deviation(motion, 240), 1e-6);
+    // The measured distance ends at the whole path.
+    const PlotSeries series = PlotSeries::compute(motion, 240);
+    EXPECT_NEAR(series.measured_distance.back().y, 1.0, 1e-14);
+    EXPECT_EQ(series.max_deviation, max_velocity_deviation(motion, 240));
+}
+
+TEST(MotionPlot, ACoarseTableStillShowsItsErrorOnAWigglyCurve) {
+    // The table's error in s is about 0.03 resolution^2 L; its speed error, the slope of that
+    // over a wiggle, is far larger than the exact method's 1e-6.
+    const double table = max_velocity_deviation(Motion(wiggly(ArcLengthMethod::table, 0.25)), 240);
+    EXPECT_GT(table, 1e-2);
+    const double fine = max_velocity_deviation(Motion(wiggly(ArcLengthMethod::table, 0.05)), 240);
+    EXPECT_GT(fine, 1e-4);
+    EXPECT_LT(fine, table) << "a finer table errs less";
+}
+
+TEST(MotionPlot, TheTablesMotionMeasuresWithTheExactLength) {
+    // exact_distance_at does not trust the lookup: with the table method it is the exact
+    // method's distance, bitwise, and so is the length the series is normalized by.
+    const Motion table(wiggly(ArcLengthMethod::table, 0.25));
+    const Motion exact(wiggly(ArcLengthMethod::exact, 0.05));
+    EXPECT_EQ(table.exact_length(), exact.length());
+    EXPECT_NE(table.length(), exact.length()) << "the table's chord length is short";
+    for (const CurveParam p : {CurveParam{0, 0.0}, CurveParam{7, 0.3}, CurveParam{59, 1.0}})
+        EXPECT_EQ(table.exact_distance_at(p), exact.arc_length().distance_at_param(p));
+}
+
 TEST(MotionPlot, AZeroLengthPathMeasuresZeroSpeed) {
     Scene scene = straight(ProfileKind::sine);
     scene.curve.points = {{5.0, 5.0}, {5.0, 5.0}};

@@ -251,5 +251,32 @@ TEST(Motion, UpdatePointMatchesAFullRebuild) {
     }
 }
 
+TEST(Motion, TheExactReferenceOfATableMotionFollowsAnUpdate) {
+    // The table method's motion keeps an exact reference for exact_distance_at; a one-point
+    // update must leave it as a full rebuild would, bitwise.
+    Scene scene;
+    scene.curve.kind = CurveKind::catmull_rom;
+    for (int i = 0; i < 7; ++i)
+        scene.curve.points.push_back({120.0 + 90.0 * i, 310.0 + 70.0 * std::sin(1.3 * i)});
+    scene.motion.arc_length = {ArcLengthMethod::table, 0.1};
+    for (int moved = 0; moved < 7; ++moved) {
+        Motion local(scene);
+        Scene edited = scene;
+        edited.curve.points[static_cast<std::size_t>(moved)] += glm::dvec2(13.0, -27.0);
+        local.update_point(edited, moved);
+        const Motion full(edited);
+        Scene exact_scene = edited;
+        exact_scene.motion.arc_length = {ArcLengthMethod::exact, 0.05};
+        const Motion exact(exact_scene);
+        ASSERT_EQ(local.exact_length(), full.exact_length()) << "point " << moved;
+        ASSERT_EQ(local.exact_length(), exact.length()) << "point " << moved;
+        for (int i = 0; i <= 20; ++i) {
+            const CurveParam p = local.at(i / 20.0).param;
+            EXPECT_EQ(local.exact_distance_at(p), full.exact_distance_at(p)) << "point " << moved;
+            EXPECT_EQ(local.exact_distance_at(p), exact.arc_length().distance_at_param(p));
+        }
+    }
+}
+
 } // namespace
 } // namespace mp

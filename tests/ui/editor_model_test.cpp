@@ -185,6 +185,25 @@ TEST(EditorModel, PlaybackGoesOnThroughAnEdit) {
     EXPECT_TRUE(model.live_velocity().empty()) << "positions on the old path are forgotten";
 }
 
+TEST(EditorModel, LiveSpeedIsTrueAtTheCornersOfALinearPath) {
+    // A zig-zag at a constant speed played at 60 frames/s: frames that straddle a corner used to
+    // read a chord, short of the path by up to a third. The exact arc length between the frames'
+    // parameters reads the profile's speed, 1, at every frame.
+    EditorModel model;
+    Scene scene = scene_of(CurveKind::linear);
+    scene.curve.points = {{100.0, 100.0}, {200.0, 400.0}, {300.0, 100.0}, {400.0, 400.0}};
+    scene.motion.spans.front().kind = ProfileKind::linear;
+    model.document().reset(scene, {});
+    model.rebuild();
+    model.playback().play(0.0);
+    const double d = scene.motion.duration;
+    for (int i = 1; i <= static_cast<int>(60 * d); ++i)
+        model.advance(i / 60.0);
+    ASSERT_GT(model.live_velocity().size(), 30u);
+    for (const glm::dvec2& p : model.live_velocity())
+        EXPECT_NEAR(p.y, 1.0, 1e-9) << "t = " << p.x;
+}
+
 TEST(EditorModel, AnInvalidSceneLeavesNoMotionAndSaysWhy) {
     EditorModel model;
     Scene bad = scene_of(CurveKind::hermite);
