@@ -101,8 +101,67 @@ void BM_ModelRetimeKeyFrame(benchmark::State& state) {
     state.counters["keys"] = keys;
 }
 
+// Issue 10's frame budget (<= 4 ms CPU while dragging, model plus views): a point of a
+// 1 000-point Catmull-Rom path with 100 keys (99 spans of mixed profiles) dragged, one frame =
+// the MovePoints edit, the rebuild (segments, arc length, point keys, joints, the 240-sample plot
+// series with the exact measured speed) and the playback sample. The canvas's share (tessellation
+// and the GL calls, llvmpipe apart) is render_bench's BM_FrameBudget_Canvas.
+//   build/release/bench/model_bench --benchmark_filter=FrameBudget --benchmark_min_time=0.5
+mp::Scene budget_scene() {
+    mp::Scene scene = long_scene(1000, mp::CurveKind::catmull_rom);
+    scene.motion.keys.clear();
+    scene.motion.spans.clear();
+    constexpr int keys = 100;
+    const mp::ProfileKind kinds[] = {mp::ProfileKind::sine, mp::ProfileKind::linear,
+                                     mp::ProfileKind::cubic_bezier, mp::ProfileKind::trapezoid,
+                                     mp::ProfileKind::sine_constant};
+    for (int i = 0; i < keys; ++i) {
+        // Every other key sits on a control point, so the drag moves their places too.
+        const mp::KeyPlace place = i % 2 == 0 ? mp::KeyPlace::at_point(i * 10)
+                                              : mp::KeyPlace::at_fraction(i / (keys - 1.0));
+        scene.motion.keys.push_back({0.1 * i, i == keys - 1 ? mp::KeyPlace::at_fraction(1.0) : place,
+                                     false});
+    }
+    for (int i = 0; i + 1 < keys; ++i) {
+        mp::TimingFunction f;
+        f.kind = kinds[i % 5];
+        scene.motion.spans.push_back(f);
+    }
+    return scene;
+}
+
+void BM_FrameBudget_ModelDrag(benchmark::State& state) {
+    mp::EditorModel model;
+    model.document().reset(budget_scene(), {});
+    model.rebuild();
+    if (model.motion() == nullptr) {
+        state.SkipWithError("the budget scene does not validate");
+        return;
+    }
+    model.playback().play(0.0);
+    const int index = 500;
+    const glm::dvec2 start = model.scene().curve.points[static_cast<std::size_t>(index)];
+    mp::Document::EditScope drag(model.document(), "Move point");
+    double now = 0.0;
+    int frame = 0;
+    for (auto _ : state) {
+        ++frame;
+        now += 1.0 / 60.0;
+        const double a = 0.05 * frame;
+        const glm::dvec2 at = start + 60.0 * glm::dvec2(std::cos(a) - 1.0, std::sin(a));
+        const mp::Status applied = drag.apply(mp::MovePoints{index, {at}});
+        model.rebuild();
+        model.advance(now);
+        benchmark::DoNotOptimize(applied);
+        benchmark::DoNotOptimize(model.plot().max_deviation);
+        benchmark::DoNotOptimize(model.sample().position);
+    }
+    drag.cancel();
+}
+
 } // namespace
 
+BENCHMARK(BM_FrameBudget_ModelDrag)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelRetimeKeyFrame)->Arg(100)->Arg(10'000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelDragFrame_CatmullRom)
     ->Arg(100)

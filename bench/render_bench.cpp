@@ -17,6 +17,8 @@
 #include <benchmark/benchmark.h>
 #include <glad/gl.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -142,6 +144,51 @@ void BM_DrawCanvasPoints(benchmark::State& state) {
     }
 }
 
+// Issue 10's frame budget, the canvas's share: one editor canvas draw (1280x800) of a 1 000-point
+// Catmull-Rom random walk (the path of model_bench's BM_FrameBudget_ModelDrag) with the ball and
+// the trace during a drag (a point selected), glFinish included. The CPU column of the plain run
+// is the main thread's CPU time: tessellation, culling and the GL calls up to Mesa's front end.
+// The ProcessCPU run adds llvmpipe's rasterizer threads (the software GPU), reported apart.
+//   build/release/bench/render_bench --benchmark_filter=FrameBudget --benchmark_min_time=0.5
+void BM_FrameBudget_Canvas(benchmark::State& state) {
+    auto ctx = mp::OffscreenContext::create(1280, 800);
+    if (!ctx) {
+        state.SkipWithError(ctx.error().message.c_str());
+        return;
+    }
+    auto renderer = mp::CanvasRenderer::create();
+    mp::Scene scene;
+    scene.curve.kind = mp::CurveKind::catmull_rom;
+    // The same seeded walk as model_bench's long_scene (a hand-drawn-like path).
+    std::uint64_t seed = 7;
+    auto unit = [&seed] {
+        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+        return static_cast<double>(seed >> 11) * 0x1p-53;
+    };
+    glm::dvec2 p{200.0, 300.0};
+    double heading = 0.3;
+    for (int i = 0; i < 1000; ++i) {
+        scene.curve.points.push_back(p);
+        heading += 2.0 * (unit() - 0.5);
+        p += (30.0 + 90.0 * unit()) * glm::dvec2(std::cos(heading), std::sin(heading));
+    }
+    const mp::Motion motion(scene);
+    const mp::SceneBounds b = mp::scene_bounds(scene, motion.curve());
+    const mp::ViewTransform view = mp::ViewTransform::fit(b.lo, b.hi, {1280, 800});
+    mp::CanvasFrame frame;
+    frame.scene = &scene;
+    frame.motion = &motion;
+    frame.selected_point = 500;
+    renderer->draw(frame, view, {});
+    glFinish();
+    int i = 0;
+    for (auto _ : state) {
+        frame.t = (i++ % 100) / 99.0;
+        renderer->draw(frame, view, {});
+        glFinish();
+    }
+}
+
 // PNG encoding of one 800x600 frame on one thread: the encoders' share of a frame.
 void BM_EncodePng(benchmark::State& state) {
     auto ctx = mp::OffscreenContext::create(800, 600);
@@ -177,4 +224,6 @@ BENCHMARK(BM_RenderOutDir300FramesWithPlot)
     ->Iterations(2);
 BENCHMARK(BM_DrawAndReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FrameBudget_Canvas)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FrameBudget_Canvas)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->Name("BM_FrameBudget_Canvas/ProcessCPU");
 BENCHMARK(BM_DrawCanvasPoints)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();

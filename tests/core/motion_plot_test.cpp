@@ -73,14 +73,15 @@ TEST(MotionPlot, ACoarseTableShowsItsError) {
     EXPECT_GT(table, 10.0 * exact);
 }
 
-// The 5-point zig-zag of issue 10: chords between 240 samples cut its three corners and read
-// max |on screen - v(t)| = 0.698 with the exact method. The ball's real travel is the arc length
+// A 5-point zig-zag as in issue 10: chords between 240 samples cut its three corners and read
+// max |on screen - v(t)| = 0.936 with the exact method. The ball's real travel is the arc length
 // between the parameters the lookup chose: true at the corners.
 Scene zig_zag(ArcLengthMethod method, double resolution) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
-    scene.curve.points = {{100.0, 100.0}, {200.0, 400.0}, {300.0, 100.0}, {400.0, 400.0},
-                          {500.0, 100.0}};
+    // Uneven legs, so that no corner falls on a sample (there a chord would be exact).
+    scene.curve.points = {{100.0, 100.0}, {180.0, 420.0}, {300.0, 120.0}, {430.0, 390.0},
+                          {520.0, 140.0}};
     scene.motion.spans.front().kind = ProfileKind::sine;
     scene.motion.arc_length = {method, resolution};
     return scene;

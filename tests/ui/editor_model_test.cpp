@@ -191,12 +191,13 @@ TEST(EditorModel, LiveSpeedIsTrueAtTheCornersOfALinearPath) {
     // parameters reads the profile's speed, 1, at every frame.
     EditorModel model;
     Scene scene = scene_of(CurveKind::linear);
-    scene.curve.points = {{100.0, 100.0}, {200.0, 400.0}, {300.0, 100.0}, {400.0, 400.0}};
+    // Uneven legs, so that no corner falls on a frame (there a chord would be exact).
+    scene.curve.points = {{100.0, 100.0}, {180.0, 420.0}, {300.0, 120.0}, {430.0, 390.0}};
     scene.motion.spans.front().kind = ProfileKind::linear;
     model.document().reset(scene, {});
     model.rebuild();
     model.playback().play(0.0);
-    const double d = scene.motion.duration;
+    const double d = scene.motion.duration();
     for (int i = 1; i <= static_cast<int>(60 * d); ++i)
         model.advance(i / 60.0);
     ASSERT_GT(model.live_velocity().size(), 30u);
