@@ -153,7 +153,7 @@ void BM_FrameBudget_ModelDrag(benchmark::State& state) {
         model.rebuild();
         model.advance(now);
         benchmark::DoNotOptimize(applied);
-        benchmark::DoNotOptimize(model.plot().max_deviation);
+        benchmark::DoNotOptimize(model.derived().plot().max_deviation);
         benchmark::DoNotOptimize(model.sample().position);
     }
     drag.cancel();
