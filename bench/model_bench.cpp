@@ -119,8 +119,8 @@ mp::Scene budget_scene() {
         // Every other key sits on a control point, so the drag moves their places too.
         const mp::KeyPlace place = i % 2 == 0 ? mp::KeyPlace::at_point(i * 10)
                                               : mp::KeyPlace::at_fraction(i / (keys - 1.0));
-        scene.motion.keys.push_back({0.1 * i, i == keys - 1 ? mp::KeyPlace::at_fraction(1.0) : place,
-                                     false});
+        scene.motion.keys.push_back(
+            {0.1 * i, i == keys - 1 ? mp::KeyPlace::at_fraction(1.0) : place, false});
     }
     for (int i = 0; i + 1 < keys; ++i) {
         mp::TimingFunction f;

@@ -225,5 +225,8 @@ BENCHMARK(BM_RenderOutDir300FramesWithPlot)
 BENCHMARK(BM_DrawAndReadBack)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EncodePng)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FrameBudget_Canvas)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_FrameBudget_Canvas)->Unit(benchmark::kMicrosecond)->MeasureProcessCPUTime()->Name("BM_FrameBudget_Canvas/ProcessCPU");
+BENCHMARK(BM_FrameBudget_Canvas)
+    ->Unit(benchmark::kMicrosecond)
+    ->MeasureProcessCPUTime()
+    ->Name("BM_FrameBudget_Canvas/ProcessCPU");
 BENCHMARK(BM_DrawCanvasPoints)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->UseRealTime();

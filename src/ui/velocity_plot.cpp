@@ -132,8 +132,8 @@ void hover_readout(const Axes& ax, const PlotSeries& data, double duration, bool
         // Both speeds at one t: the measured sample nearest the pointer (at its interval's
         // midpoint) and the profile evaluated at that same t.
         const auto& measured = data.measured_velocity;
-        const std::size_t j = std::min(measured.size() - 1,
-                                       static_cast<std::size_t>(t * measured.size()));
+        const std::size_t j =
+            std::min(measured.size() - 1, static_cast<std::size_t>(t * measured.size()));
         const double tj = measured[j].x;
         text_line("t = " + format_readable(tj, 3) + "  (" + format_readable(tj * duration) + " s)");
         text_line("v(t) = " + format_readable(evaluate(data.timing, tj).v));

@@ -80,8 +80,8 @@ Scene zig_zag(ArcLengthMethod method, double resolution) {
     Scene scene;
     scene.curve.kind = CurveKind::linear;
     // Uneven legs, so that no corner falls on a sample (there a chord would be exact).
-    scene.curve.points = {{100.0, 100.0}, {180.0, 420.0}, {300.0, 120.0}, {430.0, 390.0},
-                          {520.0, 140.0}};
+    scene.curve.points = {
+        {100.0, 100.0}, {180.0, 420.0}, {300.0, 120.0}, {430.0, 390.0}, {520.0, 140.0}};
     scene.motion.spans.front().kind = ProfileKind::sine;
     scene.motion.arc_length = {method, resolution};
     return scene;
