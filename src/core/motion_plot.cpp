@@ -139,4 +139,38 @@ void refresh_plot_series(PlotSeries& s, const Motion& motion, bool timing_change
     s.length = length;
 }
 
+std::vector<glm::dvec2> profile_series(const KeyedTiming& timing, PlotQuantity quantity, double t0,
+                                       double t1, int n) {
+    assert(n >= 1 && "a series needs at least one interval");
+    t0 = clamp_unit(t0);
+    t1 = clamp_unit(t1);
+    if (t1 < t0) std::swap(t0, t1);
+    auto value = [quantity](const TimingSample& x) {
+        return quantity == PlotQuantity::distance   ? x.s
+               : quantity == PlotQuantity::velocity ? x.v
+                                                    : x.a;
+    };
+    std::vector<glm::dvec2> out;
+    out.reserve(static_cast<std::size_t>(n) + 1);
+    auto push = [&](double t) {
+        const double y = value(timing.evaluate(t));
+        if (std::isfinite(y)) out.emplace_back(t, y);
+    };
+    const double d = timing.duration();
+    int key = 1; // the next inner key to put in, in time order
+    for (int i = 0; i <= n; ++i) {
+        const double t = i == n ? t1 : t0 + (t1 - t0) * static_cast<double>(i) / n;
+        // Keys strictly before t (and inside the window) first: the left limit, then the key.
+        for (; key + 1 < timing.key_count(); ++key) {
+            const double tk = timing.key(key).time / d;
+            if (tk >= t) break;
+            if (tk <= t0) continue;
+            push(std::nextafter(tk, 0.0));
+            push(tk);
+        }
+        push(t);
+    }
+    return out;
+}
+
 } // namespace mp

@@ -21,6 +21,20 @@ std::vector<glm::dvec2> profile_distance_series(const TimingFunction& timing, in
 std::vector<glm::dvec2> profile_velocity_series(const KeyedTiming& timing, int n);
 std::vector<glm::dvec2> profile_distance_series(const KeyedTiming& timing, int n);
 
+// Which quantity of the keyed timing a windowed series samples.
+enum class PlotQuantity {
+    distance,     // s(t), the place
+    velocity,     // v = ds/dt (normalized time)
+    acceleration, // a = dv/dt, the profiles' closed forms (eq. 3, 5/8/10, 13-17 differentiated)
+};
+// (t, quantity) of the keyed timing over the window [t0, t1] of normalized time (clamped to
+// [0, 1]): n + 1 evenly spaced samples, and at every key inside the window both one-sided values
+// (the sample a rounding before the key's time and the one at it), so a jump of v or a at a key is
+// drawn as a vertical step, not a slope. Non-finite values (a vertical profile end) are left out.
+// n >= 1. For the zoomed graphs: cost n + 2 (keys in the window) evaluations.
+std::vector<glm::dvec2> profile_series(const KeyedTiming& timing, PlotQuantity quantity, double t0,
+                                       double t1, int n);
+
 // The speed the ball really has: from the motion's positions at t = i / n it takes the chord
 // |P(t_{i+1}) - P(t_i)| / (L (t_{i+1} - t_i)) and reports it at the midpoint (t_i + t_{i+1}) / 2,
 // i = 0..n-1, normalized by the path length L so it is directly comparable with v(t).

@@ -478,7 +478,8 @@ void Editor::frame(double now) {
     const bool keys_free = !io.WantTextInput && !modal_open();
     if (keys_free) {
         for (EditorAction a : shortcut_actions())
-            actions.push_back(a);
+            if (!(a == EditorAction::reset_view && m_graphs.hovered)) // F over a graph fits it
+                actions.push_back(a);
         // Space is play/pause when released without having panned (Space+drag pans).
         if (ImGui::IsKeyReleased(ImGui::GetKeyIndex(ImGuiKey_Space)) && !m_tools.space_panned())
             actions.push_back(EditorAction::toggle_play);
@@ -507,7 +508,7 @@ void Editor::frame(double now) {
     // A continuous edit is closed by the widget or gesture that opened it; should one be missed
     // (a widget that vanished while held), close it here so undo is never blocked.
     if (m_doc.editing() && !ImGui::IsAnyItemActive() && !m_tools.dragging() &&
-        !m_timeline.dragging()) {
+        !m_timeline.dragging() && !m_graphs.editor.dragging()) {
         if (m_doc.end_edit()) on_edit_committed();
     }
 
@@ -716,8 +717,10 @@ void Editor::draw_right_panel() {
         cursor.v = sample.v;
     }
     const ImVec2 avail = ImGui::GetContentRegionAvail();
-    draw_motion_plots(m_model.derived().plot(), cursor, m_model.live_velocity(),
-                      m_doc.scene().motion.duration(), avail.x, avail.y);
+    const GraphContext graphs{&m_doc, &m_model.status(), m_now};
+    if (draw_motion_plots(m_model.derived().plot(), cursor, m_model.live_velocity(),
+                          m_doc.scene().motion.duration(), avail.x, avail.y, m_graphs, graphs))
+        on_edit_committed();
     ImGui::End();
 }
 

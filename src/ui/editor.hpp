@@ -180,6 +180,7 @@ private:
     glm::dvec2 m_plot_min{0.0}, m_plot_size{0.0};
     glm::dvec2 m_timeline_min{0.0}, m_timeline_size{0.0};
     KeyTimeline m_timeline;
+    GraphPanel m_graphs; // the graphs' time window and drag (velocity_plot.hpp)
     float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
     double m_fb_scale = 1.0;
 

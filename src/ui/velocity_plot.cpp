@@ -23,17 +23,34 @@ double nice_tick_step(double range, int target) {
 
 namespace {
 
+constexpr ImU32 handle_colour = theme::rgba((graph_handle_rgb >> 16) & 0xff,
+                                            (graph_handle_rgb >> 8) & 0xff, graph_handle_rgb & 0xff);
+constexpr ImU32 key_colour = theme::rgba(255, 211, 74);
+constexpr ImU32 highlight = theme::rgba(255, 255, 255);
+constexpr float handle_radius = 5.0f; // logical pixels; the hit tolerance is a little more
+constexpr float hit_pixels = 7.0f;
+
 void text_line(const std::string& text) {
     ImGui::TextUnformatted(text.c_str());
 }
 
+// One graph's rectangle and its mapping: x over the view's time window, y over [y_lo, y_hi].
 struct Axes {
     ImVec2 lo, hi; // plot rectangle in screen pixels
-    double y_max = 1.0;
+    double y_lo = 0.0, y_hi = 1.0;
+    const GraphView* view = nullptr;
     ImVec2 at(double t, double y) const {
-        const float x = lo.x + static_cast<float>(t) * (hi.x - lo.x);
-        const float py = hi.y - static_cast<float>(y / y_max) * (hi.y - lo.y);
+        const float x = static_cast<float>(view->x_of(t, lo.x, hi.x));
+        const float py = hi.y - static_cast<float>((y - y_lo) / (y_hi - y_lo)) * (hi.y - lo.y);
         return {x, py};
+    }
+    glm::dvec2 graph_at(ImVec2 p) const {
+        return {view->t_at(p.x, lo.x, hi.x), y_lo + (hi.y - p.y) / (hi.y - lo.y) * (y_hi - y_lo)};
+    }
+    // Graph units per screen pixel on each axis.
+    glm::dvec2 per_pixel() const {
+        return {view->width() / std::max(1.0f, hi.x - lo.x),
+                (y_hi - y_lo) / std::max(1.0f, hi.y - lo.y)};
     }
 };
 
@@ -49,35 +66,40 @@ void polyline(ImDrawList* dl, const Axes& ax, const std::vector<glm::dvec2>& pts
 }
 
 // One plot with its frame, grid, tick labels and axis labels.
-Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_max, const char* title,
-                const char* y_label, double duration) {
+Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_lo, double y_hi,
+                const GraphView& view, const char* title, const char* y_label, double duration) {
     const float fs = ImGui::GetFontSize();
     const float left = fs * 3.2f, right = fs * 0.8f, top = fs * 1.7f, bottom = fs * 2.6f;
     Axes ax;
     ax.lo = ImVec2(origin.x + left, origin.y + top);
     ax.hi = ImVec2(origin.x + size.x - right, origin.y + size.y - bottom);
-    ax.y_max = y_max;
+    ax.y_lo = y_lo;
+    ax.y_hi = y_hi;
+    ax.view = &view;
     dl->AddRectFilled(ax.lo, ax.hi, theme::plot_background, 3.0f);
     dl->AddText(ImVec2(origin.x + fs * 0.2f, origin.y + fs * 0.15f),
                 ImGui::GetColorU32(ImGuiCol_Text), title);
 
-    // Horizontal grid and y ticks.
-    const double ys = nice_tick_step(y_max, 4);
-    for (double y = 0.0; y <= y_max + 1e-9; y += ys) {
-        const ImVec2 p = ax.at(0.0, y);
-        dl->AddLine(ImVec2(ax.lo.x, p.y), ImVec2(ax.hi.x, p.y), theme::plot_grid);
-        const std::string label = format_readable(y, 3);
+    // Horizontal grid and y ticks (through 0 when the range holds it).
+    const double ys = nice_tick_step(y_hi - y_lo, 4);
+    for (double y = std::ceil(y_lo / ys - 1e-9) * ys; y <= y_hi + 1e-9 * ys; y += ys) {
+        const ImVec2 p = ax.at(view.t0(), y);
+        dl->AddLine(ImVec2(ax.lo.x, p.y), ImVec2(ax.hi.x, p.y),
+                    std::fabs(y) < 1e-9 * ys ? theme::plot_axis : theme::plot_grid);
+        const std::string label = format_readable(std::fabs(y) < 1e-9 * ys ? 0.0 : y, 3);
         const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
         dl->AddText(ImVec2(ax.lo.x - ts.x - fs * 0.35f, p.y - ts.y * 0.5f), theme::plot_text,
                     label.c_str());
     }
-    // Vertical grid and t ticks (normalized time, seconds in the axis label).
-    for (int i = 0; i <= 10; ++i) {
-        const double t = i / 10.0;
-        const ImVec2 p = ax.at(t, 0.0);
+    // Vertical grid and t ticks over the view's window (normalized time, seconds in the label).
+    const double ts_step = nice_tick_step(view.width(), 10);
+    int n = 0;
+    for (double t = std::ceil(view.t0() / ts_step - 1e-9) * ts_step; t <= view.t1() + 1e-9 * ts_step;
+         t += ts_step, ++n) {
+        const ImVec2 p = ax.at(t, y_lo);
         dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), theme::plot_grid);
-        if (i % 2 != 0) continue;
-        const std::string label = format_readable(t, 2);
+        if (n % 2 != 0) continue;
+        const std::string label = format_readable(t, 3);
         const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
         dl->AddText(ImVec2(p.x - ts.x * 0.5f, ax.hi.y + fs * 0.2f), theme::plot_text,
                     label.c_str());
@@ -85,7 +107,8 @@ Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_max, const 
     dl->AddLine(ImVec2(ax.lo.x, ax.hi.y), ax.hi, theme::plot_axis, 1.0f);
     dl->AddLine(ax.lo, ImVec2(ax.lo.x, ax.hi.y), theme::plot_axis, 1.0f);
 
-    const std::string x_label = "t  (normalized time; 1 = " + format_readable(duration) + " s)";
+    std::string x_label = "t  (normalized time; 1 = " + format_readable(duration) + " s)";
+    if (!view.fitted()) x_label += "  zoomed: F fits";
     const ImVec2 xs = ImGui::CalcTextSize(x_label.c_str());
     dl->AddText(ImVec2((ax.lo.x + ax.hi.x - xs.x) * 0.5f, ax.hi.y + fs * 1.35f), theme::plot_text,
                 x_label.c_str());
@@ -109,32 +132,34 @@ void cursor_line(ImDrawList* dl, float x, const Axes& ax) {
     dl->AddRectFilled(ImVec2(left, ax.lo.y), ImVec2(left + 2.0f, ax.hi.y), theme::cursor);
 }
 
-double series_max(const std::vector<glm::dvec2>& s) {
-    double m = 0.0;
+glm::dvec2 series_range(const std::vector<glm::dvec2>& s) {
+    glm::dvec2 r(0.0);
     for (const glm::dvec2& p : s)
-        if (std::isfinite(p.y)) m = std::max(m, p.y);
-    return m;
+        if (std::isfinite(p.y)) r = {std::min(r.x, p.y), std::max(r.y, p.y)};
+    return r;
 }
 
-void hover_readout(const Axes& ax, const PlotSeries& data, double duration, bool velocity) {
+void hover_readout(const Axes& ax, const KeyedTiming& timing, const PlotSeries& data,
+                   double duration, PlotQuantity q) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     if (mouse.x < ax.lo.x || mouse.x > ax.hi.x || mouse.y < ax.lo.y || mouse.y > ax.hi.y) return;
-    if (!ImGui::IsWindowHovered()) return;
-    const double t = std::clamp((mouse.x - ax.lo.x) / (ax.hi.x - ax.lo.x), 0.0f, 1.0f);
-    const auto& profile = velocity ? data.profile_velocity : data.profile_distance;
-    if (profile.size() < 2) return;
-    const std::size_t i = std::min(profile.size() - 1,
-                                   static_cast<std::size_t>(std::lround(t * (profile.size() - 1))));
+    const double t = std::clamp(ax.graph_at(mouse).x, 0.0, 1.0);
+    const TimingSample x = timing.evaluate(t);
     ImDrawList* dl = ImGui::GetWindowDrawList();
     dl->AddLine(ImVec2(mouse.x, ax.lo.y), ImVec2(mouse.x, ax.hi.y), theme::plot_axis);
     ImGui::BeginTooltip();
-    text_line("t = " + format_readable(profile[i].x, 3) + "  (" +
-              format_readable(profile[i].x * duration) + " s)");
-    text_line((velocity ? "v(t) = " : "s(t) = ") + format_readable(profile[i].y));
-    if (velocity && !data.measured_velocity.empty()) {
-        const std::size_t j = std::min(data.measured_velocity.size() - 1,
-                                       static_cast<std::size_t>(t * data.measured_velocity.size()));
-        text_line("measured = " + format_readable(data.measured_velocity[j].y));
+    text_line("t = " + format_readable(t, 4) + "  (" + format_readable(t * duration) + " s)");
+    if (q == PlotQuantity::velocity) {
+        text_line("v(t) = " + format_readable(x.v));
+        if (!data.measured_velocity.empty()) {
+            const std::size_t j = std::min(data.measured_velocity.size() - 1,
+                                           static_cast<std::size_t>(t * data.measured_velocity.size()));
+            text_line("measured = " + format_readable(data.measured_velocity[j].y));
+        }
+    } else if (q == PlotQuantity::distance) {
+        text_line("s(t) = " + format_readable(x.s));
+    } else {
+        text_line("a(t) = " + format_readable(x.a));
     }
     ImGui::EndTooltip();
 }
@@ -151,7 +176,7 @@ void key_marks(ImDrawList* dl, const Axes& ax, const KeyedTiming& timing, bool v
         const KeySpeeds sp = timing.speeds(i);
         const bool inner = i > 0 && i + 1 < timing.key_count();
         const bool jump = velocity && inner && sp.jump;
-        const ImVec2 top = ax.at(t, ax.y_max);
+        const ImVec2 top = ax.at(t, ax.y_hi);
         if (inner || jump)
             dl->AddLine(ImVec2(top.x, ax.lo.y), ImVec2(top.x, ax.hi.y), jump ? jump_line : key_line,
                         jump ? 1.5f : 1.0f);
@@ -163,32 +188,174 @@ void key_marks(ImDrawList* dl, const Axes& ax, const KeyedTiming& timing, bool v
     }
 }
 
+void draw_handles(ImDrawList* dl, const Axes& ax, const std::vector<PlacedHandle>& handles,
+                  const std::optional<GraphHandle>& lit) {
+    for (const PlacedHandle& h : handles) {
+        const ImVec2 p = ax.at(h.at.x, h.at.y);
+        const bool is_lit = lit && *lit == h.handle;
+        const float r = handle_radius;
+        switch (h.handle.kind) {
+        case HandleKind::key_time: {
+            // A key's time grip: a small triangle on the time axis under its line.
+            const ImVec2 base(p.x, ax.hi.y);
+            dl->AddTriangleFilled(ImVec2(base.x - r, base.y), ImVec2(base.x + r, base.y),
+                                  ImVec2(base.x, base.y - 1.6f * r), key_colour);
+            if (is_lit)
+                dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), highlight, 1.5f);
+            break;
+        }
+        case HandleKind::key:
+            dl->AddQuadFilled(ImVec2(p.x, p.y - r * 1.3f), ImVec2(p.x + r * 1.3f, p.y),
+                              ImVec2(p.x, p.y + r * 1.3f), ImVec2(p.x - r * 1.3f, p.y), key_colour);
+            break;
+        case HandleKind::bezier_out:
+        case HandleKind::bezier_in: {
+            dl->AddLine(ax.at(h.anchor.x, h.anchor.y), p, handle_colour, 1.5f);
+            dl->AddCircleFilled(p, r, handle_colour, 16);
+            break;
+        }
+        default:
+            dl->AddRectFilled(ImVec2(p.x - r, p.y - r), ImVec2(p.x + r, p.y + r), handle_colour);
+            break;
+        }
+        if (is_lit && h.handle.kind != HandleKind::key_time)
+            dl->AddCircle(p, r + 3.0f, highlight, 20, 1.5f);
+    }
+}
+
+// Input of one graph: the invisible button over its rectangle takes the left drag (a handle) and
+// the middle drag (pan); the wheel zooms about the pointer. Returns true when a drag committed.
+bool graph_input(const char* id, const Axes& ax, GraphKind kind, const GraphScene& scene,
+                 GraphPanel& panel, const GraphContext& ctx, std::optional<GraphHandle>& lit) {
+    const ImGuiIO& io = ImGui::GetIO();
+    ImGui::SetCursorScreenPos(ax.lo);
+    ImGui::InvisibleButton(id, ImVec2(std::max(1.0f, ax.hi.x - ax.lo.x),
+                                      std::max(1.0f, ax.hi.y - ax.lo.y)),
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
+    const bool hovered = ImGui::IsItemHovered();
+    const bool active = ImGui::IsItemActive();
+    panel.hovered = panel.hovered || hovered || active;
+    const glm::dvec2 g = ax.graph_at(io.MousePos);
+    const glm::dvec2 tol = ax.per_pixel() * static_cast<double>(hit_pixels);
+    bool committed = false;
+
+    if (hovered && io.MouseWheel != 0.0f) panel.view.wheel(io.MouseWheel, g.x);
+    if (hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Middle)) {
+        panel.panning = true;
+        panel.pan_x = io.MousePos.x;
+    }
+    if (panel.panning && active && ImGui::IsMouseDown(ImGuiMouseButton_Middle)) {
+        const double dx = io.MousePos.x - panel.pan_x;
+        panel.view.pan(-dx * ax.per_pixel().x);
+        panel.pan_x = io.MousePos.x;
+    }
+
+    const bool mine = panel.editor.dragging() && panel.editor.handle().graph == kind;
+    if (ctx.doc != nullptr && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (const auto hit = hit_test(scene, kind, g, tol)) {
+            panel.editor.begin(*ctx.doc, scene, *hit, g, tol);
+            panel.frozen_y = glm::dvec2(ax.y_lo, ax.y_hi);
+        }
+    }
+    if (mine) {
+        lit = panel.editor.handle();
+        if (ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape), false)) {
+            panel.editor.cancel();
+            if (ctx.status) ctx.status->set(info_message("Graph drag cancelled"), ctx.now);
+        } else if (!ImGui::IsMouseDown(ImGuiMouseButton_Left)) {
+            committed = panel.editor.end();
+        } else {
+            if (auto msg = panel.editor.drag(scene, g); msg && ctx.status)
+                ctx.status->set(std::move(*msg), ctx.now);
+            ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+            // The value being changed, beside the pointer (above the plots' clipping).
+            const std::string& text = panel.editor.readout();
+            if (!text.empty()) {
+                ImDrawList* fg = ImGui::GetForegroundDrawList();
+                const ImVec2 at(io.MousePos.x + 14.0f, io.MousePos.y - ImGui::GetFontSize() * 1.6f);
+                const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+                fg->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f),
+                                  ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
+                                  theme::rgba(20, 22, 26, 230), 3.0f);
+                fg->AddText(at, theme::rgba(235, 238, 245), text.c_str());
+            }
+        }
+    } else if (hovered && !panel.editor.dragging()) {
+        lit = hit_test(scene, kind, g, tol);
+        if (lit) {
+            ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+            ImGui::SetTooltip("Drag: %s", describe(*lit).c_str());
+        }
+    }
+    if (!ImGui::IsMouseDown(ImGuiMouseButton_Middle)) panel.panning = false;
+    return committed;
+}
+
+// The y range of a graph: its frozen range during a drag on it, else from its series.
+glm::dvec2 y_range(const GraphPanel& panel, GraphKind kind, glm::dvec2 fitted) {
+    if (panel.frozen_y && panel.editor.dragging() && panel.editor.handle().graph == kind)
+        return *panel.frozen_y;
+    return fitted;
+}
+
 } // namespace
 
-void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
+bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                        const std::vector<glm::dvec2>& live_v, double duration, float width,
-                       float height) {
+                       float height, GraphPanel& panel, const GraphContext& ctx) {
     ImDrawList* dl = ImGui::GetWindowDrawList();
     const float fs = ImGui::GetFontSize();
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!panel.editor.dragging()) panel.frozen_y.reset();
+
+    // The switches above the graphs.
+    ImGui::Checkbox("Acceleration", &panel.show_acceleration);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Fit time (F)")) panel.view.fit();
+    ImGui::SameLine();
+    ImGui::TextColored(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled],
+                       "wheel zooms, middle-drag pans");
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float info_h = fs * 3.4f;
-    const float plots_h = std::max(height - info_h, fs * 12.0f);
-    const float v_h = plots_h * 0.56f;
-    const float s_h = plots_h - v_h;
+    const float plots_h = std::max(height - info_h - fs * 1.6f, fs * 12.0f);
+    const float v_h = plots_h * (panel.show_acceleration ? 0.42f : 0.56f);
+    const float s_h = panel.show_acceleration ? plots_h * 0.29f : plots_h - v_h;
+    const float a_h = plots_h - v_h - s_h;
+    const KeyedTiming& timing = data.timing;
+    const int samples = std::clamp(static_cast<int>(width * 1.5f), 64, 2000);
+    const GraphView& view = panel.view;
 
-    // Velocity: the scale follows the profile, with room for the measured speed; a wild
-    // measurement (a very coarse table) is clipped rather than flattening the profile.
-    const double profile_max = std::max(series_max(data.profile_velocity), 1e-6);
-    const double measured_max = std::min(series_max(data.measured_velocity), 3.0 * profile_max);
+    GraphScene scene;
+    scene.spec = ctx.doc != nullptr ? &ctx.doc->scene().motion : nullptr;
+    scene.timing = &timing;
+    scene.length = data.length;
+    const bool was_hovered = panel.hovered;
+    panel.hovered = false;
+    bool committed = false;
+
+    // Velocity: the scale follows the whole profile (not the window, so zooming keeps the
+    // height), with room for the measured speed; a wild measurement (a very coarse table) is
+    // clipped rather than flattening the profile.
+    const glm::dvec2 pr = series_range(data.profile_velocity);
+    const double profile_max = std::max(pr.y, 1e-6);
+    const double measured_max =
+        std::min(series_range(data.measured_velocity).y, 3.0 * profile_max);
     const double v_top = std::max({profile_max, measured_max, 1.0}) * 1.15;
-    Axes va =
-        draw_frame(dl, origin, ImVec2(width, v_h), v_top, "Velocity-time", "v = ds/dt", duration);
+    const double v_bottom = pr.x < 0.0 ? pr.x * 1.15 : 0.0;
+    const glm::dvec2 vy = y_range(panel, GraphKind::velocity, {v_bottom, v_top});
+    Axes va = draw_frame(dl, origin, ImVec2(width, v_h), vy.x, vy.y, view, "Velocity-time",
+                         "v = ds/dt", duration);
+    const auto v_profile = profile_series(timing, PlotQuantity::velocity, view.t0(), view.t1(),
+                                          samples);
+    std::optional<GraphHandle> v_lit;
+    committed = graph_input("##velocity_graph", va, GraphKind::velocity, scene, panel, ctx, v_lit) ||
+                committed;
     dl->PushClipRect(va.lo, va.hi, true);
     // The measured speed is drawn thin over a wide profile: where they agree the profile's edges
     // frame it, where they do not the thin line stands alone.
-    polyline(dl, va, data.profile_velocity, theme::profile_line, 3.5f);
+    polyline(dl, va, v_profile, theme::profile_line, 3.5f);
     polyline(dl, va, data.measured_velocity, theme::measured_line, 1.4f);
-    key_marks(dl, va, data.timing, true);
+    key_marks(dl, va, timing, true);
     for (const glm::dvec2& p : live_v)
         if (std::isfinite(p.y)) dl->AddCircleFilled(va.at(p.x, p.y), 1.8f, theme::measured_line);
     if (cursor.valid) {
@@ -197,25 +364,72 @@ void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
         dl->AddCircleFilled(c, 5.0f, theme::cursor);
     }
     dl->PopClipRect();
+    dl->PushClipRect(ImVec2(va.lo.x - 8.0f, va.lo.y - 8.0f), ImVec2(va.hi.x + 8.0f, va.hi.y + 2.0f),
+                     true);
+    draw_handles(dl, va, graph_handles(scene, GraphKind::velocity), v_lit);
+    dl->PopClipRect();
     ImVec2 legend(va.lo.x + fs * 0.5f, va.hi.y - fs * 1.4f);
     legend_entry(dl, legend, theme::profile_line, "profile v(t)", 3.5f);
     legend_entry(dl, legend, theme::measured_line, "on screen", 1.4f);
-    hover_readout(va, data, duration, true);
+    if (!v_lit && !panel.editor.dragging() && ImGui::IsWindowHovered())
+        hover_readout(va, timing, data, duration, PlotQuantity::velocity);
 
+    // Distance.
     const ImVec2 s_origin(origin.x, origin.y + v_h);
-    Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), 1.1, "Distance-time", "s(t)", duration);
+    const glm::dvec2 sy = y_range(panel, GraphKind::distance, {0.0, 1.1});
+    Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), sy.x, sy.y, view, "Distance-time",
+                         "s(t)", duration);
+    std::optional<GraphHandle> s_lit;
+    committed = graph_input("##distance_graph", sa, GraphKind::distance, scene, panel, ctx, s_lit) ||
+                committed;
     dl->PushClipRect(sa.lo, sa.hi, true);
-    polyline(dl, sa, data.profile_distance, theme::profile_line, 3.0f);
-    key_marks(dl, sa, data.timing, false);
+    polyline(dl, sa,
+             profile_series(timing, PlotQuantity::distance, view.t0(), view.t1(), samples),
+             theme::profile_line, 3.0f);
+    key_marks(dl, sa, timing, false);
     if (cursor.valid) {
         const ImVec2 c = sa.at(cursor.t, cursor.s);
         cursor_line(dl, c.x, sa);
         dl->AddCircleFilled(c, 5.0f, theme::cursor);
     }
     dl->PopClipRect();
-    hover_readout(sa, data, duration, false);
+    dl->PushClipRect(ImVec2(sa.lo.x - 8.0f, sa.lo.y - 8.0f), ImVec2(sa.hi.x + 8.0f, sa.hi.y + 8.0f),
+                     true);
+    draw_handles(dl, sa, graph_handles(scene, GraphKind::distance), s_lit);
+    dl->PopClipRect();
+    if (!s_lit && !panel.editor.dragging() && ImGui::IsWindowHovered())
+        hover_readout(sa, timing, data, duration, PlotQuantity::distance);
 
-    ImGui::Dummy(ImVec2(width, plots_h));
+    // Acceleration (read-only): the profiles' closed-form a(t), scaled to the whole motion.
+    if (panel.show_acceleration) {
+        const auto a_all = profile_series(timing, PlotQuantity::acceleration, 0.0, 1.0, samples);
+        glm::dvec2 ar = series_range(a_all);
+        const double span = std::max(ar.y - ar.x, 1e-6);
+        ar = {ar.x - 0.1 * span, ar.y + 0.1 * span};
+        const ImVec2 a_origin(origin.x, origin.y + v_h + s_h);
+        Axes aa = draw_frame(dl, a_origin, ImVec2(width, a_h), ar.x, ar.y, view,
+                             "Acceleration-time", "a = dv/dt", duration);
+        std::optional<GraphHandle> a_lit;
+        committed =
+            graph_input("##acceleration_graph", aa, GraphKind::acceleration, scene, panel, ctx,
+                        a_lit) ||
+            committed;
+        dl->PushClipRect(aa.lo, aa.hi, true);
+        polyline(dl, aa,
+                 profile_series(timing, PlotQuantity::acceleration, view.t0(), view.t1(), samples),
+                 theme::profile_line, 2.5f);
+        key_marks(dl, aa, timing, false);
+        if (cursor.valid) cursor_line(dl, aa.at(cursor.t, 0.0).x, aa);
+        dl->PopClipRect();
+        if (!panel.editor.dragging() && ImGui::IsWindowHovered())
+            hover_readout(aa, timing, data, duration, PlotQuantity::acceleration);
+    }
+
+    // F over a graph fits its time window to the motion.
+    if ((panel.hovered || was_hovered) && !io.WantTextInput && ImGui::IsKeyPressed('F', false))
+        panel.view.fit();
+
+    ImGui::SetCursorScreenPos(ImVec2(origin.x, origin.y + plots_h));
     if (cursor.valid)
         text_line("t = " + format_readable(cursor.t, 3) + "   s = " + format_readable(cursor.s, 3) +
                   "   v = " + format_readable(cursor.v, 3));
@@ -231,6 +445,7 @@ void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
         text_line("max |on screen - v(t)| = " + format_readable(data.max_deviation, 3));
         ImGui::PopStyleColor();
     }
+    return committed;
 }
 
 } // namespace mp

@@ -1,15 +1,28 @@
-// The velocity-time and distance-time plots beside the canvas (the paper's fig. 9), drawn with
-// ImGui draw lists: the profile's v(t) over the whole motion, the speed the ball really has on
-// screen drawn over it (so an arc-length table's error is visible), a cursor at the current time,
-// and s(t) below. The series are core's PlotSeries (the same the headless renderer draws), built by
-// the model (editor_model.hpp) when the motion changes, not every frame.
+// The velocity-time and distance-time plots beside the canvas (the paper's fig. 9), and the
+// acceleration plot that can be switched on, drawn with ImGui draw lists: the profile's v(t) over
+// the whole motion, the speed the ball really has on screen drawn over it (so an arc-length
+// table's error is visible), a cursor at the current time, s(t) below, a(t) under that.
+// The series are core's PlotSeries (the same the headless renderer draws), built by the model
+// (editor_model.hpp) when the motion changes; the profile lines are sampled from its keyed
+// timing over the visible time window (graph_view.hpp) each frame, so a zoomed graph is sharp.
+//
+// The graphs are editable (graph_edit.hpp holds the gestures): the handles of the spans'
+// parameters and the keys are drawn on them, a left drag on one edits it (one undo step, the value
+// beside the pointer, a clamping reason in the status bar), the wheel zooms in time about the
+// pointer, a middle drag pans, F over a graph fits it to the motion.
 #pragma once
+
+#include "document.hpp"
+#include "graph_edit.hpp"
+#include "graph_view.hpp"
+#include "status_bar.hpp"
 
 #include "core/motion.hpp"
 #include "core/motion_plot.hpp"
 
 #include <glm/vec2.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace mp {
@@ -22,15 +35,39 @@ struct PlotCursor {
     double s = 0.0; // profile distance at t
 };
 
-// Both plots stacked in a region of `size` (logical pixels) at the cursor position of the current
+// The graphs' own state, kept by the editor between frames.
+struct GraphPanel {
+    GraphView view;
+    GraphEditor editor;
+    bool show_acceleration = false;
+    bool hovered = false; // a graph was under the pointer in the last frame (F fits the graphs)
+    bool panning = false;
+    double pan_x = 0.0; // pointer x of the middle drag's last frame
+    // The y range of the graph being dragged on, frozen for the drag so the scale does not run
+    // away under the pointer (the plateau being dragged sets the scale otherwise).
+    std::optional<glm::dvec2> frozen_y;
+};
+
+// Where the graphs may edit: the document and the status bar. `doc` null: read-only.
+struct GraphContext {
+    Document* doc = nullptr;
+    StatusBar* status = nullptr;
+    double now = 0.0;
+};
+
+// The plots stacked in a region of `size` (logical pixels) at the cursor position of the current
 // window. `live_v` are (t, v) samples measured from the positions the ball was actually drawn at
 // in the frames shown so far (drawn as dots). `duration` labels the time axis in seconds.
-void draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
+// Returns true when a graph drag recorded an undo step this frame.
+bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                        const std::vector<glm::dvec2>& live_v, double duration, float width,
-                       float height);
+                       float height, GraphPanel& panel, const GraphContext& ctx);
 
 // A "nice" tick step (1, 2, 2.5 or 5 times a power of ten) giving about `target` ticks over
 // `range`. Exposed for tests.
 double nice_tick_step(double range, int target);
+
+// The colour of the span-parameter handles on the graphs (e2e tests look for it).
+inline constexpr unsigned graph_handle_rgb = 0x5ae6aa; // #5ae6aa
 
 } // namespace mp
