@@ -163,10 +163,10 @@ std::vector<glm::dvec2> profile_series(const KeyedTiming& timing, PlotQuantity q
         // Keys strictly before t (and inside the window) first: the left limit, then the key.
         for (; key + 1 < timing.key_count(); ++key) {
             const double tk = timing.key(key).time / d;
-            if (tk >= t) break;
+            if (tk > t) break;
             if (tk <= t0) continue;
             push(std::nextafter(tk, 0.0));
-            push(tk);
+            if (tk < t) push(tk); // a key on a sample time is that sample
         }
         push(t);
     }
