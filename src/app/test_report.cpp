@@ -72,7 +72,10 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   frame, g_input.keys, g_input.buttons, g_input.mouse_x, g_input.mouse_y,
                   static_cast<unsigned long long>(doc.revision()), doc.dirty() ? 1 : 0,
                   doc.scene().curve.points.size(), editor.tools().selected_point(),
-                  editor.tools().dragging() || editor.timeline().dragging() ? 1 : 0,
+                  editor.tools().dragging() || editor.timeline().dragging() ||
+                          editor.graphs().editor.dragging()
+                      ? 1
+                      : 0,
                   playback.playing() ? 1 : 0, editor.ball_t(), editor.modal_open() ? 1 : 0,
                   editor.asking_to_save() ? 1 : 0, doc.scene().motion.keys.size());
     const std::string line =

@@ -7,7 +7,7 @@
 //
 // keys and buttons count the key and mouse-button RELEASES GLFW has delivered (a release is the
 // end of a tap or a click); mouse is the pointer in window coordinates as GLFW last reported it;
-// dragging is 1 while a canvas gesture or a timeline drag is under way; motion_keys is the
+// dragging is 1 while a canvas gesture, a timeline drag or a graph drag is under way; motion_keys is the
 // motion's key count; the rest is read through the Editor's public accessors; status is the last
 // status-bar message (printable, without newlines), and the line ends with " ." so a reader can
 // tell a complete line from one still being written. Off (no file, no callbacks) when the variable

@@ -111,6 +111,7 @@ public:
     glm::dvec2 timeline_origin() const { return m_timeline_min; }
     glm::dvec2 timeline_size() const { return m_timeline_size; }
     const KeyTimeline& timeline() const { return m_timeline; }
+    const GraphPanel& graphs() const { return m_graphs; }
     // Where a scene point is in logical window pixels.
     glm::dvec2 scene_to_window(glm::dvec2 scene) const;
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
