@@ -310,11 +310,14 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
 
     // The switches above the graphs.
     ImGui::Checkbox("Acceleration", &panel.show_acceleration);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show a(t) = dv/dt under the other graphs");
     ImGui::SameLine();
     if (ImGui::SmallButton("Fit time (F)")) panel.view.fit();
     ImGui::SameLine();
-    ImGui::TextColored(ImGui::GetStyle().Colors[ImGuiCol_TextDisabled],
-                       "wheel zooms, middle-drag pans");
+    ImGui::TextDisabled("(?)");
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Drag a handle to edit the timing (one undo step per drag).\n"
+                          "Wheel over a graph: zoom in time; middle drag: pan; F: fit.");
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     const float info_h = fs * 3.4f;
     const float plots_h = std::max(height - info_h - fs * 1.6f, fs * 12.0f);
