@@ -250,6 +250,9 @@ bool graph_input(const char* id, const Axes& ax, GraphKind kind, const GraphScen
         panel.pan_x = io.MousePos.x;
     }
 
+    GraphRect& rect = panel.rects[static_cast<std::size_t>(kind)];
+    rect = {true, {ax.lo.x, ax.lo.y}, {ax.hi.x, ax.hi.y}, ax.y_lo, ax.y_hi};
+
     const bool mine = panel.editor.dragging() && panel.editor.handle().graph == kind;
     if (ctx.doc != nullptr && hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         if (const auto hit = hit_test(scene, kind, g, tol)) {
@@ -332,6 +335,8 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     scene.spec = ctx.doc != nullptr ? &ctx.doc->scene().motion : nullptr;
     scene.timing = &timing;
     scene.length = data.length;
+    for (GraphRect& r : panel.rects)
+        r.drawn = false;
     const bool was_hovered = panel.hovered;
     panel.hovered = false;
     bool committed = false;

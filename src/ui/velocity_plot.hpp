@@ -22,6 +22,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -35,6 +36,17 @@ struct PlotCursor {
     double s = 0.0; // profile distance at t
 };
 
+// Where a graph was drawn in the last frame (window pixels) and its y range: what maps graph
+// coordinates to the screen, for tests and tools that point at a handle.
+struct GraphRect {
+    bool drawn = false;
+    glm::dvec2 lo{0.0}, hi{0.0}; // top-left and bottom-right of the plot area
+    double y_lo = 0.0, y_hi = 1.0;
+    glm::dvec2 to_screen(const GraphView& view, glm::dvec2 g) const {
+        return {view.x_of(g.x, lo.x, hi.x), hi.y - (g.y - y_lo) / (y_hi - y_lo) * (hi.y - lo.y)};
+    }
+};
+
 // The graphs' own state, kept by the editor between frames.
 struct GraphPanel {
     GraphView view;
@@ -46,6 +58,8 @@ struct GraphPanel {
     // The y range of the graph being dragged on, frozen for the drag so the scale does not run
     // away under the pointer (the plateau being dragged sets the scale otherwise).
     std::optional<glm::dvec2> frozen_y;
+    // Indexed by GraphKind (velocity, distance, acceleration).
+    std::array<GraphRect, 3> rects{};
 };
 
 // Where the graphs may edit: the document and the status bar. `doc` null: read-only.
