@@ -70,7 +70,9 @@ double param_value(const TrapezoidProfile& p, TrapezoidParameter q) {
 }
 
 const char* follower_equation(TrapezoidParameter q) {
-    return q == TrapezoidParameter::t1 ? "eq. 15" : q == TrapezoidParameter::t2 ? "eq. 16" : "eq. 17";
+    return q == TrapezoidParameter::t1   ? "eq. 15"
+           : q == TrapezoidParameter::t2 ? "eq. 16"
+                                         : "eq. 17";
 }
 
 GraphDrag drag_key_time(const GraphScene& s, int key, double t, double duration, GraphDrag out) {
@@ -89,7 +91,8 @@ GraphDrag drag_sine(const GraphScene& s, const GraphHandle& h, glm::dvec2 to) {
     TimingFunction p = given(s, h.index);
     const bool first = h.kind == HandleKind::sine_k1;
     const double tau = f.tau(to.x);
-    const std::string because = " (" + span_name(h.index) + (first ? ": k1 <= k2)" : ": k1 <= k2 <= 1)");
+    const std::string because =
+        " (" + span_name(h.index) + (first ? ": k1 <= k2)" : ": k1 <= k2 <= 1)");
     if (first)
         p.sine_constant.k1 = clamp_to(tau, 0.0, p.sine_constant.k2, "k1", because, out.clamped);
     else
@@ -185,8 +188,9 @@ GraphDrag drag_bezier_speed(const GraphScene& s, const GraphHandle& h, glm::dvec
     const std::string key = "key " + std::to_string(at_start ? h.index : h.index + 1);
     // Influence: the handle's distance from its key as a share of the span.
     const double raw = at_start ? f.tau(to.x) : 1.0 - f.tau(to.x);
-    const double influence = clamp_to(raw, min_influence, 1.0, "influence",
-                                      " (0.1 % to 100 % of " + span_name(h.index) + ")", out.clamped);
+    const double influence =
+        clamp_to(raw, min_influence, 1.0, "influence",
+                 " (0.1 % to 100 % of " + span_name(h.index) + ")", out.clamped);
     double slope = 0.0;
     if (f.delta == 0.0) {
         if (std::fabs(to.y) > 0.0 && !out.clamped)
@@ -221,9 +225,9 @@ GraphDrag drag_bezier_value(const GraphScene& s, const GraphHandle& h, glm::dvec
     CubicBezierProfile& b = p.cubic_bezier;
     const bool first = h.kind == HandleKind::bezier_out;
     const std::string xn = first ? "x1" : "x2", yn = first ? "y1" : "y2";
-    const double x = clamp_to(f.tau(to.x), 0.0, 1.0, xn,
-                              " (a handle stays within its span's time, " + span_name(h.index) + ")",
-                              out.clamped);
+    const double x = clamp_to(
+        f.tau(to.x), 0.0, 1.0, xn,
+        " (a handle stays within its span's time, " + span_name(h.index) + ")", out.clamped);
     double& bx = first ? b.x1 : b.x2;
     double& by = first ? b.y1 : b.y2;
     bx = x;
@@ -231,8 +235,8 @@ GraphDrag drag_bezier_value(const GraphScene& s, const GraphHandle& h, glm::dvec
         by = clamp_to((to.y - f.p0) / f.delta, -max_bezier_y, max_bezier_y, yn,
                       " (the cubic-bezier's handles stay within +-100)", out.clamped);
     else if (!out.clamped)
-        out.clamped = clamp_message(span_name(h.index) +
-                                    " does not move: only the handle's time changes");
+        out.clamped =
+            clamp_message(span_name(h.index) + " does not move: only the handle's time changes");
     out.edits.push_back(SetSpan{h.index, p});
     out.readout = xn + " = " + num(bx) + "   " + yn + " = " + num(by);
     return out;
@@ -360,8 +364,7 @@ std::vector<PlacedHandle> graph_handles(const GraphScene& s, GraphKind graph) {
         } else if (p.kind == ProfileKind::cubic_bezier) {
             const CubicBezierProfile& b = shown.cubic_bezier;
             add(HandleKind::bezier_out, i, at(b.x1, f.p0 + b.y1 * f.delta), at(0.0, f.p0));
-            add(HandleKind::bezier_in, i, at(b.x2, f.p0 + b.y2 * f.delta),
-                at(1.0, f.p0 + f.delta));
+            add(HandleKind::bezier_in, i, at(b.x2, f.p0 + b.y2 * f.delta), at(1.0, f.p0 + f.delta));
         }
     }
     const double d = timing.duration();

@@ -116,9 +116,9 @@ struct DragAxes {
 // What dragging `handle` to `to` writes. `duration` is the motion's duration when the drag began
 // (the graph's t is normalized by it, and it changes while the last key is dragged).
 struct GraphDrag {
-    std::vector<SceneEdit> edits;          // in order; empty when the drag is refused
-    std::optional<StatusMessage> clamped;  // why the value is not where the pointer is
-    std::string readout;                   // the value being changed, for beside the pointer
+    std::vector<SceneEdit> edits;         // in order; empty when the drag is refused
+    std::optional<StatusMessage> clamped; // why the value is not where the pointer is
+    std::string readout;                  // the value being changed, for beside the pointer
 };
 GraphDrag drag_handle(const GraphScene& scene, const GraphHandle& handle, glm::dvec2 to,
                       double duration, DragAxes axes = {});

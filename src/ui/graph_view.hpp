@@ -18,7 +18,8 @@ public:
     double width() const { return m_t1 - m_t0; }
     bool fitted() const { return m_t0 == 0.0 && m_t1 == 1.0; }
 
-    // Screen x (pixels, the plot's left edge at x0, right edge at x1) of normalized time t and back.
+    // Screen x (pixels, the plot's left edge at x0, right edge at x1) of normalized time t and
+    // back.
     double x_of(double t, double x0, double x1) const;
     double t_at(double x, double x0, double x1) const;
 

@@ -23,8 +23,8 @@ double nice_tick_step(double range, int target) {
 
 namespace {
 
-constexpr ImU32 handle_colour = theme::rgba((graph_handle_rgb >> 16) & 0xff,
-                                            (graph_handle_rgb >> 8) & 0xff, graph_handle_rgb & 0xff);
+constexpr ImU32 handle_colour = theme::rgba(
+    (graph_handle_rgb >> 16) & 0xff, (graph_handle_rgb >> 8) & 0xff, graph_handle_rgb & 0xff);
 constexpr ImU32 key_colour = theme::rgba(255, 211, 74);
 constexpr ImU32 highlight = theme::rgba(255, 255, 255);
 constexpr float handle_radius = 5.0f; // logical pixels; the hit tolerance is a little more
@@ -94,8 +94,8 @@ Axes draw_frame(ImDrawList* dl, ImVec2 origin, ImVec2 size, double y_lo, double 
     // Vertical grid and t ticks over the view's window (normalized time, seconds in the label).
     const double ts_step = nice_tick_step(view.width(), 10);
     int n = 0;
-    for (double t = std::ceil(view.t0() / ts_step - 1e-9) * ts_step; t <= view.t1() + 1e-9 * ts_step;
-         t += ts_step, ++n) {
+    for (double t = std::ceil(view.t0() / ts_step - 1e-9) * ts_step;
+         t <= view.t1() + 1e-9 * ts_step; t += ts_step, ++n) {
         const ImVec2 p = ax.at(t, y_lo);
         dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), theme::plot_grid);
         if (n % 2 != 0) continue;
@@ -152,8 +152,9 @@ void hover_readout(const Axes& ax, const KeyedTiming& timing, const PlotSeries& 
     if (q == PlotQuantity::velocity) {
         text_line("v(t) = " + format_readable(x.v));
         if (!data.measured_velocity.empty()) {
-            const std::size_t j = std::min(data.measured_velocity.size() - 1,
-                                           static_cast<std::size_t>(t * data.measured_velocity.size()));
+            const std::size_t j =
+                std::min(data.measured_velocity.size() - 1,
+                         static_cast<std::size_t>(t * data.measured_velocity.size()));
             text_line("measured = " + format_readable(data.measured_velocity[j].y));
         }
     } else if (q == PlotQuantity::distance) {
@@ -200,8 +201,7 @@ void draw_handles(ImDrawList* dl, const Axes& ax, const std::vector<PlacedHandle
             const ImVec2 base(p.x, ax.hi.y);
             dl->AddTriangleFilled(ImVec2(base.x - r, base.y), ImVec2(base.x + r, base.y),
                                   ImVec2(base.x, base.y - 1.6f * r), key_colour);
-            if (is_lit)
-                dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), highlight, 1.5f);
+            if (is_lit) dl->AddLine(ImVec2(p.x, ax.lo.y), ImVec2(p.x, ax.hi.y), highlight, 1.5f);
             break;
         }
         case HandleKind::key:
@@ -229,9 +229,9 @@ bool graph_input(const char* id, const Axes& ax, GraphKind kind, const GraphScen
                  GraphPanel& panel, const GraphContext& ctx, std::optional<GraphHandle>& lit) {
     const ImGuiIO& io = ImGui::GetIO();
     ImGui::SetCursorScreenPos(ax.lo);
-    ImGui::InvisibleButton(id, ImVec2(std::max(1.0f, ax.hi.x - ax.lo.x),
-                                      std::max(1.0f, ax.hi.y - ax.lo.y)),
-                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
+    ImGui::InvisibleButton(
+        id, ImVec2(std::max(1.0f, ax.hi.x - ax.lo.x), std::max(1.0f, ax.hi.y - ax.lo.y)),
+        ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonMiddle);
     const bool hovered = ImGui::IsItemHovered();
     const bool active = ImGui::IsItemActive();
     panel.hovered = panel.hovered || hovered || active;
@@ -346,18 +346,18 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     // clipped rather than flattening the profile.
     const glm::dvec2 pr = series_range(data.profile_velocity);
     const double profile_max = std::max(pr.y, 1e-6);
-    const double measured_max =
-        std::min(series_range(data.measured_velocity).y, 3.0 * profile_max);
+    const double measured_max = std::min(series_range(data.measured_velocity).y, 3.0 * profile_max);
     const double v_top = std::max({profile_max, measured_max, 1.0}) * 1.15;
     const double v_bottom = pr.x < 0.0 ? pr.x * 1.15 : 0.0;
     const glm::dvec2 vy = y_range(panel, GraphKind::velocity, {v_bottom, v_top});
     Axes va = draw_frame(dl, origin, ImVec2(width, v_h), vy.x, vy.y, view, "Velocity-time",
                          "v = ds/dt", duration);
-    const auto v_profile = profile_series(timing, PlotQuantity::velocity, view.t0(), view.t1(),
-                                          samples);
+    const auto v_profile =
+        profile_series(timing, PlotQuantity::velocity, view.t0(), view.t1(), samples);
     std::optional<GraphHandle> v_lit;
-    committed = graph_input("##velocity_graph", va, GraphKind::velocity, scene, panel, ctx, v_lit) ||
-                committed;
+    committed =
+        graph_input("##velocity_graph", va, GraphKind::velocity, scene, panel, ctx, v_lit) ||
+        committed;
     dl->PushClipRect(va.lo, va.hi, true);
     // The measured speed is drawn thin over a wide profile: where they agree the profile's edges
     // frame it, where they do not the thin line stands alone.
@@ -388,11 +388,11 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     Axes sa = draw_frame(dl, s_origin, ImVec2(width, s_h), sy.x, sy.y, view, "Distance-time",
                          "s(t)", duration);
     std::optional<GraphHandle> s_lit;
-    committed = graph_input("##distance_graph", sa, GraphKind::distance, scene, panel, ctx, s_lit) ||
-                committed;
+    committed =
+        graph_input("##distance_graph", sa, GraphKind::distance, scene, panel, ctx, s_lit) ||
+        committed;
     dl->PushClipRect(sa.lo, sa.hi, true);
-    polyline(dl, sa,
-             profile_series(timing, PlotQuantity::distance, view.t0(), view.t1(), samples),
+    polyline(dl, sa, profile_series(timing, PlotQuantity::distance, view.t0(), view.t1(), samples),
              theme::profile_line, 3.0f);
     key_marks(dl, sa, timing, false);
     if (cursor.valid) {
@@ -418,10 +418,9 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
         Axes aa = draw_frame(dl, a_origin, ImVec2(width, a_h), ar.x, ar.y, view,
                              "Acceleration-time", "a = dv/dt", duration);
         std::optional<GraphHandle> a_lit;
-        committed =
-            graph_input("##acceleration_graph", aa, GraphKind::acceleration, scene, panel, ctx,
-                        a_lit) ||
-            committed;
+        committed = graph_input("##acceleration_graph", aa, GraphKind::acceleration, scene, panel,
+                                ctx, a_lit) ||
+                    committed;
         dl->PushClipRect(aa.lo, aa.hi, true);
         polyline(dl, aa,
                  profile_series(timing, PlotQuantity::acceleration, view.t0(), view.t1(), samples),

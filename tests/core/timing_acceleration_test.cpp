@@ -69,8 +69,8 @@ KeyedTiming mixed_timing() {
 TEST(Acceleration, KeyedTimingScalesEachSpanByItsDistanceOverItsWidthSquared) {
     const KeyedTiming timing = mixed_timing();
     // Corners: the keys (0.25, 0.375) and the sections inside the spans.
-    const std::vector<double> corners{0.25, 0.375, 0.05, 0.2, 0.25 + 0.125 * 0.2,
-                                      0.25 + 0.125 * 0.8};
+    const std::vector<double> corners{
+        0.25, 0.375, 0.05, 0.2, 0.25 + 0.125 * 0.2, 0.25 + 0.125 * 0.8};
     expect_acceleration_matches([&](double t) { return timing.evaluate(t); }, corners,
                                 "keyed timing");
 }

@@ -24,8 +24,9 @@ Scene graph_scene() {
     s.curve.tangents.clear();
     MotionSpec& m = s.motion;
     m.fps = 24.0;
-    m.keys = {Key{0.0, KeyPlace::at_fraction(0.0), false}, Key{1.0, KeyPlace::at_fraction(0.3), false},
-              Key{2.0, KeyPlace::at_fraction(0.6), false}, Key{4.0, KeyPlace::at_fraction(1.0), false}};
+    m.keys = {
+        Key{0.0, KeyPlace::at_fraction(0.0), false}, Key{1.0, KeyPlace::at_fraction(0.3), false},
+        Key{2.0, KeyPlace::at_fraction(0.6), false}, Key{4.0, KeyPlace::at_fraction(1.0), false}};
     TimingFunction sc;
     sc.kind = ProfileKind::sine_constant;
     TimingFunction trap;
@@ -290,8 +291,8 @@ TEST(GraphDragBezier, SpeedAndInfluenceAsAfterEffectsHasThem) {
 
 TEST(GraphDragBezier, ValueGraphHandlesAreTheControlPoints) {
     Fixture f;
-    GraphDrag g = f.drag({GraphKind::distance, HandleKind::bezier_out, 2},
-                         {at_tau(2, 0.4), 0.6 + 0.1 * 0.4});
+    GraphDrag g =
+        f.drag({GraphKind::distance, HandleKind::bezier_out, 2}, {at_tau(2, 0.4), 0.6 + 0.1 * 0.4});
     EXPECT_FALSE(g.clamped);
     EXPECT_NEAR(f.span(2).cubic_bezier.x1, 0.4, 1e-12);
     EXPECT_NEAR(f.span(2).cubic_bezier.y1, 0.1, 1e-12);

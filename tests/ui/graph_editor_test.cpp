@@ -64,7 +64,8 @@ TEST_F(GraphEditorTest, ADragPastTheOtherCornerSaysWhyInTheStatusBar) {
     test::write_text(dir / "trap.json", trapezoid_scene);
     Editor e(test::test_options(dir.path() / "state", dir / "trap.json"));
     ui.frames(e, 3);
-    ui.drag(e, screen(e, GraphKind::velocity, {0.2, 1.25}), screen(e, GraphKind::velocity, {0.95, 1.25}));
+    ui.drag(e, screen(e, GraphKind::velocity, {0.2, 1.25}),
+            screen(e, GraphKind::velocity, {0.95, 1.25}));
     EXPECT_EQ(trapezoid(e).t1, 0.8); // stopped at t2: a triangle
     EXPECT_NE(e.status().message().text.find("Clamped: t1 stays in [0, 0.8]"), std::string::npos)
         << e.status().message().text;
