@@ -275,8 +275,12 @@ bool graph_input(const char* id, const Axes& ax, GraphKind kind, const GraphScen
             const std::string& text = panel.editor.readout();
             if (!text.empty()) {
                 ImDrawList* fg = ImGui::GetForegroundDrawList();
-                const ImVec2 at(io.MousePos.x + 14.0f, io.MousePos.y - ImGui::GetFontSize() * 1.6f);
                 const ImVec2 size = ImGui::CalcTextSize(text.c_str());
+                // Right of the pointer, kept inside the graphs' panel.
+                const float right = ImGui::GetWindowPos().x + ImGui::GetWindowSize().x - 6.0f;
+                const ImVec2 at(std::max(ImGui::GetWindowPos().x + 6.0f,
+                                         std::min(io.MousePos.x + 14.0f, right - size.x)),
+                                io.MousePos.y - ImGui::GetFontSize() * 1.6f);
                 fg->AddRectFilled(ImVec2(at.x - 4.0f, at.y - 2.0f),
                                   ImVec2(at.x + size.x + 4.0f, at.y + size.y + 2.0f),
                                   theme::rgba(20, 22, 26, 230), 3.0f);
@@ -294,11 +298,19 @@ bool graph_input(const char* id, const Axes& ax, GraphKind kind, const GraphScen
     return committed;
 }
 
-// The y range of a graph: its frozen range during a drag on it, else from its series.
+// The y range of a graph: its frozen range during a drag on it, else from its series. A drag
+// whose value is the pointer's height (a plateau, a bezier's speed or value, a key's place) keeps
+// the range it began with: a scale following the value would move the value under the pointer.
+// A sideways drag (a corner, k1, k2, a key's time) lets the range grow with what it changes.
 glm::dvec2 y_range(const GraphPanel& panel, GraphKind kind, glm::dvec2 fitted) {
-    if (panel.frozen_y && panel.editor.dragging() && panel.editor.handle().graph == kind)
-        return *panel.frozen_y;
-    return fitted;
+    if (!panel.frozen_y || !panel.editor.dragging() || panel.editor.handle().graph != kind)
+        return fitted;
+    const HandleKind h = panel.editor.handle().kind;
+    const bool sideways = h == HandleKind::trapezoid_t1 || h == HandleKind::trapezoid_t2 ||
+                          h == HandleKind::sine_k1 || h == HandleKind::sine_k2 ||
+                          h == HandleKind::key_time;
+    if (!sideways) return *panel.frozen_y;
+    return {std::min(panel.frozen_y->x, fitted.x), std::max(panel.frozen_y->y, fitted.y)};
 }
 
 } // namespace

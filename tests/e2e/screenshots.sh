@@ -193,4 +193,38 @@ e2e_click "$kx" "$ky"
 save keys-timeline "" "-resize 90%"
 quit
 
+# 9. Editing timing on the graphs: three spans (sine-constant, trapezoid, cubic-bezier), the
+# acceleration graph switched on, the trapezoid's t1 corner shot mid-drag with its readout. The
+# handles are found by their colour (#5ae6aa, velocity_plot.hpp), left to right: k1, k2, t1, v,
+# t2, then the bezier's two.
+scene graphs "s['version'] = 2; m = s['motion']; [m.pop(k, None) for k in ('profile', 'k1', 'k2', 'duration')]; m.update(fps=24, keys=[{'time': 0.0, 'at': 0.0}, {'time': 1.2, 'at': 0.3}, {'time': 2.6, 'at': 0.7}, {'time': 4.0, 'at': 1.0}], spans=[{'profile': 'sine-constant', 'k1': 0.25, 'k2': 0.75}, {'profile': 'trapezoid', 't1': 0.2, 't2': 0.6, 'derived': 'v'}, {'profile': 'cubic-bezier', 'x1': 0.3, 'y1': 0.5, 'x2': 0.6, 'y2': 0.9}])"
+run "$work/graphs.json"
+e2e_click $((E2E_W * 944 / 1280)) $((E2E_H * 44 / 800)) # the Acceleration check box
+e2e_shot "$work/raw.png"
+mapfile -t handles < <(convert "$work/raw.png" -crop "$((E2E_W * 45 / 100))x$((E2E_H * 45 / 100))+$((E2E_W * 55 / 100))+0" +repage \
+    -alpha off -fuzz 4% -fill black +opaque '#5ae6aa' -fill white -opaque '#5ae6aa' \
+    -define connected-components:verbose=true -define connected-components:area-threshold=20 \
+    -connected-components 8 null: 2>/dev/null | python3 -c '
+import sys
+x0 = int(sys.argv[1])
+blobs = []
+for line in sys.stdin.read().splitlines()[1:]:
+    f = line.split()
+    if len(f) >= 5 and f[-1] == "srgb(255,255,255)":
+        x, y = map(float, f[2].split(","))
+        blobs.append((round(x) + x0, round(y)))
+for x, y in sorted(blobs):
+    print(x, y)
+' "$((E2E_W * 55 / 100))")
+[ "${#handles[@]}" -ge 5 ] || { echo "graph handles not found: ${handles[*]}" >&2; exit 1; }
+read -r hx hy < <(echo "${handles[2]}")
+e2e_move "$hx" "$hy"
+e2e_xdo mousedown 1
+e2e_wait dragging '==' 1
+for i in 1 2 3 4 5 6; do e2e_move $((hx + 2 * i)) "$hy"; done
+save graph-edit "355x770+925+22"
+e2e_xdo mouseup 1
+e2e_wait dragging '==' 0
+quit
+
 echo "done: $out"
