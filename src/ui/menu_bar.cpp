@@ -132,6 +132,8 @@ const std::vector<std::pair<const char*, const char*>>& shortcut_table() {
         {"Middle drag, Space+drag", "Pan the view"},
         {"Mouse wheel", "Zoom at the cursor"},
         {"F", "Reset the view to fit the curve"},
+        {"Drag a handle on a graph", "Edit that timing parameter or key (one undo step)"},
+        {"Wheel, middle drag on a graph", "Zoom, pan the graphs in time (F there: fit)"},
         {"1 / 2 / 3 / 4", "Linear / Catmull-Rom / Bezier / Hermite"},
         {"Space", "Play / pause"},
         {"Home", "Rewind"},
