@@ -111,6 +111,7 @@ public:
     glm::dvec2 timeline_origin() const { return m_timeline_min; }
     glm::dvec2 timeline_size() const { return m_timeline_size; }
     const KeyTimeline& timeline() const { return m_timeline; }
+    const GraphPanel& graphs() const { return m_graphs; }
     // Where a scene point is in logical window pixels.
     glm::dvec2 scene_to_window(glm::dvec2 scene) const;
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
@@ -180,6 +181,7 @@ private:
     glm::dvec2 m_plot_min{0.0}, m_plot_size{0.0};
     glm::dvec2 m_timeline_min{0.0}, m_timeline_size{0.0};
     KeyTimeline m_timeline;
+    GraphPanel m_graphs; // the graphs' time window and drag (velocity_plot.hpp)
     float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
     double m_fb_scale = 1.0;
 

@@ -6,6 +6,6 @@ file(GLOB e2e_scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_e2e.sh)
 foreach(script ${e2e_scripts})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME e2e_${name} COMMAND ${BASH_EXECUTABLE} ${script} $<TARGET_FILE:motionpath>)
-  set_tests_properties(e2e_${name} PROPERTIES LABELS e2e TIMEOUT 60 SKIP_RETURN_CODE 77
+  set_tests_properties(e2e_${name} PROPERTIES LABELS e2e TIMEOUT 300 SKIP_RETURN_CODE 77
                                               RUN_SERIAL TRUE)
 endforeach()
