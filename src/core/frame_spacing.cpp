@@ -1,0 +1,60 @@
+#include "frame_spacing.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mp {
+
+FrameSpacing frame_spacing(const Motion& motion, double fps, int step) {
+    FrameSpacing out;
+    const double duration = motion.duration();
+    const long last = last_frame_of(duration, fps);
+    long s = std::max(1, step);
+    // Raise the step to a multiple of the one asked for so that the marks fit.
+    if (last / s + 1 > max_frame_marks) s *= (last / s) / max_frame_marks + 1;
+    out.step = static_cast<int>(std::min<long>(s, 1L << 30));
+    out.marks.reserve(static_cast<std::size_t>(last / s + 1));
+    // Path units per second per unit of normalized speed.
+    const double scale = duration > 0.0 ? motion.length() / duration : 0.0;
+    for (long n = 0; n <= last; n += s) {
+        FrameMark m;
+        m.frame = n;
+        m.seconds = frame_time(n, fps);
+        m.sample = motion.at_frame(n, fps);
+        m.speed = m.sample.v * scale;
+        if (std::isfinite(m.speed)) out.max_speed = std::max(out.max_speed, std::abs(m.speed));
+        out.marks.push_back(m);
+    }
+    // A key belongs to the frame nearest its time; keys and marks are both sorted by time.
+    const KeyedTiming& timing = motion.timing();
+    std::size_t i = 0;
+    for (int k = 0; k < timing.key_count() && !out.marks.empty(); ++k) {
+        const double t = timing.key(k).time;
+        while (i + 1 < out.marks.size() &&
+               std::abs(out.marks[i + 1].seconds - t) <= std::abs(out.marks[i].seconds - t))
+            ++i;
+        // Only when that frame is shown (on twos a key on an odd frame has no mark of its own).
+        if (std::abs(out.marks[i].seconds - t) <= 0.5 / fps) out.marks[i].key = true;
+    }
+    return out;
+}
+
+long frame_on_step(double seconds, double fps, int step) {
+    const long s = std::max(1, step);
+    const long n = last_frame_of(seconds, fps);
+    return n - n % s;
+}
+
+std::vector<OnionFrame> onion_frames(long current, int count, int step, long last_frame) {
+    std::vector<OnionFrame> out;
+    const long s = std::max(1, step);
+    for (int k = 1; k <= count; ++k) {
+        for (const int sign : {-1, 1}) {
+            const long f = current + sign * k * s;
+            if (f >= 0 && f <= last_frame) out.push_back({f, sign * k});
+        }
+    }
+    return out;
+}
+
+} // namespace mp
