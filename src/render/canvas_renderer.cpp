@@ -377,7 +377,8 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
         m_gl->strips.for_each([&](std::span<const glm::vec2> strip) {
             painter.polyline(strip, style.trace_width_px, style.trace);
         });
-        for (int k = 0; style.trace_tick_count > 0 && k <= style.trace_tick_count; ++k) {
+        for (int k = 0; !frame.spacing && style.trace_tick_count > 0 && k <= style.trace_tick_count;
+             ++k) {
             const double tk = static_cast<double>(k) / style.trace_tick_count;
             if (tk > frame.t) break;
             const glm::dvec2 p = view.to_pixels(frame.motion->at(tk).position);
@@ -387,10 +388,13 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
         }
     }
 
+    if (frame.spacing) draw_spacing_overlay(painter, *frame.spacing, view);
+
     if (spec.kind == CurveKind::hermite && hermite_ok && style.show_tangents)
         draw_tangents(painter, m_gl->scratch_points, frame, view, style);
     draw_points(painter, frame, view, style);
 
+    if (frame.onion) draw_onion_skin(painter, *frame.onion, view);
     if (ball && frame.show_ball) {
         const glm::dvec2 p = view.to_pixels(ball->position);
         if (on_canvas(p, view, style.ball_radius_px + 2.0))

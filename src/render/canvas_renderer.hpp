@@ -6,6 +6,9 @@
 // Painter (painter.hpp) and the shaders of shaders/, the same in the editor and headless.
 #pragma once
 
+#include "onion_skin.hpp"
+#include "spacing_overlay.hpp"
+
 #include <view/canvas_style.hpp>
 #include <view/grid_spacing.hpp>
 #include <view/point_role.hpp>
@@ -35,6 +38,11 @@ struct CanvasFrame {
     int hovered_point = -1;
     int selected_tangent = -1; // Hermite: index of the point whose tangent handle is selected
     int hovered_tangent = -1;
+    // Optional: the spacing display (frame dots; replaces the trace's equal-time ticks) and the
+    // onion skin's ghosts (under the ball), both computed by the caller (spacing_overlay.hpp,
+    // onion_skin.hpp).
+    const SpacingOverlay* spacing = nullptr;
+    const OnionSkin* onion = nullptr;
 };
 
 class CanvasRenderer {
