@@ -117,7 +117,11 @@ void EditorModel::advance(double now) {
         m_prev_valid = false;
         return;
     }
-    m_sample = m->at_time(m_clock_time, m_playback.mode());
+    // On ones / twos / threes the ball shows whole frames only (Playback::shown_seconds).
+    m_sample = m_playback.frame_step() > 0
+                   ? m->at_time(m_playback.shown_seconds(now, m->duration(), m->fps()),
+                                Motion::Playback::once)
+                   : m->at_time(m_clock_time, m_playback.mode());
 
     // The speed the ball shows on screen, from the positions drawn in consecutive frames. Pairs
     // across a loop wrap or a ping-pong turn are skipped: there the chord is not the path.

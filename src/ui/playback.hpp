@@ -28,6 +28,12 @@ public:
     // kept.
     double set_speed(double speed, double now);
     void set_mode(Motion::Playback mode) { m_mode = mode; }
+    // "On ones / twos / threes": 1, 2 or 3 shows (and plays) only every step-th output frame
+    // (shown_seconds); 0, the default, shows the motion at the clock's exact time. Values outside
+    // [0, max_frame_step] are clamped.
+    static constexpr int max_frame_step = 3;
+    void set_frame_step(int step);
+    int frame_step() const { return m_frame_step; }
 
     bool playing() const { return m_playing; }
     double speed() const { return m_speed; }
@@ -38,6 +44,10 @@ public:
     // Call once per frame: in `once` mode playback stops at the end of a motion of `duration`
     // seconds (the ball rests on the last point; pressing play again starts over).
     void update(double now, double duration);
+    // The motion time shown for the clock at `now` on a motion of `duration` seconds at `fps`:
+    // wrapped as Motion::at_time wraps it (loop, ping-pong; once clamps), then, when a frame step
+    // is set, the time of frame_on_step(...) (core/frame_spacing.hpp), i.e. frame_time(k step).
+    double shown_seconds(double now, double duration, double fps) const;
 
 private:
     bool m_playing = false;
@@ -46,6 +56,11 @@ private:
     double m_anchor_time = 0.0;
     double m_anchor_wall = 0.0;
     bool m_at_end = false;
+    int m_frame_step = 0;
 };
+
+// Motion time in [0, duration] of the clock time `seconds` in `mode`, as Motion::at_time maps it
+// (once: clamped; loop: modulo; ping-pong: forward then back); non-finite as at_time takes them.
+double wrapped_time(double seconds, double duration, Motion::Playback mode);
 
 } // namespace mp
