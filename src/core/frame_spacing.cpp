@@ -39,6 +39,32 @@ FrameSpacing frame_spacing(const Motion& motion, double fps, int step) {
     return out;
 }
 
+SpanChart span_chart(const Motion& motion, int span, double fps, int step) {
+    SpanChart out;
+    out.span = span;
+    const KeyedTiming& timing = motion.timing();
+    const ResolvedKey& k0 = timing.key(span);
+    const ResolvedKey& k1 = timing.key(span + 1);
+    out.p0 = k0.place;
+    out.p1 = k1.place;
+    const double rise = k1.place - k0.place;
+    const double d = motion.duration();
+    const long s = std::max(1, step);
+    // The first frame on a step after key i's time; frames up to (not at) key i+1's time.
+    long n = last_frame_of(k0.time, fps) + 1;
+    n = ((n + s - 1) / s) * s;
+    out.first_frame = n;
+    for (; frame_time(n, fps) < k1.time; n += s) {
+        ChartTick tick;
+        tick.frame = n;
+        tick.t = frame_time(n, fps) / d;
+        tick.place = timing.evaluate(tick.t).s;
+        tick.local = rise != 0.0 ? (tick.place - k0.place) / rise : 0.0;
+        out.ticks.push_back(tick);
+    }
+    return out;
+}
+
 long frame_on_step(double seconds, double fps, int step) {
     const long s = std::max(1, step);
     const long n = last_frame_of(seconds, fps);

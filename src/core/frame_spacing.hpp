@@ -37,6 +37,26 @@ FrameSpacing frame_spacing(const Motion& motion, double fps, int step = 1);
 // (last_frame_of) rounded down to a multiple of step. 0 for seconds <= 0; step < 1 counts as 1.
 long frame_on_step(double seconds, double fps, int step);
 
+// The spacing chart of one span (the chart on an animator's key drawing): the span's two keys at
+// the ends of a line and a tick per in-between, at its place within the span:
+//   local = (s(t_n) - p_i) / (p_{i+1} - p_i),  s the motion's place at frame n (KeyedTiming),
+// so 0 is key i's place and 1 key i+1's (0 for every tick of a rest span, p_i = p_{i+1}).
+struct ChartTick {
+    long frame = 0;
+    double t = 0.0;     // normalized motion time of the frame
+    double place = 0.0; // s(t): fraction of the path
+    double local = 0.0; // place within the span, as above
+};
+struct SpanChart {
+    int span = 0;
+    double p0 = 0.0, p1 = 0.0; // the keys' places
+    long first_frame = 0;      // the frames of the span: its keys' times rounded in, see below
+    std::vector<ChartTick> ticks; // frames on `step`s strictly between the two keys' times
+};
+// Precondition: 0 <= span < motion.timing().span_count(), fps > 0. Cost: one timing evaluation
+// per in-between.
+SpanChart span_chart(const Motion& motion, int span, double fps, int step = 1);
+
 // Onion skin: the frames `count` steps of `step` frames before and after `current`, nearest
 // first, inside [0, last_frame]. distance is k (1 .. count) and negative before the current one.
 struct OnionFrame {

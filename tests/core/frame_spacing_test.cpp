@@ -112,6 +112,27 @@ TEST(FrameSpacing, FrameOnStepRoundsDownToAMultiple) {
     EXPECT_EQ(frame_on_step(0.7, 30.0, 1), 21); // the frame rule, not floor(0.7 * 30) = 20
 }
 
+TEST(FrameSpacing, SpanChartTicksAreTheMotionsPlacesAtTheInBetweens) {
+    const Motion motion(keyed_scene(4.0, 24.0)); // key 1 at 1.48 s = frame 35.52, place 0.61
+    const SpanChart first = span_chart(motion, 0, 24.0);
+    ASSERT_EQ(first.ticks.size(), 35u); // frames 1 .. 35
+    EXPECT_EQ(first.ticks.front().frame, 1);
+    EXPECT_EQ(first.ticks.back().frame, 35);
+    EXPECT_EQ(first.p1, 0.61);
+    for (const ChartTick& tick : first.ticks) {
+        EXPECT_EQ(tick.place, motion.at_frame(tick.frame, 24.0).s) << "frame " << tick.frame;
+        EXPECT_DOUBLE_EQ(tick.local, tick.place / 0.61);
+        EXPECT_GT(tick.local, 0.0);
+        EXPECT_LT(tick.local, 1.0);
+    }
+    const SpanChart second = span_chart(motion, 1, 24.0, 2); // frames 36, 38, .., 94
+    ASSERT_EQ(second.ticks.size(), 30u);
+    EXPECT_EQ(second.ticks.front().frame, 36);
+    EXPECT_EQ(second.ticks.back().frame, 94);
+    EXPECT_NEAR(second.ticks.front().local,
+                (motion.at_frame(36, 24.0).s - 0.61) / (1.0 - 0.61), 1e-15);
+}
+
 TEST(FrameSpacing, OnionFramesAreTheNeighboursInsideTheMotion) {
     const std::vector<OnionFrame> f = onion_frames(10, 3, 2, 14);
     ASSERT_EQ(f.size(), 5u); // 8, 12, 6, 14, 4 (16 is past the end)
