@@ -75,8 +75,18 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   editor.tools().dragging() || editor.timeline().dragging() ? 1 : 0,
                   playback.playing() ? 1 : 0, editor.ball_t(), editor.modal_open() ? 1 : 0,
                   editor.asking_to_save() ? 1 : 0, doc.scene().motion.keys.size());
+    // The spacing display and onion skin (spacing_e2e.sh): how many dots and ghosts were drawn,
+    // the frame shown, and the scene -> window map (window = (ox + k x, oy - k y)).
+    const SpacingView& spacing = editor.spacing_view();
+    const glm::dvec2 origin = editor.scene_to_window({0.0, 0.0});
+    const double k = editor.scene_to_window({1.0, 0.0}).x - origin.x;
+    char more[256];
+    std::snprintf(more, sizeof more, " dots=%zu ghosts=%zu shown_frame=%ld map=%.6f,%.6f,%.9f",
+                  spacing.overlay() ? spacing.overlay()->ticks.size() : std::size_t{0},
+                  spacing.onion() ? spacing.onion()->ghosts.size() : std::size_t{0},
+                  spacing.current_frame(), origin.x, origin.y, k);
     const std::string line =
-        std::string(numbers) + " status=" + printable_text(editor.status().message().text) + " .\n";
+        std::string(numbers) + more + " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);
 }

@@ -491,6 +491,7 @@ void Editor::frame(double now) {
         guarded("That command", [&] { run_action(a); });
     m_model.rebuild();
     if (keys_free) key_shortcuts(); // after the rebuild: K keys the motion as it is now
+    if (keys_free) spacing_shortcuts(m_spacing, m_model.status(), m_now);
     m_model.rebuild();
     if (m_fit_pending) fit_view();
     m_model.advance(m_now);
@@ -595,6 +596,13 @@ void Editor::draw_left_panel() {
     section_header("PLAYBACK");
     draw_playback_panel(ctx, m_model.shown_time());
     apply_panel_edits(ctx.edits);
+    section_header("SPACING");
+    SpacingPanelContext spacing{m_spacing,     m_model.playback(),
+                                m_doc,         m_chart_drag,
+                                m_model.status(), m_model.up_to_date() ? motion() : nullptr,
+                                m_timeline.selected_span(), m_now};
+    draw_spacing_panel(spacing);
+    if (spacing.committed) on_edit_committed();
     ImGui::End();
 }
 
@@ -927,6 +935,12 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     style.ball_radius_px *= s;
     style.point_radius_px *= s;
     style.curve_width_px *= s;
+
+    // The frame dots and the ghosts, at the frames playback shows (spacing_view.hpp).
+    m_spacing_view.update(m_spacing, frame.motion, m_doc.revision(), m_model.playback().frame_step(),
+                          m_model.shown_time(), style.ball_radius_px, s);
+    frame.spacing = m_spacing_view.overlay();
+    frame.onion = m_spacing_view.onion();
 
     const glm::ivec2 origin(
         static_cast<int>(std::lround(m_canvas_min.x * m_fb_scale)),

@@ -17,6 +17,7 @@
 #include "menu_bar.hpp"
 #include "panels.hpp"
 #include "playback.hpp"
+#include "spacing_panel.hpp"
 #include "status_bar.hpp"
 #include "timeline.hpp"
 #include "unsaved_changes.hpp"
@@ -111,6 +112,9 @@ public:
     glm::dvec2 timeline_origin() const { return m_timeline_min; }
     glm::dvec2 timeline_size() const { return m_timeline_size; }
     const KeyTimeline& timeline() const { return m_timeline; }
+    // The spacing display and onion skin (view settings, spacing_view.hpp) and what they drew.
+    SpacingSettings& spacing_settings() { return m_spacing; }
+    const SpacingView& spacing_view() const { return m_spacing_view; }
     // Where a scene point is in logical window pixels.
     glm::dvec2 scene_to_window(glm::dvec2 scene) const;
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
@@ -180,6 +184,9 @@ private:
     glm::dvec2 m_plot_min{0.0}, m_plot_size{0.0};
     glm::dvec2 m_timeline_min{0.0}, m_timeline_size{0.0};
     KeyTimeline m_timeline;
+    SpacingSettings m_spacing;
+    SpacingView m_spacing_view;
+    SpacingChartDrag m_chart_drag;
     float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
     double m_fb_scale = 1.0;
 

@@ -1,0 +1,36 @@
+// The SPACING section of the left panel: the spacing display (dots per frame along the path,
+// frame numbers, colour by speed), on ones / twos / threes, the onion skin (N and step), and the
+// spacing chart of the selected span, whose in-between ticks can be dragged (SpacingChartDrag).
+// J toggles the dots and O the onion skin.
+#pragma once
+
+#include "document.hpp"
+#include "playback.hpp"
+#include "spacing_chart.hpp"
+#include "spacing_view.hpp"
+#include "status_bar.hpp"
+
+#include "core/motion.hpp"
+
+namespace mp {
+
+struct SpacingPanelContext {
+    SpacingSettings& settings;
+    Playback& playback;
+    Document& doc;
+    SpacingChartDrag& drag;
+    StatusBar& status;
+    const Motion* motion = nullptr; // built from doc's scene as it is now; null otherwise
+    int selected_span = 0;
+    double now = 0.0;
+    bool committed = false; // out: a chart drag ended with a change of the scene
+
+    void say(StatusMessage m) { status.set(std::move(m), now); }
+};
+
+void draw_spacing_panel(SpacingPanelContext& ctx);
+
+// J: dots on/off; O: onion skin on/off (plain keys, when the keyboard is free).
+void spacing_shortcuts(SpacingSettings& settings, StatusBar& status, double now);
+
+} // namespace mp
