@@ -49,8 +49,8 @@ struct ChartTick {
 };
 struct SpanChart {
     int span = 0;
-    double p0 = 0.0, p1 = 0.0; // the keys' places
-    long first_frame = 0;      // the frames of the span: its keys' times rounded in, see below
+    double p0 = 0.0, p1 = 0.0;    // the keys' places
+    long first_frame = 0;         // the frames of the span: its keys' times rounded in, see below
     std::vector<ChartTick> ticks; // frames on `step`s strictly between the two keys' times
 };
 // Precondition: 0 <= span < motion.timing().span_count(), fps > 0. Cost: one timing evaluation

@@ -11,8 +11,9 @@ TimingFunction as_cubic_bezier(const TimingFunction& profile) {
     TimingFunction out = profile; // keeps the other profiles' parameters, as the document does
     out.kind = ProfileKind::cubic_bezier;
     const double limit = 3.0 * max_bezier_y;
-    auto slope = [&](double v) { return std::isfinite(v) ? std::clamp(v, -limit, limit)
-                                                         : (v > 0 ? limit : -limit); };
+    auto slope = [&](double v) {
+        return std::isfinite(v) ? std::clamp(v, -limit, limit) : (v > 0 ? limit : -limit);
+    };
     // x1 = 1/3, x2 = 2/3 make x(theta) = theta, so s is the Hermite cubic with these end slopes.
     out.cubic_bezier = {1.0 / 3.0, slope(start_velocity(profile)) / 3.0, 2.0 / 3.0,
                         1.0 - slope(end_velocity(profile)) / 3.0};

@@ -28,7 +28,7 @@ struct SpanRefit {
     TimingFunction profile; // the span's new given profile (for SetSpan)
     double place = 0.0;     // where the frame lands (fraction of the path), = the wanted one
                             // unless clamped
-    bool clamped = false;   // the wanted place needed |y| > max_bezier_y: it lands as near as it can
+    bool clamped = false; // the wanted place needed |y| > max_bezier_y: it lands as near as it can
 };
 
 // Span `span` of `timing` re-fitted so that the motion at normalized time `t` (a frame strictly

@@ -23,8 +23,8 @@ struct OnionGhost {
 
 struct OnionSkin {
     std::vector<OnionGhost> ghosts;
-    int count = 1;              // N, the largest |distance|: the fade runs over it
-    float radius_px = 9.0f;     // the ball's
+    int count = 1;               // N, the largest |distance|: the fade runs over it
+    float radius_px = 9.0f;      // the ball's
     float nearest_alpha = 0.55f; // a ghost at distance 1; distance N gets nearest / N
     glm::vec4 before{1.00f, 0.45f, 0.35f, 1.0f};
     glm::vec4 after{0.35f, 0.90f, 0.55f, 1.0f};

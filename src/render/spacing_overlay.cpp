@@ -44,13 +44,14 @@ void draw_spacing_overlay(Painter& painter, const SpacingOverlay& overlay,
         if (!t.key) continue;
         const glm::dvec2 p = view.to_pixels(t.position);
         if (visible(p))
-            painter.disc({glm::vec2(p), overlay.key_ring_radius_px, 2.0f, 0.0f, overlay.key_ring,
-                          {}});
+            painter.disc(
+                {glm::vec2(p), overlay.key_ring_radius_px, 2.0f, 0.0f, overlay.key_ring, {}});
     }
     for (const SpacingTick& t : overlay.ticks) {
         const glm::dvec2 p = view.to_pixels(t.position);
         if (!visible(p)) continue;
-        painter.disc({glm::vec2(p), overlay.dot_radius_px, 0.0f, 0.0f, tick_colour(overlay, t), {}});
+        painter.disc(
+            {glm::vec2(p), overlay.dot_radius_px, 0.0f, 0.0f, tick_colour(overlay, t), {}});
     }
     // Labels above and right of their dot, clear of the ring.
     const int scale = std::max(1, overlay.label_scale);
@@ -59,8 +60,7 @@ void draw_spacing_overlay(Painter& painter, const SpacingOverlay& overlay,
         if (!t.label) continue;
         const glm::dvec2 p = view.to_pixels(t.position);
         if (!visible(p)) continue;
-        draw_text(painter,
-                  glm::vec2(p) + glm::vec2(off, -off - float(glyph_height * scale)),
+        draw_text(painter, glm::vec2(p) + glm::vec2(off, -off - float(glyph_height * scale)),
                   std::to_string(t.frame), scale, overlay.label_colour);
     }
 }

@@ -30,7 +30,7 @@ struct SpacingOverlay {
     bool colour_by_speed = false;
     float dot_radius_px = 2.5f;
     float key_ring_radius_px = 8.0f; // outside a control point's disc (5 px): keys often sit on one
-    int label_scale = 1; // bitmap-font pixels per font pixel
+    int label_scale = 1;             // bitmap-font pixels per font pixel
     glm::vec4 dot{0.96f, 0.96f, 0.80f, 1.0f};
     glm::vec4 key_ring{1.00f, 0.83f, 0.29f, 1.0f};
     glm::vec4 label_colour{0.80f, 0.82f, 0.86f, 1.0f};

@@ -127,6 +127,7 @@ const std::vector<std::pair<const char*, const char*>>& shortcut_table() {
         {"Delete / Backspace", "Delete the selected point (or the selected key)"},
         {"K", "Add a key at the ball's place and frame"},
         {", and .", "One frame back / forward (pauses playback)"},
+        {"J / O", "Frame dots on / off; onion skin on / off"},
         {"Drag a timeline marker", "Retime that key (between its neighbours)"},
         {"Drag a key's diamond", "Move its place along the path (snaps to points)"},
         {"Middle drag, Space+drag", "Pan the view"},

@@ -31,13 +31,14 @@ StatusMessage SpacingChartDrag::drag_to(double local) {
     const double p0 = m_timing->key(m_span).place, p1 = m_timing->key(m_span + 1).place;
     const double place = p0 + local * (p1 - p0);
     const Expected<SpanRefit> r = refit_span(*m_timing, m_span, m_t, place);
-    if (!r) return warning_message("Cannot drag frame " + std::to_string(m_frame) + ": " +
-                                   r.error().message);
+    if (!r)
+        return warning_message("Cannot drag frame " + std::to_string(m_frame) + ": " +
+                               r.error().message);
     if (Status s = m_scope.apply(SetSpan{m_span, r->profile}); !s)
         return error_message(s.error().describe());
     const std::string where = "Frame " + std::to_string(m_frame) + " at place " +
-                              format_readable(r->place, 4) + " (span " +
-                              std::to_string(m_span) + " re-fitted as a cubic-bezier)";
+                              format_readable(r->place, 4) + " (span " + std::to_string(m_span) +
+                              " re-fitted as a cubic-bezier)";
     if (r->clamped)
         return warning_message(where + ": clamped, the span's handles cannot reach " +
                                format_readable(place, 4) + " (|y| <= 100)");

@@ -22,17 +22,20 @@ constexpr ImU32 chart_tick = theme::rgba(245, 245, 204);
 constexpr ImU32 chart_active = theme::rgba(250, 64, 115);
 
 void frame_step_buttons(SpacingPanelContext& ctx) {
-    static const char* const labels[] = {"Smooth", "Ones", "Twos", "Threes"};
+    static const char* const labels[] = {"Smooth", "1s", "2s", "3s"};
+    static const char* const names[] = {"smooth", "on ones", "on twos", "on threes"};
     static const char* const tips[] = {
         "Play at the clock's exact time (between frames too).",
-        "Show and play every output frame (the motion's fps).",
-        "Show and play every second frame: each drawing held for two frames.",
-        "Show and play every third frame."};
+        "On ones: show and play every output frame (the motion's fps).",
+        "On twos: show and play every second frame, each drawing held for two.",
+        "On threes: show and play every third frame."};
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted("Frames");
     for (int i = 0; i <= Playback::max_frame_step; ++i) {
-        if (i > 0) ImGui::SameLine();
+        ImGui::SameLine(i == 0 ? ImGui::GetFontSize() * 5.0f : 0.0f);
         if (ImGui::RadioButton(labels[i], ctx.playback.frame_step() == i)) {
             ctx.playback.set_frame_step(i);
-            ctx.say(info_message(std::string("Frames: ") + labels[i]));
+            ctx.say(info_message(std::string("Frames: ") + names[i]));
         }
         tooltip(tips[i]);
     }
@@ -57,8 +60,7 @@ void spacing_chart(SpacingPanelContext& ctx) {
         return;
     }
     const int span = std::clamp(ctx.selected_span, 0, m->timing().span_count() - 1);
-    const SpanChart chart =
-        span_chart(*m, span, m->fps(), std::max(1, ctx.playback.frame_step()));
+    const SpanChart chart = span_chart(*m, span, m->fps(), std::max(1, ctx.playback.frame_step()));
     const float x0 = lo.x + fs * 0.8f, x1 = lo.x + w - fs * 0.8f;
     const float y = lo.y + h * 0.42f;
     auto to_x = [&](double local) { return x0 + static_cast<float>(local) * (x1 - x0); };
@@ -98,8 +100,8 @@ void spacing_chart(SpacingPanelContext& ctx) {
         if (hot || (ctx.settings.label_every > 0 && t.frame % ctx.settings.label_every == 0)) {
             const std::string label = std::to_string(t.frame);
             const ImVec2 ts = ImGui::CalcTextSize(label.c_str());
-            dl->AddText(ImVec2(x - ts.x * 0.5f, y + fs * 0.55f), hot ? chart_active : theme::plot_text,
-                        label.c_str());
+            dl->AddText(ImVec2(x - ts.x * 0.5f, y + fs * 0.55f),
+                        hot ? chart_active : theme::plot_text, label.c_str());
         }
     }
     if (ImGui::IsItemHovered() && !ctx.drag.dragging())
@@ -119,10 +121,11 @@ void draw_spacing_panel(SpacingPanelContext& ctx) {
     ImGui::Checkbox("By speed", &s.colour_by_speed);
     tooltip("Colour the dots from blue (slow) to red (fast).");
     ImGui::AlignTextToFramePadding();
-    ImGui::TextUnformatted("Numbers every");
-    ImGui::SameLine(ImGui::GetFontSize() * 7.0f);
+    ImGui::TextUnformatted("Numbers");
+    ImGui::SameLine(ImGui::GetFontSize() * 5.0f);
     ImGui::SetNextItemWidth(-1.0f);
-    ImGui::SliderInt("##label_every", &s.label_every, 0, 48, s.label_every == 0 ? "none" : "%d frames");
+    ImGui::SliderInt("##label_every", &s.label_every, 0, 48,
+                     s.label_every == 0 ? "none" : "every %d");
     tooltip("Write the frame number beside every N-th dot (0: none).");
     frame_step_buttons(ctx);
 
@@ -131,12 +134,12 @@ void draw_spacing_panel(SpacingPanelContext& ctx) {
             "fading with distance.");
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Ghosts");
-    ImGui::SameLine(ImGui::GetFontSize() * 7.0f);
+    ImGui::SameLine(ImGui::GetFontSize() * 5.0f);
     ImGui::SetNextItemWidth(-1.0f);
     ImGui::SliderInt("##onion_count", &s.onion_count, 1, max_onion_count, "%d each side");
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Every");
-    ImGui::SameLine(ImGui::GetFontSize() * 7.0f);
+    ImGui::SameLine(ImGui::GetFontSize() * 5.0f);
     ImGui::SetNextItemWidth(-1.0f);
     ImGui::SliderInt("##onion_step", &s.onion_step, 1, max_onion_step, "%d frames");
     s.onion_count = std::clamp(s.onion_count, 1, max_onion_count);

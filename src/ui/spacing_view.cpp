@@ -27,8 +27,9 @@ void SpacingView::update(const SpacingSettings& settings, const Motion* motion,
     }
     const double fps = motion->fps();
     m_current = shown_frame(shown_seconds, fps, motion->duration(), frame_step);
-    if (m_dots_on && (!m_built || revision != m_revision || motion != m_motion ||
-                      !(settings == m_settings) || frame_step != m_step || pixel_scale != m_scale)) {
+    if (m_dots_on &&
+        (!m_built || revision != m_revision || motion != m_motion || !(settings == m_settings) ||
+         frame_step != m_step || pixel_scale != m_scale)) {
         m_overlay.colour_by_speed = settings.colour_by_speed;
         m_overlay.dot_radius_px = 2.5f * pixel_scale;
         m_overlay.key_ring_radius_px = 8.0f * pixel_scale;

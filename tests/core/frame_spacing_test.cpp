@@ -65,7 +65,8 @@ TEST(FrameSpacing, OnTwosAndThreesKeepEveryStepthFrame) {
     const FrameSpacing threes = frame_spacing(motion, 24.0, 3);
     ASSERT_EQ(threes.marks.size(), 33u);
     EXPECT_EQ(threes.marks.back().frame, 96);
-    EXPECT_EQ(threes.marks.back().sample.position, frame_spacing(motion, 24.0).marks.back().sample.position);
+    EXPECT_EQ(threes.marks.back().sample.position,
+              frame_spacing(motion, 24.0).marks.back().sample.position);
 }
 
 TEST(FrameSpacing, KeysMarkTheirNearestFrame) {
@@ -129,8 +130,8 @@ TEST(FrameSpacing, SpanChartTicksAreTheMotionsPlacesAtTheInBetweens) {
     ASSERT_EQ(second.ticks.size(), 30u);
     EXPECT_EQ(second.ticks.front().frame, 36);
     EXPECT_EQ(second.ticks.back().frame, 94);
-    EXPECT_NEAR(second.ticks.front().local,
-                (motion.at_frame(36, 24.0).s - 0.61) / (1.0 - 0.61), 1e-15);
+    EXPECT_NEAR(second.ticks.front().local, (motion.at_frame(36, 24.0).s - 0.61) / (1.0 - 0.61),
+                1e-15);
 }
 
 TEST(FrameSpacing, OnionFramesAreTheNeighboursInsideTheMotion) {

@@ -34,7 +34,8 @@ TimingFunction bezier(double x1, double y1, double x2, double y2) {
 
 // Re-fits span `span` through frame `frame` at `place`, applies it as the editor would (SetSpan:
 // the scene's span replaced, the motion rebuilt) and returns the new motion.
-Motion refit_and_rebuild(Scene& scene, int span, long frame, double place, SpanRefit* out = nullptr) {
+Motion refit_and_rebuild(Scene& scene, int span, long frame, double place,
+                         SpanRefit* out = nullptr) {
     const Motion before(scene);
     const double t = frame_time(frame, scene.motion.fps) / before.duration();
     Expected<SpanRefit> r = refit_span(before.timing(), span, t, place);
@@ -53,7 +54,8 @@ TEST(SpanRefit, DraggedFrameLandsWhereDroppedForEveryStartingProfile) {
     sc.kind = ProfileKind::sine_constant;
     preset.kind = ProfileKind::preset;
     preset.preset = Preset::out_back;
-    for (const TimingFunction& f : {sine, linear, trapezoid, sc, preset, bezier(0.2, 0.1, 0.7, 0.95)}) {
+    for (const TimingFunction& f :
+         {sine, linear, trapezoid, sc, preset, bezier(0.2, 0.1, 0.7, 0.95)}) {
         for (const long frame : {1L, 7L, 18L, 35L}) {
             for (const double place : {0.01, 0.17, 0.33, 0.399}) {
                 Scene scene = scene_with(f);

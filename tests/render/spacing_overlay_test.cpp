@@ -86,7 +86,8 @@ TEST_F(SpacingRender, EveryShownFrameHasADotWhereTheBallIsAtThatFrame) {
         const Image img = render(t, &overlay, nullptr);
         int checked = 0;
         for (const FrameMark& m : spacing.marks) {
-            const glm::dvec2 p = view.to_pixels(motion->at_frame(m.frame, scene.motion.fps).position);
+            const glm::dvec2 p =
+                view.to_pixels(motion->at_frame(m.frame, scene.motion.fps).position);
             if (!clear_of_others(p, t, style.ball_radius_px + 8.0) || m.key) continue;
             ++checked;
             EXPECT_LE(color_distance(img.at(p), to_rgba8(overlay.dot)), solid)
@@ -108,7 +109,8 @@ TEST_F(SpacingRender, KeyFramesAreRingedAndSpeedColoursRunSlowToFast) {
     ASSERT_TRUE(spacing.marks.back().key);
     const double r = overlay.key_ring_radius_px - 1.0;
     int ring_hits = 0;
-    for (const glm::dvec2 d : {glm::dvec2(r, 0), glm::dvec2(-r, 0), glm::dvec2(0, r), glm::dvec2(0, -r)})
+    for (const glm::dvec2 d :
+         {glm::dvec2(r, 0), glm::dvec2(-r, 0), glm::dvec2(0, r), glm::dvec2(0, -r)})
         ring_hits += color_distance(img.at(end + d), to_rgba8(overlay.key_ring)) <= solid + 4;
     EXPECT_EQ(ring_hits, 4);
     // Frame 0 is at rest (slow colour), the fastest mark is the fast colour.
@@ -153,7 +155,8 @@ TEST_F(SpacingRender, GhostsAreAtTheirFramesFadingWithDistance) {
         EXPECT_EQ(g.position, motion->at_frame(frame, fps).position);
         for (const OnionGhost& other : skin.ghosts)
             if (&other != &g) {
-                ASSERT_GT(glm::distance(view.to_pixels(other.position), p), 2.0 * skin.radius_px + 2.0);
+                ASSERT_GT(glm::distance(view.to_pixels(other.position), p),
+                          2.0 * skin.radius_px + 2.0);
             }
         ASSERT_TRUE(clear_of_others(p, t, 2.0 * skin.radius_px + 2.0));
         const float a = ghost_alpha(skin, g.distance);
