@@ -4,14 +4,15 @@
 //
 //   frame=42 keys=3 buttons=4 mouse=512,300 revision=7 dirty=1 points=3 selected=2 dragging=0
 //   playing=0 t=0.250000 modal=0 asking=0 motion_keys=2 dots=0 ghosts=0 shown_frame=0
-//   map=300.000000,640.000000,1.250000000 status=Added point 2 .
+//   map=300.000000,640.000000,1.250000000 chart=1,0,20.000,260.000,905.000 status=Added point 2 .
 //
 // keys and buttons count the key and mouse-button RELEASES GLFW has delivered (a release is the
 // end of a tap or a click); mouse is the pointer in window coordinates as GLFW last reported it;
 // dragging is 1 while a canvas gesture or a timeline drag is under way; motion_keys is the
 // motion's key count; dots and ghosts count what the spacing display and the onion skin drew,
 // shown_frame is the frame they are around, map=ox,oy,k maps scene to window pixels
-// (x_w = ox + k x, y_w = oy - k y); the rest is read through the Editor's public accessors; status is the last
+// (x_w = ox + k x, y_w = oy - k y), chart=shown,span,x0,x1,y is where the spacing chart was drawn
+// (a place l within the span at x0 + l (x1 - x0)); dragging counts a chart drag too; the rest is read through the Editor's public accessors; status is the last
 // status-bar message (printable, without newlines), and the line ends with " ." so a reader can
 // tell a complete line from one still being written. Off (no file, no callbacks) when the variable
 // is unset.

@@ -600,8 +600,9 @@ void Editor::draw_left_panel() {
     SpacingPanelContext spacing{m_spacing,     m_model.playback(),
                                 m_doc,         m_chart_drag,
                                 m_model.status(), m_model.up_to_date() ? motion() : nullptr,
-                                m_timeline.selected_span(), m_now};
+                                m_timeline.selected_span(), m_now, false, {}};
     draw_spacing_panel(spacing);
+    m_chart_geometry = spacing.chart;
     if (spacing.committed) on_edit_committed();
     ImGui::End();
 }

@@ -115,6 +115,8 @@ public:
     // The spacing display and onion skin (view settings, spacing_view.hpp) and what they drew.
     SpacingSettings& spacing_settings() { return m_spacing; }
     const SpacingView& spacing_view() const { return m_spacing_view; }
+    const SpacingChartGeometry& spacing_chart() const { return m_chart_geometry; }
+    bool chart_dragging() const { return m_chart_drag.dragging(); }
     // Where a scene point is in logical window pixels.
     glm::dvec2 scene_to_window(glm::dvec2 scene) const;
     // True while a modal (file dialog, confirmation, recovery offer, help) is open.
@@ -187,6 +189,7 @@ private:
     SpacingSettings m_spacing;
     SpacingView m_spacing_view;
     SpacingChartDrag m_chart_drag;
+    SpacingChartGeometry m_chart_geometry;
     float m_left_width = 0.0f, m_right_width = 0.0f, m_menu_height = 0.0f, m_status_height = 0.0f;
     double m_fb_scale = 1.0;
 

@@ -63,6 +63,7 @@ void spacing_chart(SpacingPanelContext& ctx) {
     const SpanChart chart = span_chart(*m, span, m->fps(), std::max(1, ctx.playback.frame_step()));
     const float x0 = lo.x + fs * 0.8f, x1 = lo.x + w - fs * 0.8f;
     const float y = lo.y + h * 0.42f;
+    ctx.chart = {true, span, x0, x1, y};
     auto to_x = [&](double local) { return x0 + static_cast<float>(local) * (x1 - x0); };
     dl->AddLine(ImVec2(x0, y), ImVec2(x1, y), chart_line, 1.5f);
     for (const float x : {x0, x1})

@@ -14,6 +14,13 @@
 
 namespace mp {
 
+// Where the chart was drawn this frame (window pixels): local place l is at x0 + l (x1 - x0), y.
+struct SpacingChartGeometry {
+    bool shown = false;
+    int span = 0;
+    float x0 = 0.0f, x1 = 0.0f, y = 0.0f;
+};
+
 struct SpacingPanelContext {
     SpacingSettings& settings;
     Playback& playback;
@@ -24,6 +31,7 @@ struct SpacingPanelContext {
     int selected_span = 0;
     double now = 0.0;
     bool committed = false; // out: a chart drag ended with a change of the scene
+    SpacingChartGeometry chart; // out
 
     void say(StatusMessage m) { status.set(std::move(m), now); }
 };

@@ -5,6 +5,7 @@
 # to window pixels by the report's map=ox,oy,k): a dot of the dot colour at every frame clear of
 # the ball and the control points, and at each ghost's frame the ghost colour blended over the
 # picture without the onion skin, at the alpha its distance gives (onion_skin.hpp).
+# (The spacing chart's drag is spacing_chart_e2e.sh.)
 #   usage: spacing_e2e.sh MOTIONPATH_BINARY
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -22,7 +23,8 @@ e2e_start "$bin" "$scene" --window-size 1280x800
 
 e2e_wait playing '==' 0
 e2e_key Home
-for _ in $(seq 1 24); do e2e_key period; done
+# Each tap waits only for its release to arrive; the frame shown tells when all 24 were taken.
+for _ in $(seq 1 24); do e2e_send_keys period; done
 e2e_wait shown_frame '==' 24
 e2e_key j
 e2e_wait dots '==' 97
@@ -88,21 +90,29 @@ assert checked >= 70 and bad == 0, (checked, bad)
 # Ghosts: frames 21..23 (before, warm) and 25..27 (after, cool), alpha 0.55 (4 - |d|) / 3, over
 # the picture with the dots; their centres are 9 px discs of uniform colour.
 before, after = (1.00, 0.45, 0.35), (0.35, 0.90, 0.55)
+ghosts_checked = 0
 for d in (-3, -2, -1, 1, 2, 3):
     p = frames[24 + d]
+    # Nearer ghosts and the ball are drawn over farther ones: a centre they cover is skipped.
+    if math.dist(p, ball) < 11 or any(
+            abs(e) < abs(d) and math.dist(p, frames[24 + e]) < 10.5 for e in (-2, -1, 1, 2)):
+        continue
+    ghosts_checked += 1
     a = 0.55 * (4 - abs(d)) / 3
     c = before if d < 0 else after
     under = pixel(dots, *p)
     want = tuple(a * 255 * ci + (1 - a) * u for ci, u in zip(c, under))
     got = pixel(onion, *p)
     assert dist(got, want) <= 8, f"ghost {d} at {p}: got {got}, want {tuple(round(w) for w in want)}"
+assert ghosts_checked >= 2, f"only {ghosts_checked} ghost centres are clear of the others"
 # Far from every ghost the picture did not change.
 far = frames[80]
 assert dist(pixel(onion, *far), pixel(dots, *far)) <= 2, "the onion skin changed frame 80's dot"
-print(f"dots checked at {checked} frames; 6 ghosts at their frames")
+print(f"dots checked at {checked} frames; {ghosts_checked} of 6 ghost centres checked")
 PY
 e2e_key o
 e2e_wait ghosts '==' 0
 e2e_key j
 e2e_wait dots '==' 0
-echo "PASS: frame dots at the core's 97 frames, onion ghosts at frames 21-27, both switched off again"
+
+echo "PASS: frame dots at the core's 97 frames, onion ghosts at frames 21-27"
