@@ -65,17 +65,15 @@ void TestReport::after_frame(int frame, Editor& editor) {
     if (!active()) return;
     const Document& doc = editor.document();
     const Playback& playback = editor.playback();
+    const bool gesture =
+        editor.tools().dragging() || editor.timeline().dragging() || editor.chart_dragging();
     char numbers[512];
     std::snprintf(numbers, sizeof numbers,
                   "frame=%d keys=%ld buttons=%ld mouse=%.0f,%.0f revision=%llu dirty=%d points=%zu "
                   "selected=%d dragging=%d playing=%d t=%.6f modal=%d asking=%d motion_keys=%zu",
                   frame, g_input.keys, g_input.buttons, g_input.mouse_x, g_input.mouse_y,
                   static_cast<unsigned long long>(doc.revision()), doc.dirty() ? 1 : 0,
-                  doc.scene().curve.points.size(), editor.tools().selected_point(),
-                  editor.tools().dragging() || editor.timeline().dragging() ||
-                          editor.chart_dragging()
-                      ? 1
-                      : 0,
+                  doc.scene().curve.points.size(), editor.tools().selected_point(), gesture ? 1 : 0,
                   playback.playing() ? 1 : 0, editor.ball_t(), editor.modal_open() ? 1 : 0,
                   editor.asking_to_save() ? 1 : 0, doc.scene().motion.keys.size());
     // The spacing display and onion skin (spacing_e2e.sh): how many dots and ghosts were drawn,
@@ -85,14 +83,14 @@ void TestReport::after_frame(int frame, Editor& editor) {
     const double k = editor.scene_to_window({1.0, 0.0}).x - origin.x;
     const SpacingChartGeometry& chart = editor.spacing_chart();
     char more[320];
-    std::snprintf(more, sizeof more,
-                  " dots=%zu ghosts=%zu shown_frame=%ld map=%.6f,%.6f,%.9f chart=%d,%d,%.3f,%.3f,%.3f",
-                  spacing.overlay() ? spacing.overlay()->ticks.size() : std::size_t{0},
-                  spacing.onion() ? spacing.onion()->ghosts.size() : std::size_t{0},
-                  spacing.current_frame(), origin.x, origin.y, k, chart.shown ? 1 : 0, chart.span,
-                  chart.x0, chart.x1, chart.y);
-    const std::string line =
-        std::string(numbers) + more + " status=" + printable_text(editor.status().message().text) + " .\n";
+    std::snprintf(
+        more, sizeof more,
+        " dots=%zu ghosts=%zu shown_frame=%ld map=%.6f,%.6f,%.9f chart=%d,%d,%.3f,%.3f,%.3f",
+        spacing.overlay() ? spacing.overlay()->ticks.size() : std::size_t{0},
+        spacing.onion() ? spacing.onion()->ghosts.size() : std::size_t{0}, spacing.current_frame(),
+        origin.x, origin.y, k, chart.shown ? 1 : 0, chart.span, chart.x0, chart.x1, chart.y);
+    const std::string line = std::string(numbers) + more +
+                             " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);
 }

@@ -49,7 +49,10 @@ SpanChart span_chart(const Motion& motion, int span, double fps, int step) {
     out.p1 = k1.place;
     const double rise = k1.place - k0.place;
     const double d = motion.duration();
-    const long s = std::max(1, step);
+    long s = std::max(1, step);
+    const long frames = last_frame_of(k1.time, fps) - last_frame_of(k0.time, fps);
+    if (frames / s > max_frame_marks) s *= (frames / s) / max_frame_marks + 1;
+    out.step = static_cast<int>(std::min<long>(s, 1L << 30));
     // The first frame on a step after key i's time; frames up to (not at) key i+1's time.
     long n = last_frame_of(k0.time, fps) + 1;
     n = ((n + s - 1) / s) * s;

@@ -21,8 +21,9 @@ struct FrameMark {
 
 // The frames of a motion shown "on `step`s": 0, step, 2 step, ... up to the last frame
 // (last_frame_of(duration, fps)). More than max_frame_marks marks would be dots closer than a
-// pixel on any screen, so the step is raised to the smallest multiple of `step` that fits.
-inline constexpr long max_frame_marks = 20000;
+// pixel on any screen (and each dot is a quad the canvas pays for, about 1.7 us on llvmpipe), so
+// the step is raised to the smallest multiple of `step` that fits.
+inline constexpr long max_frame_marks = 5000;
 struct FrameSpacing {
     int step = 1; // the step used (the one asked for, or raised to fit max_frame_marks)
     std::vector<FrameMark> marks;
@@ -50,11 +51,12 @@ struct ChartTick {
 struct SpanChart {
     int span = 0;
     double p0 = 0.0, p1 = 0.0;    // the keys' places
-    long first_frame = 0;         // the frames of the span: its keys' times rounded in, see below
+    long first_frame = 0;         // the first in-between's frame
+    int step = 1;                 // the step used (raised past max_frame_marks, as frame_spacing)
     std::vector<ChartTick> ticks; // frames on `step`s strictly between the two keys' times
 };
 // Precondition: 0 <= span < motion.timing().span_count(), fps > 0. Cost: one timing evaluation
-// per in-between.
+// per in-between (at most max_frame_marks).
 SpanChart span_chart(const Motion& motion, int span, double fps, int step = 1);
 
 // Onion skin: the frames `count` steps of `step` frames before and after `current`, nearest

@@ -597,10 +597,11 @@ void Editor::draw_left_panel() {
     draw_playback_panel(ctx, m_model.shown_time());
     apply_panel_edits(ctx.edits);
     section_header("SPACING");
-    SpacingPanelContext spacing{m_spacing,     m_model.playback(),
-                                m_doc,         m_chart_drag,
-                                m_model.status(), m_model.up_to_date() ? motion() : nullptr,
-                                m_timeline.selected_span(), m_now, false, {}};
+    SpacingPanelContext spacing{m_spacing, m_model.playback(), m_doc, m_chart_drag,
+                                m_model.status()};
+    spacing.motion = m_model.up_to_date() ? motion() : nullptr;
+    spacing.selected_span = m_timeline.selected_span();
+    spacing.now = m_now;
     draw_spacing_panel(spacing);
     m_chart_geometry = spacing.chart;
     if (spacing.committed) on_edit_committed();
@@ -938,8 +939,9 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     style.curve_width_px *= s;
 
     // The frame dots and the ghosts, at the frames playback shows (spacing_view.hpp).
-    m_spacing_view.update(m_spacing, frame.motion, m_doc.revision(), m_model.playback().frame_step(),
-                          m_model.shown_time(), style.ball_radius_px, s);
+    m_spacing_view.update(m_spacing, frame.motion, m_doc.revision(),
+                          m_model.playback().frame_step(), m_model.shown_time(),
+                          style.ball_radius_px, s);
     frame.spacing = m_spacing_view.overlay();
     frame.onion = m_spacing_view.onion();
 

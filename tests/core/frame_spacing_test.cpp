@@ -101,6 +101,10 @@ TEST(FrameSpacing, HugeFrameCountsRaiseTheStep) {
     EXPECT_LE(static_cast<long>(spacing.marks.size()), max_frame_marks);
     EXPECT_EQ(spacing.step % 2, 0);
     EXPECT_EQ(spacing.marks[1].frame, spacing.step);
+    const SpanChart chart = span_chart(motion, 0, 1000.0, 2);
+    EXPECT_LE(static_cast<long>(chart.ticks.size()), max_frame_marks);
+    EXPECT_EQ(chart.step % 2, 0);
+    EXPECT_GT(chart.ticks.size(), 100u);
 }
 
 TEST(FrameSpacing, FrameOnStepRoundsDownToAMultiple) {
