@@ -10,6 +10,8 @@
 #include <ostream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace mp {
 
@@ -62,17 +64,35 @@ namespace {
 
 constexpr std::string_view sample_header = "t,s,u,x,y,v";
 
-// Rows first .. last - 1 of the sample table, as text appended to `text`. Row i is at
-// t = i / steps, the last exactly at 1 (MotionStepper's rule).
-void append_sample_rows(const Motion& motion, int steps, int first, int last, std::string& text) {
-    char row[6 * (format_number_max_chars + 1) + 1];
+// The most characters one row of the sample table takes: six numbers, their commas and newline.
+constexpr std::size_t sample_row_max_chars = 6 * (format_number_max_chars + 1);
+
+// A block's text: formatted straight into a buffer sized once for a full block (never shrunk, so
+// after the first blocks no thread allocates or zero-fills again), `used` bytes of it valid.
+struct BlockText {
+    std::vector<char> chars;
+    std::size_t used = 0;
+};
+
+// Rows first .. last - 1 of the sample table, as the text of `text` (replacing what was there).
+// Row i is at t = i / steps, the last exactly at 1 (MotionStepper's rule). Each number goes
+// straight from std::to_chars into the block: no per-row temporary, no copy.
+void format_sample_rows(const Motion& motion, int steps, int first, int last, BlockText& text) {
+    const std::size_t room = static_cast<std::size_t>(last - first) * sample_row_max_chars;
+    if (text.chars.size() < room) text.chars.resize(room);
+    char* const begin = text.chars.data();
+    char* p = begin;
     for (int i = first; i < last; ++i) {
         const double t = i == steps ? 1.0 : static_cast<double>(i) / steps;
         const MotionSample m = motion.at(t);
         const double values[6] = {m.t, m.s, m.param.global(), m.position.x, m.position.y, m.v};
-        char* const p = put_row(row, values);
-        text.append(row, p);
+        p = put_row(p, values);
     }
+    text.used = static_cast<std::size_t>(p - begin);
+}
+
+void write_block(std::ostream& out, const BlockText& text) {
+    out.write(text.chars.data(), static_cast<std::streamsize>(text.used));
 }
 
 // Blocks of rows computed by `workers` threads, block b by worker b % workers, each into one of
@@ -96,10 +116,9 @@ public:
             std::unique_lock lock(m_mutex);
             m_changed.wait(lock, [&] { return slot.ready_block == b; });
             lock.unlock();
-            if (out) out.write(slot.text.data(), static_cast<std::streamsize>(slot.text.size()));
+            if (out) write_block(out, slot.text);
             lock.lock();
             slot.ready_block = -1;
-            slot.text.clear();
             // Once the stream fails (a closed pipe, a full disk) the workers stop at their next
             // block; the caller sees the failure on the stream.
             if (!out) m_stopped = true;
@@ -113,28 +132,27 @@ public:
 
 private:
     struct Slot {
-        std::string text;
+        BlockText text;
         int ready_block = -1; // the block whose rows `text` holds, -1 while free
     };
     Slot& slot_of(int block) { return m_slots[static_cast<std::size_t>(block % (2 * m_workers))]; }
 
     void work(int worker) {
-        std::string text;
+        BlockText text;
         for (int b = worker; b < m_blocks; b += m_workers) {
             {
                 std::lock_guard lock(m_mutex);
                 if (m_stopped) return;
             }
-            text.clear();
             const int first = b * rows_per_block;
             const int last = std::min(first + rows_per_block, m_steps + 1);
-            append_sample_rows(m_motion, m_steps, first, last, text);
+            format_sample_rows(m_motion, m_steps, first, last, text);
             Slot& slot = slot_of(b);
             std::unique_lock lock(m_mutex);
             // Slot b % (2 workers) last held block b - 2 workers, which must be written first.
             m_changed.wait(lock, [&] { return slot.ready_block == -1 || m_stopped; });
             if (m_stopped) return;
-            slot.text.swap(text);
+            std::swap(slot.text, text); // the worker goes on in the slot's old buffer
             slot.ready_block = b;
             lock.unlock();
             m_changed.notify_all();
@@ -161,12 +179,11 @@ void write_sample_csv(const Motion& motion, int steps, std::ostream& out, int th
         ParallelSampleWriter(motion, steps, threads).run(out);
         return;
     }
-    std::string text;
+    BlockText text;
     for (int first = 0; first <= steps && out; first += ParallelSampleWriter::rows_per_block) {
-        text.clear();
-        append_sample_rows(motion, steps, first,
+        format_sample_rows(motion, steps, first,
                            std::min(first + ParallelSampleWriter::rows_per_block, steps + 1), text);
-        out.write(text.data(), static_cast<std::streamsize>(text.size()));
+        write_block(out, text);
     }
 }
 
