@@ -20,13 +20,18 @@ namespace mp::cli {
 
 namespace {
 
-// zlib's fastest level, its largest window and hash (memLevel 9), and PNG filter "up" on every
-// row (each byte minus the one above it). Measured on 800 x 600 canvas frames (large flat areas,
-// anti-aliased strokes): "up" turns the flat areas into runs of zeros, which makes the files a
-// quarter smaller than filter "none" and the deflate faster; smaller windows were slower; Z_RLE
+// zlib's fastest level, its largest window, a small hash table (memLevel 6), and PNG filter "up"
+// on every row (each byte minus the one above it). Measured on 800 x 600 canvas frames (large flat
+// areas, anti-aliased strokes): "up" turns the flat areas into runs of zeros, which makes the files
+// a quarter smaller than filter "none" and the deflate faster; smaller windows were slower; Z_RLE
 // made the files 1.7 times larger for no gain in speed. A per-row filter trial (what libpng and
-// stb do by default) costs more than the deflate itself here.
+// stb do by default) costs more than the deflate itself here. memLevel 6 (a 2^13-entry hash, 16 KB
+// cleared per frame, against 2^16 and 128 KB at 9) took 36 % fewer instructions in deflate for
+// files 0.4 % smaller on demo frames (callgrind, docs/rendering.md); 5 and 4 gained nothing more
+// and made files larger.
 constexpr int deflate_level = Z_BEST_SPEED;
+constexpr int deflate_window_bits = 15;
+constexpr int deflate_mem_level = 6;
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     out.push_back(static_cast<std::uint8_t>(v >> 24));
@@ -59,7 +64,8 @@ class Deflater {
 public:
     Deflater() {
         m_ok =
-            ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, 15, 9, Z_DEFAULT_STRATEGY) == Z_OK;
+            ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, deflate_window_bits,
+                           deflate_mem_level, Z_DEFAULT_STRATEGY) == Z_OK;
     }
     ~Deflater() {
         if (m_ok) ::deflateEnd(&m_stream);
@@ -105,30 +111,33 @@ std::vector<std::uint8_t> encode_png(RgbaView image) {
     // row's "above" is zero), in one scratch buffer per encoding thread kept between frames: no
     // 1.4 MB allocation (and its page faults) per frame.
     thread_local std::vector<std::uint8_t> raw;
+    thread_local std::vector<std::uint8_t> difference; // one RGBA row minus the row above
     thread_local Deflater deflater;
     const std::size_t row = 1 + 3 * width;
-    raw.resize(row * height);
-    const std::uint8_t* src = image.pixels.data();
     const std::size_t stride = 4 * width;
+    raw.resize(row * height);
+    difference.resize(stride);
+    const std::uint8_t* src = image.pixels.data();
     for (std::size_t y = 0; y < height; ++y) {
+        const std::uint8_t* line = src + y * stride;
+        // Two passes that each compile to tight loops: the subtraction over whole RGBA rows
+        // (modulo 256, as the filter is defined; vectorized), then the alpha bytes dropped with one
+        // 4-byte copy per pixel, each overlapping the next pixel's first byte, which that pixel's
+        // copy then overwrites (the last pixel copies 3). About a third of the instructions of a
+        // per-channel loop.
+        const std::uint8_t* rgba = line;
+        if (y > 0) {
+            const std::uint8_t* above = line - stride;
+            std::uint8_t* d = difference.data();
+            for (std::size_t i = 0; i < stride; ++i)
+                d[i] = static_cast<std::uint8_t>(line[i] - above[i]);
+            rgba = d;
+        }
         std::uint8_t* dst = raw.data() + y * row;
         *dst++ = 2;
-        const std::uint8_t* line = src + y * stride;
-        if (y == 0) {
-            for (std::size_t x = 0; x < width; ++x, dst += 3) {
-                dst[0] = line[4 * x + 0];
-                dst[1] = line[4 * x + 1];
-                dst[2] = line[4 * x + 2];
-            }
-            continue;
-        }
-        const std::uint8_t* above = line - stride;
-        for (std::size_t x = 0; x < width; ++x, dst += 3) {
-            // Modulo 256, as the filter is defined.
-            dst[0] = static_cast<std::uint8_t>(line[4 * x + 0] - above[4 * x + 0]);
-            dst[1] = static_cast<std::uint8_t>(line[4 * x + 1] - above[4 * x + 1]);
-            dst[2] = static_cast<std::uint8_t>(line[4 * x + 2] - above[4 * x + 2]);
-        }
+        for (std::size_t x = 0; x + 1 < width; ++x)
+            std::memcpy(dst + 3 * x, rgba + 4 * x, 4);
+        std::memcpy(dst + 3 * (width - 1), rgba + 4 * (width - 1), 3);
     }
     std::vector<std::uint8_t> png;
     png.reserve(raw.size() / 16 + 1024);
