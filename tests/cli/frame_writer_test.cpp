@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace mp::cli {
@@ -75,6 +77,21 @@ TEST_F(FrameWriterTest, PngRoundTripsLosslessly) {
     expect_decodes_to(file, 37, 23, px);
     // Only the file itself: the temporary was renamed away.
     EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+// The filter drops alpha with overlapping 4-byte copies: alpha that differs from every colour
+// byte must never reach the RGB of the pixel after it or of the row's last pixel, at widths 1
+// and 2 (no interior pixel, only a last one) and single rows as well.
+TEST_F(FrameWriterTest, AlphaNeverLeaksIntoTheColourOfNarrowAndFlatImages) {
+    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 5}, std::pair{9, 1},
+                              std::pair{5, 4}}) {
+        auto px = test_image(w, h, 3 * w + h);
+        for (std::size_t i = 3; i < px.size(); i += 4)
+            px[i] = static_cast<std::uint8_t>(200 - i); // differs from the colours around it
+        const fs::path file = dir / ("alpha" + std::to_string(w) + "x" + std::to_string(h) + ".png");
+        ASSERT_TRUE(write_png_atomically(file, {w, h, px}));
+        expect_decodes_to(file, w, h, px);
+    }
 }
 
 // A canvas-like frame: flat background, a bright stroke, and rows where a channel drops from 255
