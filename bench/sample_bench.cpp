@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <charconv>
+
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -93,6 +95,29 @@ void format_row(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 
+// What the formatting is bounded by: libstdc++'s shortest std::to_chars alone on the same six
+// numbers, in the fixed form format_number_to asks for, the exponent form and the plain (shortest
+// of both) form. format_row minus to_chars_forms/0 is our own share of the formatting.
+void to_chars_forms(benchmark::State& state) {
+    const double values[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
+                              266.76949439872135,  454.10706460348399,  1.2220309407033145};
+    const auto form = state.range(0);
+    char buffer[mp::format_number_max_chars];
+    for (auto _ : state) {
+        for (double v : values) {
+            const std::to_chars_result r =
+                form == 0   ? std::to_chars(buffer, buffer + 20, v, std::chars_format::fixed)
+                : form == 1 ? std::to_chars(buffer, buffer + sizeof buffer, v,
+                                            std::chars_format::scientific)
+                            : std::to_chars(buffer, buffer + sizeof buffer, v);
+            benchmark::DoNotOptimize(r.ptr);
+        }
+        benchmark::ClobberMemory();
+    }
+    state.SetItemsProcessed(state.iterations());
+    state.SetLabel(form == 0 ? "fixed" : form == 1 ? "scientific" : "plain");
+}
+
 // Threads: the command's default (every core) against one thread, same rows.
 void sample_rows_threads(benchmark::State& state) {
     const mp::Motion motion(demo(mp::ArcLengthMethod::exact));
@@ -147,6 +172,7 @@ void sample_command(benchmark::State& state) {
 BENCHMARK(sample_rows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(sample_positions)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(format_row);
+BENCHMARK(to_chars_forms)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(sample_rows_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifdef MOTIONPATH_BINARY
 BENCHMARK(sample_command)
