@@ -63,9 +63,8 @@ std::size_t open_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
 class Deflater {
 public:
     Deflater() {
-        m_ok =
-            ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, deflate_window_bits,
-                           deflate_mem_level, Z_DEFAULT_STRATEGY) == Z_OK;
+        m_ok = ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, deflate_window_bits,
+                              deflate_mem_level, Z_DEFAULT_STRATEGY) == Z_OK;
     }
     ~Deflater() {
         if (m_ok) ::deflateEnd(&m_stream);

@@ -83,12 +83,13 @@ TEST_F(FrameWriterTest, PngRoundTripsLosslessly) {
 // byte must never reach the RGB of the pixel after it or of the row's last pixel, at widths 1
 // and 2 (no interior pixel, only a last one) and single rows as well.
 TEST_F(FrameWriterTest, AlphaNeverLeaksIntoTheColourOfNarrowAndFlatImages) {
-    for (const auto& [w, h] : {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 5}, std::pair{9, 1},
-                              std::pair{5, 4}}) {
+    for (const auto& [w, h] :
+         {std::pair{1, 1}, std::pair{1, 7}, std::pair{2, 5}, std::pair{9, 1}, std::pair{5, 4}}) {
         auto px = test_image(w, h, 3 * w + h);
         for (std::size_t i = 3; i < px.size(); i += 4)
             px[i] = static_cast<std::uint8_t>(200 - i); // differs from the colours around it
-        const fs::path file = dir / ("alpha" + std::to_string(w) + "x" + std::to_string(h) + ".png");
+        const fs::path file =
+            dir / ("alpha" + std::to_string(w) + "x" + std::to_string(h) + ".png");
         ASSERT_TRUE(write_png_atomically(file, {w, h, px}));
         expect_decodes_to(file, w, h, px);
     }
