@@ -4,6 +4,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cassert>
@@ -59,11 +60,52 @@ std::size_t open_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
     return start;
 }
 
+// Adler-32 (RFC 1950, section 8.2): a = 1 + the sum of the bytes, b = the sum of the a's, both
+// modulo 65521. Filtered canvas frames are mostly zero bytes, and 16 zero bytes leave a as it is
+// and add 16 a to b: such chunks cost two loads and a test. Sums are reduced every 5552 bytes,
+// zlib's bound for b staying below 2^32 whatever the bytes (347 chunks of 16).
+std::uint32_t adler32_of(const std::vector<std::uint8_t>& data) {
+    constexpr std::uint32_t modulus = 65521;
+    constexpr std::size_t chunk = 16;
+    constexpr std::size_t chunks_per_reduction = 347;
+    std::uint32_t a = 1, b = 0;
+    const std::uint8_t* p = data.data();
+    std::size_t left = data.size();
+    while (left >= chunk) {
+        std::size_t n = std::min(left / chunk, chunks_per_reduction);
+        left -= n * chunk;
+        for (; n > 0; --n, p += chunk) {
+            std::uint64_t lo, hi;
+            std::memcpy(&lo, p, 8);
+            std::memcpy(&hi, p + 8, 8);
+            if ((lo | hi) == 0) {
+                b += chunk * a;
+                continue;
+            }
+            for (std::size_t i = 0; i < chunk; ++i) {
+                a += p[i];
+                b += a;
+            }
+        }
+        a %= modulus;
+        b %= modulus;
+    }
+    for (; left > 0; --left, ++p) {
+        a += *p;
+        b += a;
+    }
+    a %= modulus;
+    b %= modulus;
+    return (b << 16) | a;
+}
+
 // One deflate state per encoding thread, reset between frames instead of re-allocated.
 class Deflater {
 public:
     Deflater() {
-        m_ok = ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, deflate_window_bits,
+        // Negative window bits: a raw deflate stream, wrapped below with our own zlib header and
+        // Adler-32 (zlib's scalar Adler-32 was 18 % of the deflate's instructions).
+        m_ok = ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, -deflate_window_bits,
                               deflate_mem_level, Z_DEFAULT_STRATEGY) == Z_OK;
     }
     ~Deflater() {
@@ -78,6 +120,11 @@ public:
         // Deflated into a scratch buffer of the worst-case size that is kept between frames
         // (zero-filling 1.4 MB per frame showed in the profile), then copied: frames compress
         // about 30:1.
+        // The zlib wrapper (RFC 1950): CMF 0x78 (deflate, 32 KB window), FLG 0x01 (fastest
+        // level, no dictionary, check bits making 0x7801 a multiple of 31), the raw stream, then
+        // the Adler-32 of the data, most significant byte first: the bytes zlib writes itself.
+        out.push_back(0x78);
+        out.push_back(0x01);
         const std::size_t bound = ::deflateBound(&m_stream, static_cast<uLong>(data.size()));
         if (m_scratch.size() < bound) m_scratch.resize(bound);
         m_stream.next_in = const_cast<Bytef*>(data.data());
@@ -88,6 +135,7 @@ public:
         if (::deflate(&m_stream, Z_FINISH) != Z_STREAM_END) return false;
         out.insert(out.end(), m_scratch.begin(),
                    m_scratch.begin() + static_cast<std::ptrdiff_t>(m_stream.total_out));
+        put_u32(out, adler32_of(data));
         return true;
     }
 

@@ -95,6 +95,52 @@ TEST_F(FrameWriterTest, AlphaNeverLeaksIntoTheColourOfNarrowAndFlatImages) {
     }
 }
 
+// The zlib stream in IDAT carries our own Adler-32 (zlib itself writes a raw stream): it must be
+// the checksum of the inflated scanlines, computed here the slow way, byte by byte, for a frame
+// that is mostly zero after filtering (the zero-chunk shortcut, many 5552-byte reductions) and a
+// small busy one (no shortcut, a tail shorter than 16 bytes).
+TEST_F(FrameWriterTest, ZlibStreamCarriesTheAdler32OfTheScanlines) {
+    const auto idat_of = [](const std::vector<std::uint8_t>& png) {
+        std::vector<std::uint8_t> data;
+        for (std::size_t at = 8; at + 12 <= png.size();) {
+            const std::size_t length = (std::size_t{png[at]} << 24) |
+                                       (std::size_t{png[at + 1]} << 16) |
+                                       (std::size_t{png[at + 2]} << 8) | png[at + 3];
+            if (std::equal(png.begin() + at + 4, png.begin() + at + 8, "IDAT"))
+                data.insert(data.end(), png.begin() + at + 8, png.begin() + at + 8 + length);
+            at += 12 + length;
+        }
+        return data;
+    };
+    std::vector<std::uint8_t> flat(static_cast<std::size_t>(800) * 600 * 4, 40);
+    for (std::size_t i = 0; i < flat.size(); i += 4 * 997)
+        flat[i] = 200; // a few dots, so not every chunk is zero
+    const std::vector<std::pair<int, int>> sizes{{800, 600}, {37, 23}};
+    for (const auto& [w, h] : sizes) {
+        const std::vector<std::uint8_t> px = w == 800 ? flat : test_image(w, h, 9);
+        const std::vector<std::uint8_t> idat = idat_of(encode_png({w, h, px}));
+        ASSERT_GT(idat.size(), 6u);
+        EXPECT_EQ(idat[0], 0x78);
+        EXPECT_EQ((idat[0] * 256 + idat[1]) % 31, 0) << "zlib header check bits";
+        int length = 0;
+        char* scanlines = stbi_zlib_decode_malloc(reinterpret_cast<const char*>(idat.data()),
+                                                  static_cast<int>(idat.size()), &length);
+        ASSERT_NE(scanlines, nullptr);
+        EXPECT_EQ(length, h * (1 + 3 * w));
+        std::uint32_t a = 1, b = 0;
+        for (int i = 0; i < length; ++i) {
+            a = (a + static_cast<unsigned char>(scanlines[i])) % 65521;
+            b = (b + a) % 65521;
+        }
+        stbi_image_free(scanlines);
+        const std::size_t n = idat.size();
+        const std::uint32_t stored = (std::uint32_t{idat[n - 4]} << 24) |
+                                     (std::uint32_t{idat[n - 3]} << 16) |
+                                     (std::uint32_t{idat[n - 2]} << 8) | idat[n - 1];
+        EXPECT_EQ(stored, (b << 16) | a) << w << "x" << h;
+    }
+}
+
 // A canvas-like frame: flat background, a bright stroke, and rows where a channel drops from 255
 // to 0 (filter "up" subtracts modulo 256). It decodes exactly and compresses well.
 TEST_F(FrameWriterTest, FlatFrameWithStrokesRoundTripsAndCompresses) {
