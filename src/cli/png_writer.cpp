@@ -4,6 +4,7 @@
 
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cassert>
@@ -20,13 +21,18 @@ namespace mp::cli {
 
 namespace {
 
-// zlib's fastest level, its largest window and hash (memLevel 9), and PNG filter "up" on every
-// row (each byte minus the one above it). Measured on 800 x 600 canvas frames (large flat areas,
-// anti-aliased strokes): "up" turns the flat areas into runs of zeros, which makes the files a
-// quarter smaller than filter "none" and the deflate faster; smaller windows were slower; Z_RLE
+// zlib's fastest level, its largest window, a small hash table (memLevel 6), and PNG filter "up"
+// on every row (each byte minus the one above it). Measured on 800 x 600 canvas frames (large flat
+// areas, anti-aliased strokes): "up" turns the flat areas into runs of zeros, which makes the files
+// a quarter smaller than filter "none" and the deflate faster; smaller windows were slower; Z_RLE
 // made the files 1.7 times larger for no gain in speed. A per-row filter trial (what libpng and
-// stb do by default) costs more than the deflate itself here.
+// stb do by default) costs more than the deflate itself here. memLevel 6 (a 2^13-entry hash, 16 KB
+// cleared per frame, against 2^16 and 128 KB at 9) took 36 % fewer instructions in deflate for
+// files 0.4 % smaller on demo frames (callgrind, docs/rendering.md); 5 and 4 gained nothing more
+// and made files larger.
 constexpr int deflate_level = Z_BEST_SPEED;
+constexpr int deflate_window_bits = 15;
+constexpr int deflate_mem_level = 6;
 
 void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
     out.push_back(static_cast<std::uint8_t>(v >> 24));
@@ -54,12 +60,53 @@ std::size_t open_chunk(std::vector<std::uint8_t>& out, const char (&type)[5]) {
     return start;
 }
 
+// Adler-32 (RFC 1950, section 8.2): a = 1 + the sum of the bytes, b = the sum of the a's, both
+// modulo 65521. Filtered canvas frames are mostly zero bytes, and 16 zero bytes leave a as it is
+// and add 16 a to b: such chunks cost two loads and a test. Sums are reduced every 5552 bytes,
+// zlib's bound for b staying below 2^32 whatever the bytes (347 chunks of 16).
+std::uint32_t adler32_of(const std::vector<std::uint8_t>& data) {
+    constexpr std::uint32_t modulus = 65521;
+    constexpr std::size_t chunk = 16;
+    constexpr std::size_t chunks_per_reduction = 347;
+    std::uint32_t a = 1, b = 0;
+    const std::uint8_t* p = data.data();
+    std::size_t left = data.size();
+    while (left >= chunk) {
+        std::size_t n = std::min(left / chunk, chunks_per_reduction);
+        left -= n * chunk;
+        for (; n > 0; --n, p += chunk) {
+            std::uint64_t lo, hi;
+            std::memcpy(&lo, p, 8);
+            std::memcpy(&hi, p + 8, 8);
+            if ((lo | hi) == 0) {
+                b += chunk * a;
+                continue;
+            }
+            for (std::size_t i = 0; i < chunk; ++i) {
+                a += p[i];
+                b += a;
+            }
+        }
+        a %= modulus;
+        b %= modulus;
+    }
+    for (; left > 0; --left, ++p) {
+        a += *p;
+        b += a;
+    }
+    a %= modulus;
+    b %= modulus;
+    return (b << 16) | a;
+}
+
 // One deflate state per encoding thread, reset between frames instead of re-allocated.
 class Deflater {
 public:
     Deflater() {
-        m_ok =
-            ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, 15, 9, Z_DEFAULT_STRATEGY) == Z_OK;
+        // Negative window bits: a raw deflate stream, wrapped below with our own zlib header and
+        // Adler-32 (zlib's scalar Adler-32 was 18 % of the deflate's instructions).
+        m_ok = ::deflateInit2(&m_stream, deflate_level, Z_DEFLATED, -deflate_window_bits,
+                              deflate_mem_level, Z_DEFAULT_STRATEGY) == Z_OK;
     }
     ~Deflater() {
         if (m_ok) ::deflateEnd(&m_stream);
@@ -73,6 +120,11 @@ public:
         // Deflated into a scratch buffer of the worst-case size that is kept between frames
         // (zero-filling 1.4 MB per frame showed in the profile), then copied: frames compress
         // about 30:1.
+        // The zlib wrapper (RFC 1950): CMF 0x78 (deflate, 32 KB window), FLG 0x01 (fastest
+        // level, no dictionary, check bits making 0x7801 a multiple of 31), the raw stream, then
+        // the Adler-32 of the data, most significant byte first: the bytes zlib writes itself.
+        out.push_back(0x78);
+        out.push_back(0x01);
         const std::size_t bound = ::deflateBound(&m_stream, static_cast<uLong>(data.size()));
         if (m_scratch.size() < bound) m_scratch.resize(bound);
         m_stream.next_in = const_cast<Bytef*>(data.data());
@@ -83,6 +135,7 @@ public:
         if (::deflate(&m_stream, Z_FINISH) != Z_STREAM_END) return false;
         out.insert(out.end(), m_scratch.begin(),
                    m_scratch.begin() + static_cast<std::ptrdiff_t>(m_stream.total_out));
+        put_u32(out, adler32_of(data));
         return true;
     }
 
@@ -105,30 +158,33 @@ std::vector<std::uint8_t> encode_png(RgbaView image) {
     // row's "above" is zero), in one scratch buffer per encoding thread kept between frames: no
     // 1.4 MB allocation (and its page faults) per frame.
     thread_local std::vector<std::uint8_t> raw;
+    thread_local std::vector<std::uint8_t> difference; // one RGBA row minus the row above
     thread_local Deflater deflater;
     const std::size_t row = 1 + 3 * width;
-    raw.resize(row * height);
-    const std::uint8_t* src = image.pixels.data();
     const std::size_t stride = 4 * width;
+    raw.resize(row * height);
+    difference.resize(stride);
+    const std::uint8_t* src = image.pixels.data();
     for (std::size_t y = 0; y < height; ++y) {
+        const std::uint8_t* line = src + y * stride;
+        // Two passes that each compile to tight loops: the subtraction over whole RGBA rows
+        // (modulo 256, as the filter is defined; vectorized), then the alpha bytes dropped with one
+        // 4-byte copy per pixel, each overlapping the next pixel's first byte, which that pixel's
+        // copy then overwrites (the last pixel copies 3). About a third of the instructions of a
+        // per-channel loop.
+        const std::uint8_t* rgba = line;
+        if (y > 0) {
+            const std::uint8_t* above = line - stride;
+            std::uint8_t* d = difference.data();
+            for (std::size_t i = 0; i < stride; ++i)
+                d[i] = static_cast<std::uint8_t>(line[i] - above[i]);
+            rgba = d;
+        }
         std::uint8_t* dst = raw.data() + y * row;
         *dst++ = 2;
-        const std::uint8_t* line = src + y * stride;
-        if (y == 0) {
-            for (std::size_t x = 0; x < width; ++x, dst += 3) {
-                dst[0] = line[4 * x + 0];
-                dst[1] = line[4 * x + 1];
-                dst[2] = line[4 * x + 2];
-            }
-            continue;
-        }
-        const std::uint8_t* above = line - stride;
-        for (std::size_t x = 0; x < width; ++x, dst += 3) {
-            // Modulo 256, as the filter is defined.
-            dst[0] = static_cast<std::uint8_t>(line[4 * x + 0] - above[4 * x + 0]);
-            dst[1] = static_cast<std::uint8_t>(line[4 * x + 1] - above[4 * x + 1]);
-            dst[2] = static_cast<std::uint8_t>(line[4 * x + 2] - above[4 * x + 2]);
-        }
+        for (std::size_t x = 0; x + 1 < width; ++x)
+            std::memcpy(dst + 3 * x, rgba + 4 * x, 4);
+        std::memcpy(dst + 3 * (width - 1), rgba + 4 * (width - 1), 3);
     }
     std::vector<std::uint8_t> png;
     png.reserve(raw.size() / 16 + 1024);
