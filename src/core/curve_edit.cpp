@@ -10,6 +10,13 @@ namespace mp {
 
 namespace {
 
+// An exact split scales the handles at the split segment's ends (`first`, `last`): computed ones
+// would no longer be what their type computes, so they stop being computed and the shape stays.
+void settle_split_ends(CurveSpec& spec, int first, int last) {
+    stop_computing(spec, first);
+    stop_computing(spec, last);
+}
+
 // Hermite: in tangents are explicit from here on (one per point), copied from the shared ones.
 void make_in_tangents_explicit(CurveSpec& spec) {
     if (spec.tangents_in.empty()) spec.tangents_in = spec.tangents;
@@ -35,13 +42,9 @@ BezierRole bezier_role(int index) {
 }
 
 std::vector<glm::dvec2> default_hermite_tangents(const std::vector<glm::dvec2>& points) {
-    const std::size_t n = points.size();
-    std::vector<glm::dvec2> t(n, glm::dvec2(0.0));
-    if (n < 2) return t;
-    t.front() = points[1] - points[0];
-    t.back() = points[n - 1] - points[n - 2];
-    for (std::size_t i = 1; i + 1 < n; ++i)
-        t[i] = 0.5 * (points[i + 1] - points[i - 1]);
+    std::vector<glm::dvec2> t(points.size(), glm::dvec2(0.0));
+    for (std::size_t i = 0; i < points.size(); ++i)
+        t[i] = auto_tangent(points, static_cast<int>(i));
     return t;
 }
 
@@ -55,9 +58,13 @@ bool tangents_in_step(const CurveSpec& spec) {
 
 int append_point(CurveSpec& spec, glm::dvec2 position) {
     const int index = static_cast<int>(spec.points.size());
-    const bool with_tangents = tangents_in_step(spec) || spec.kind == CurveKind::hermite;
+    const bool hermite = spec.kind == CurveKind::hermite;
+    const bool with_tangents = tangents_in_step(spec) || hermite;
     const bool with_in = !spec.tangents_in.empty() && spec.tangents_in.size() == spec.points.size();
+    const bool with_types = hermite || handle_types_stored(spec);
+    if (with_types) store_handle_types(spec); // the old points keep the types they have now
     spec.points.push_back(position);
+    if (with_types) spec.handle_types.push_back(hermite ? HandleType::automatic : HandleType::free);
     if (!with_tangents) return index;
     spec.tangents.resize(static_cast<std::size_t>(index), glm::dvec2(0.0));
     glm::dvec2 t(0.0);
@@ -68,6 +75,8 @@ int append_point(CurveSpec& spec, glm::dvec2 position) {
     }
     spec.tangents.push_back(t);
     if (with_in) spec.tangents_in.push_back(t);
+    // The new point and an auto neighbour read each other: both from the new neighbours.
+    if (hermite) recompute_handles_near(spec, {index, index});
     return index;
 }
 
@@ -97,6 +106,13 @@ int insert_at(CurveSpec& spec, CurveParam at) {
         };
         if (with_tangents) pad(spec.tangents);
         if (!spec.tangents_in.empty()) pad(spec.tangents_in);
+        if (spec.handle_types.size() + 3 == p.size()) {
+            // The split leaves the new anchor's handles collinear with lengths u : 1 - u.
+            const HandleType types[3] = {HandleType::aligned, HandleType::free, HandleType::free};
+            spec.handle_types.insert(spec.handle_types.begin() + static_cast<std::ptrdiff_t>(b + 3),
+                                     types, types + 3);
+            settle_split_ends(spec, static_cast<int>(b), static_cast<int>(b + 6));
+        }
         return 3 * seg + 3;
     }
 
@@ -114,12 +130,19 @@ int insert_at(CurveSpec& spec, CurveParam at) {
         insert_at_index(p, index, position);
         insert_at_index(spec.tangents, index, (1.0 - u) * d);
         insert_at_index(spec.tangents_in, index, u * d);
+        if (spec.handle_types.size() + 1 == p.size()) {
+            insert_at_index(spec.handle_types, index, HandleType::aligned);
+            settle_split_ends(spec, index - 1, index + 1);
+        }
         return index;
     }
 
     const CubicSegment s = spec.kind == CurveKind::catmull_rom ? catmull_rom_segment(spec, seg)
                                                                : polyline_segment(spec, seg);
     insert_at_index(p, index, s.position(u));
+    if (spec.handle_types.size() + 1 == p.size())
+        insert_at_index(spec.handle_types, index,
+                        with_tangents ? HandleType::automatic : HandleType::free);
     if (with_tangents) {
         // Kept tangents of another kind: the default at the new point, for a later Hermite life.
         insert_at_index(spec.tangents, index,
@@ -158,7 +181,12 @@ void erase_points(CurveSpec& spec, PointRange range) {
     };
     erase(spec.tangents);
     erase(spec.tangents_in);
+    if (spec.handle_types.size() == n)
+        spec.handle_types.erase(spec.handle_types.begin() + range.first,
+                                spec.handle_types.begin() + range.last + 1);
     erase(spec.points);
+    // The points either side of the gap are neighbours now.
+    recompute_handles_near(spec, {range.first - 1, range.first});
 }
 
 // -------------------------------------------------------------------------------------------------
@@ -174,16 +202,8 @@ DragBase drag_base(const CurveSpec& spec, int index) {
             k >= 0 && k < n ? spec.points[static_cast<std::size_t>(k)] : glm::dvec2(0.0);
     }
     if (spec.kind != CurveKind::bezier || index < 0 || index >= n) return base;
-    const BezierRole role = bezier_role(index);
-    if (role == BezierRole::anchor) return base;
-    const int anchor = role == BezierRole::handle_out ? index - 1 : index + 1;
-    const int other = 2 * anchor - index;
-    if (anchor < 0 || anchor >= n || other < 0 || other >= n) return base;
-    const glm::dvec2 a = spec.points[static_cast<std::size_t>(anchor)];
-    const glm::dvec2 mirror = 2.0 * a - spec.points[static_cast<std::size_t>(index)];
-    const double scale = std::max(1.0, glm::length(mirror - a));
-    base.mirrored =
-        glm::length(spec.points[static_cast<std::size_t>(other)] - mirror) <= 1e-9 * scale;
+    if (bezier_role(index) == BezierRole::anchor) return base;
+    base.type = handle_type(spec, index);
     return base;
 }
 
@@ -204,22 +224,57 @@ PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 t
     }
     const int anchor = bezier_role(k) == BezierRole::handle_out ? k - 1 : k + 1;
     const int other = 2 * anchor - k;
-    if (!base.mirrored || other < 0 || other >= n) return {k, {target}};
+    if (anchor < 0 || anchor >= n || other < 0 || other >= n) return {k, {target}};
     const glm::dvec2 a = spec.points[static_cast<std::size_t>(anchor)];
-    const glm::dvec2 mirror = 2.0 * a - target;
-    if (k < other) return {k, {target, a, mirror}};
-    return {other, {mirror, a, target}};
+    const std::optional<glm::dvec2> partner =
+        partner_handle(base.type, a, target, spec.points[static_cast<std::size_t>(other)]);
+    if (!partner) return {k, {target}};
+    if (k < other) return {k, {target, a, *partner}};
+    return {other, {*partner, a, target}};
+}
+
+PointRange move_points(CurveSpec& spec, int first, const std::vector<glm::dvec2>& positions) {
+    const int count = static_cast<int>(positions.size());
+    assert(first >= 0 && first + count <= static_cast<int>(spec.points.size()) &&
+           "move points that exist");
+    if (count == 0) return {};
+    const auto new_position = [&](int i) {
+        return i >= first && i < first + count ? positions[static_cast<std::size_t>(i - first)]
+                                               : spec.points[static_cast<std::size_t>(i)];
+    };
+    if (spec.kind == CurveKind::bezier && handle_types_stored(spec)) {
+        // A handle that moves while its anchor stays was put there by hand.
+        for (int i = first; i < first + count; ++i) {
+            const int o = handle_type_owner(spec, i);
+            if (o == i || o < 0 || o >= static_cast<int>(spec.points.size())) continue;
+            if (new_position(i) != spec.points[static_cast<std::size_t>(i)] &&
+                new_position(o) == spec.points[static_cast<std::size_t>(o)])
+                stop_computing(spec, o);
+        }
+    }
+    std::copy(positions.begin(), positions.end(), spec.points.begin() + first);
+    const PointRange moved{first, first + count - 1};
+    return merged(moved, recompute_handles_near(spec, moved));
 }
 
 void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent) {
     assert(tangents_in_step(spec) && index >= 0 && index < static_cast<int>(spec.points.size()) &&
            "a tangent that exists");
     const auto i = static_cast<std::size_t>(index);
+    HandleType type = handle_type(spec, index);
+    // A computed tangent set by hand stops being computed (Blender: auto -> aligned, vector ->
+    // free). Auto and vector are never inferred, so the types are stored here.
+    if (type == HandleType::automatic) type = spec.handle_types[i] = HandleType::aligned;
+    if (type == HandleType::vector) type = spec.handle_types[i] = HandleType::free;
+    if (type == HandleType::free) make_in_tangents_explicit(spec);
     if (spec.tangents_in.size() == spec.points.size()) {
         const double out = glm::length(spec.tangents[i]);
         const double in = glm::length(spec.tangents_in[i]);
-        // Same direction, the old ratio of lengths; equal when there is no ratio to keep.
-        spec.tangents_in[i] = out > 0.0 ? tangent * (in / out) : tangent;
+        if (type == HandleType::mirrored)
+            spec.tangents_in[i] = tangent;
+        else if (type == HandleType::aligned)
+            // Same direction, the old ratio of lengths; equal when there is no ratio to keep.
+            spec.tangents_in[i] = out > 0.0 ? tangent * (in / out) : tangent;
     }
     spec.tangents[i] = tangent;
 }

@@ -6,6 +6,7 @@
 
 #include "curve.hpp"
 #include "curve_spec.hpp"
+#include "handle_type_rules.hpp"
 
 #include <glm/vec2.hpp>
 
@@ -36,9 +37,13 @@ bool tangents_in_step(const CurveSpec& spec);
 // Structural edits (the point count changes). Each keeps `tangents` and `tangents_in` one per
 // point when they were. Cost: O(points) (a vector insert or erase).
 
-// Appends a point. Hermite: the new end point's tangent is the chord from its neighbour, and a
-// neighbour with a zero tangent (the lone first point) gets the same chord, so the first segment
-// is not a line with zero end speeds. Returns the new point's index.
+// Appends a point. Hermite: the new point is auto (handle_type_rules.hpp): its tangent is the
+// chord from its neighbour, and the neighbour, when auto too, is recomputed from its new
+// neighbours, so three clicks give the smooth curve (the middle tangent (P2 - P0) / 2) instead of
+// a straight first segment; a neighbour of another type keeps its tangent (an old file's points
+// keep their shape), except a zero one (a lone first point), which gets the same chord. Types are
+// stored from here on. Other kinds: a stored type list grows by a free entry. Returns the new
+// point's index.
 int append_point(CurveSpec& spec, glm::dvec2 position);
 
 // Inserts a point on segment `at.segment` at local parameter `at.u` (clamped to [0, 1]).
@@ -53,6 +58,9 @@ int append_point(CurveSpec& spec, glm::dvec2 position);
 //                differ in length, which is what `tangents_in` stores (it is created here).
 //   catmull-rom: the point at u; the spline through the new point set differs slightly (no
 //                interpolating spline can keep its shape under an insert).
+// Handle types (when stored): the new point, and the ends of the split segment when they were
+// auto or vector, become aligned (vector: free), because the split scales their handles by u and
+// 1 - u and recomputing them would change the shape.
 // Returns the index of the new point (Bezier: the new anchor).
 int insert_at(CurveSpec& spec, CurveParam at);
 
@@ -61,42 +69,48 @@ int insert_at(CurveSpec& spec, CurveParam at);
 // (the first anchor takes the next in handle along, the last one the previous out handle); a
 // handle alone only when it is the last point. Other kinds: just the point.
 // Precondition: 0 <= index < points.size().
-struct PointRange {
-    int first = 0;
-    int last = -1;
-    bool empty() const { return first > last; }
-    bool operator==(const PointRange&) const = default;
-};
 std::optional<PointRange> deletion_range(const CurveSpec& spec, int index);
-// Removes points first..last (and their tangents). Precondition: the range is inside the points.
+// Removes points first..last (and their tangents and types); the auto and vector points beside
+// the gap are recomputed from their new neighbours. Precondition: the range is inside the points.
 void erase_points(CurveSpec& spec, PointRange range);
 
 // -------------------------------------------------------------------------------------------------
 // Handle rules for drags (the point count stays the same)
 
 // What a drag needs to remember at the press: points index-1 .. index+1 as they were (zero where
-// missing) and whether a Bezier handle's joint was mirrored then (the other handle of its anchor
-// is the mirror image within 1e-9 of the handle's length), so it is kept mirrored.
+// missing) and, for a Bezier handle, its anchor's handle type then (handle_type_rules.hpp; a file
+// without stored types infers mirrored when the other handle is the mirror image within 1e-9).
 struct DragBase {
     int index = -1;
     std::array<glm::dvec2, 3> around{};
-    bool mirrored = false;
+    HandleType type = HandleType::free;
 };
 DragBase drag_base(const CurveSpec& spec, int index);
 
 // The contiguous run of points a drag of `base.index` to `target` writes, under the rules:
-// a Bezier anchor carries its handles by the same offset (unless `alone`); a handle of a mirrored
-// joint moves the other handle to its mirror image (unless `alone`); anything else moves alone.
+// a Bezier anchor carries its handles by the same offset (unless `alone`); a handle moves the
+// other handle of its anchor as the anchor's type says (partner_handle: mirrored mirrors it,
+// aligned and auto keep it opposite) unless `alone`; anything else moves alone. The auto and
+// vector handles that depend on the moved points follow in move_points.
 struct PointsWrite {
     int first = 0;
     std::vector<glm::dvec2> positions; // points first .. first + size - 1
 };
 PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 target, bool alone);
 
+// Writes points first .. first + positions.size() - 1 (a drag's PointsWrite, a typed value): a
+// Bezier handle that moves while its anchor stays stops being computed (stop_computing: auto ->
+// aligned, vector -> free), and the auto and vector points that read the moved points are
+// recomputed (recompute_handles_near). Returns every point written. Precondition: the run is
+// inside the points. O(run).
+PointRange move_points(CurveSpec& spec, int first, const std::vector<glm::dvec2>& positions);
+
 // Sets the Hermite tangent at point `index` as a drag of its arrow does: the out tangent becomes
-// `tangent`; a separate in tangent (tangents_in) keeps its length ratio to the out tangent so a
-// joint made by an exact insert stays smooth (G1) while its arrow is dragged. Precondition:
-// tangents_in_step(spec), 0 <= index < points.size().
+// `tangent`, and the in tangent follows the point's handle type: mirrored: the same; aligned (and
+// auto, which becomes aligned, as in Blender): the same direction, keeping its length ratio to the
+// out tangent, so a joint made by an exact insert stays smooth (G1); free (and vector, which
+// becomes free): unchanged (tangents_in is stored). Precondition: tangents_in_step(spec),
+// 0 <= index < points.size().
 void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent);
 
 // The Bezier pen: on a curve of `base_count` points ending in `last` (as they were before the

@@ -82,4 +82,10 @@ SegmentRange segments_touched_by_point(const CurveSpec& spec, int point_index) {
     return range;
 }
 
+PointRange merged(PointRange a, PointRange b) {
+    if (a.empty()) return b;
+    if (b.empty()) return a;
+    return {std::min(a.first, b.first), std::max(a.last, b.last)};
+}
+
 } // namespace mp

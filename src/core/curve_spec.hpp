@@ -2,6 +2,8 @@
 // length, motion) is derived from this and rebuilt when it changes.
 #pragma once
 
+#include "handle_type.hpp"
+
 #include <glm/vec2.hpp>
 
 #include <optional>
@@ -40,6 +42,12 @@ struct CurveSpec {
     // (curve_edit.hpp) creates it, because splitting a segment at u scales the tangents on the
     // two sides of the new point by u and 1 - u (the same direction, different lengths).
     std::vector<glm::dvec2> tangents_in;
+    // Bezier anchors and Hermite points, optional: the handle type of each point
+    // (core/handle_type_rules.hpp), one per control point when present; a Bezier handle's entry is
+    // unused (its anchor's entry governs it). Empty (every file written before it existed, and
+    // curves made in code): each point has the type its geometry shows (inferred_handle_type), so
+    // old files keep their exact shape and their edits behave as before.
+    std::vector<HandleType> handle_types;
     // Catmull-Rom only: knot exponent. 0 uniform, 0.5 centripetal (default), 1 chordal.
     double alpha = 0.5;
 
@@ -69,5 +77,15 @@ struct SegmentRange {
     bool empty() const { return first > last; }
 };
 SegmentRange segments_touched_by_point(const CurveSpec& spec, int point_index);
+
+// A run of control points first..last (inclusive; empty when first > last).
+struct PointRange {
+    int first = 0;
+    int last = -1;
+    bool empty() const { return first > last; }
+    bool operator==(const PointRange&) const = default;
+};
+// The run covering both (an empty run is neutral).
+PointRange merged(PointRange a, PointRange b);
 
 } // namespace mp

@@ -4,6 +4,7 @@
 #include "scene_json.hpp"
 
 #include "format_number.hpp"
+#include "handle_type_rules.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -192,7 +193,8 @@ Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string&
 
 Status read_curve(const Json& j, CurveSpec& curve) {
     if (Status s =
-            check_object(j, "/curve", {"kind", "points", "tangents", "tangents_in", "alpha"});
+            check_object(j, "/curve",
+                         {"kind", "points", "tangents", "tangents_in", "handle_types", "alpha"});
         !s)
         return s;
     const Json* kind = member(j, "kind");
@@ -227,6 +229,31 @@ Status read_curve(const Json& j, CurveSpec& curve) {
             read_vectors(*tangents_in, "/curve/tangents_in", "in tangents");
         if (!t) return t.error();
         curve.tangents_in = std::move(t).value();
+    }
+
+    // Optional (files before it existed have none: each point has the type its geometry shows,
+    // core/handle_type_rules.hpp, so they keep their shape and edit as before).
+    if (const Json* types = member(j, "handle_types")) {
+        if (!types->is_array())
+            return at("/curve/handle_types",
+                      "must be an array of handle types (free, aligned, mirrored, auto, vector), "
+                      "got " + describe(*types));
+        if (types->size() != curve.points.size())
+            return at("/curve/handle_types",
+                      "when given, one handle type per point: " +
+                          std::to_string(curve.points.size()) + " points but " +
+                          std::to_string(types->size()) + " handle types");
+        curve.handle_types.reserve(types->size());
+        for (std::size_t i = 0; i < types->size(); ++i) {
+            const std::string path = "/curve/handle_types/" + std::to_string(i);
+            Expected<std::string> name = read_string((*types)[i], path);
+            if (!name) return name.error();
+            const std::optional<HandleType> type = handle_type_from_string(*name);
+            if (!type)
+                return at(path, "unknown handle type \"" + *name +
+                                    "\" (expected free, aligned, mirrored, auto or vector)");
+            curve.handle_types.push_back(*type);
+        }
     }
 
     if (const Json* alpha = member(j, "alpha")) {
@@ -806,6 +833,16 @@ std::string scene_to_json(const Scene& scene) {
     if (!curve.tangents_in.empty()) {
         write_vectors(out, "tangents_in", curve.tangents_in);
         out += ",\n";
+    }
+    // Written only when some point's type is not the one its geometry shows (reading the file
+    // without them infers exactly those), so curves without chosen types save as before.
+    if (!handle_types_are_inferred(curve)) {
+        out += "    \"handle_types\": [";
+        for (std::size_t i = 0; i < curve.handle_types.size(); ++i) {
+            if (i > 0) out += ", ";
+            out += string_text(to_string(curve.handle_types[i]));
+        }
+        out += "],\n";
     }
     out += "    \"alpha\": " + number_text(curve.alpha) + "\n  },\n";
     out += "  \"motion\": {\n";

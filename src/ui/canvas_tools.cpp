@@ -62,6 +62,19 @@ void bezier_hull(const CubicSegment& s, glm::dvec2 out[4]) {
     out[3] = s.a + s.b + s.c + s.d;
 }
 
+// Alt-drag: the pair of handles (Bezier) or tangents (Hermite) at `index` breaks, the point
+// becomes free, in the gesture's own undo step. Returns the words the done message starts with.
+std::string break_pair(const Document& doc, Document::EditScope& edit, int index) {
+    const CurveSpec& c = doc.scene().curve;
+    if (c.kind != CurveKind::bezier && c.kind != CurveKind::hermite) return {};
+    const int owner = handle_type_owner(c, index);
+    if (owner < 0 || owner >= static_cast<int>(c.points.size()) ||
+        handle_type(c, owner) == HandleType::free)
+        return {};
+    if (!edit.apply(SetHandleTypes{{index, index}, HandleType::free})) return {};
+    return "Point " + std::to_string(owner) + " free; ";
+}
+
 const char* role_name(BezierRole role) {
     return role == BezierRole::anchor       ? "anchor "
            : role == BezierRole::handle_out ? "out handle "
@@ -212,6 +225,37 @@ std::optional<StatusMessage> CanvasTools::delete_selected(Document& doc) {
     return m;
 }
 
+bool has_handle_types(const CurveSpec& spec) {
+    return (spec.kind == CurveKind::bezier || spec.kind == CurveKind::hermite) &&
+           !spec.points.empty();
+}
+
+StatusMessage set_point_handle_type(Document& doc, int index, HandleType type) {
+    const CurveSpec& c = doc.scene().curve;
+    if (!has_handle_types(c))
+        return warning_message("Handle types are for Bezier anchors and Hermite points",
+                               "Switch the curve to Bezier (3) or Hermite (4)");
+    if (index < 0 || index >= static_cast<int>(c.points.size()))
+        return warning_message("No point selected", "Click a point, then press V");
+    const int owner = handle_type_owner(c, index);
+    if (owner < 0 || owner >= static_cast<int>(c.points.size()))
+        return warning_message("This handle has no anchor yet",
+                               "Place the next anchor first, then set its type");
+    const std::string what = (c.kind == CurveKind::bezier ? "anchor " : "point ") +
+                             std::to_string(owner);
+    if (Expected<bool> r = doc.apply(std::string("Handle type: ") + handle_type_label(type),
+                                     SetHandleTypes{{index, index}, type});
+        !r)
+        return warning_message("Cannot set the handle type: " + r.error().describe());
+    return info_message(std::string(handle_type_label(type)) + " handles at " + what);
+}
+
+std::optional<StatusMessage> CanvasTools::set_selected_handle_type(Document& doc,
+                                                                    HandleType type) {
+    if (dragging()) return std::nullopt;
+    return set_point_handle_type(doc, m_selected, type);
+}
+
 void CanvasTools::cancel() {
     // Escape: the scene goes back to how it was at the press, and so does the selection (a point
     // the gesture added is gone, so selecting it would point at nothing or at another point).
@@ -316,9 +360,11 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
     case CanvasHit::Kind::tangent_handle: {
         const std::string i = std::to_string(hit.index);
         m_selected = hit.index;
-        m_gesture = gesture::MoveTangent{hit.index, hit.position - at,
-                                         "Set the tangent of point " + i, selected_before,
-                                         Document::EditScope(doc, "Set tangent of point " + i)};
+        Document::EditScope edit(doc, "Set tangent of point " + i);
+        std::string done = "Set the tangent of point " + i;
+        if (in.alt) done = break_pair(doc, edit, hit.index) + done;
+        m_gesture = gesture::MoveTangent{hit.index, hit.position - at, done, selected_before,
+                                         std::move(edit)};
         return;
     }
     case CanvasHit::Kind::point: {
@@ -402,18 +448,20 @@ void CanvasTools::drag(Document& doc, ViewTransform& view, const CanvasInput& in
         if (!past_threshold(g->press_px)) return;
         gesture::PressOnPoint p = std::move(*g);
         const std::string i = std::to_string(p.index);
+        // Alt breaks the pair: the point (Bezier: the anchor) becomes free before it is dragged.
+        const std::string broke = in.alt ? break_pair(doc, p.edit, p.index) : std::string();
         if (p.hermite_pull) {
             // The arrow's tip follows the pointer from the point.
-            m_gesture =
-                gesture::MoveTangent{p.index, glm::dvec2(0.0), "Set the tangent of point " + i,
-                                     p.selected_before, std::move(p.edit)};
+            m_gesture = gesture::MoveTangent{p.index, glm::dvec2(0.0),
+                                             broke + "Set the tangent of point " + i,
+                                             p.selected_before, std::move(p.edit)};
         } else {
             m_gesture = gesture::MovePoint{p.index,
                                            drag_base(doc.scene().curve, p.index),
                                            p.press_px,
                                            p.press_px,
                                            p.grab_offset,
-                                           "Moved point " + i,
+                                           broke + "Moved point " + i,
                                            true,
                                            p.selected_before,
                                            std::move(p.edit)};

@@ -7,9 +7,13 @@
 //   click the curve              insert a point there, keeping the shape (Bezier: de Casteljau
 //                                split; Hermite: the exact split with in/out tangents)
 //   Ctrl+click                   always append, even over the curve
-//   drag a point                 move it (Bezier anchors carry their handles; Alt: the anchor
-//   alone;
-//                                a handle of a mirrored joint keeps the other handle mirrored)
+//   drag a point                 move it (Bezier anchors carry their handles; a handle moves
+//                                its partner as the anchor's handle type says: mirrored, aligned)
+//   Alt+drag                     break the pair: the point (Bezier: its anchor) becomes free,
+//                                then the drag moves the one thing grabbed (anchor, handle, or
+//                                Hermite out tangent) alone
+//   V (editor, handle_type_menu) the selected point's handle type: free, aligned, mirrored,
+//                                auto, vector (set_selected_handle_type, one undo step)
 //   Hermite: drag from a point   draw its tangent; drag the arrow's handle to change it again;
 //                                Shift+drag moves the point instead
 //   Bezier: click-drag on empty  place an anchor and pull out its two mirrored handles (C1 joint);
@@ -78,6 +82,13 @@ std::string next_step_advice(const CurveSpec& spec);
 // Removes point `index` the way each kind needs (DeletePoint: a Bezier anchor with its handles; a
 // handle only when it is the last point). Returns what happened, or a warning when refused.
 StatusMessage delete_point(Document& doc, int index);
+
+// True when the curve's points have handle types to set (Bezier or Hermite, with points).
+bool has_handle_types(const CurveSpec& spec);
+
+// Sets the handle type of the point governing point `index` (Bezier: its anchor) as one undo step
+// (SetHandleTypes). Returns what happened, or a warning naming why nothing did.
+StatusMessage set_point_handle_type(Document& doc, int index, HandleType type);
 
 // Sizes of the hit targets in logical pixels (multiplied by CanvasInput::pixel_scale).
 inline constexpr double point_hit_radius = 9.0;
@@ -151,6 +162,9 @@ public:
     // it); nullptr or a curve whose segment count disagrees with the scene disables insertion.
     // Cost: O(points) for hovering; a press over the curve adds O(segments) sampling.
     Result update(Document& doc, ViewTransform& view, const CanvasInput& in, const Curve* curve);
+
+    // The V menu: the selected point's handle type; nullopt (nothing done) during a gesture.
+    std::optional<StatusMessage> set_selected_handle_type(Document& doc, HandleType type);
 
     // Edit > Delete point: removes the selected point.
     std::optional<StatusMessage> delete_selected(Document& doc);

@@ -1,5 +1,7 @@
 #include "panels.hpp"
 
+#include "joint_readout.hpp"
+
 #include "theme.hpp"
 #include "widgets.hpp"
 
@@ -151,9 +153,10 @@ void draw_curve_panel(PanelContext& ctx) {
     } else if (cur.kind == CurveKind::hermite) {
         if (ImGui::Button("Reset tangents", ImVec2(w, 0)) && !cur.points.empty()) {
             ctx.apply("Reset tangents", ResetTangents{});
-            ctx.say(info_message("Tangents reset to finite differences of the neighbours"));
+            ctx.say(info_message("Every point back to auto: tangents from the neighbours"));
         }
-        tooltip("Replace every tangent by the Catmull-Rom-like default (P[i+1] - P[i-1]) / 2.");
+        tooltip("Every point back to the Auto handle type: its tangent is (P[i+1] - P[i-1]) / 2 "
+                "(the chord at the ends), recomputed when a neighbour moves.");
     } else if (cur.kind == CurveKind::bezier) {
         const int pending = pending_point_count(cur);
         const int more = cur.points.empty() ? 1 : 3 - (static_cast<int>(cur.points.size()) - 1) % 3;
@@ -183,6 +186,14 @@ void draw_curve_panel(PanelContext& ctx) {
                 "(section 1, fig. 3): C0 positions meet, G1 directions agree, C1 first "
                 "derivatives agree, C2 second derivatives too.");
     }
+    if (const std::string jumps = speed_jump_readout(cur, ctx.joints); !jumps.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, theme::warning_text);
+        ImGui::TextWrapped("%s", jumps.c_str());
+        ImGui::PopStyleColor();
+        tooltip("At these joints dP/du jumps: in length (G1, the direction is continuous) or in "
+                "direction too (C0, a corner). Anything moving by the curve parameter jumps in "
+                "speed there. Select the point and press V: Auto or Mirrored makes it C1.");
+    }
 
     // The selected point, for exact values.
     const int sel = ctx.tools.selected_point();
@@ -198,6 +209,27 @@ void draw_curve_panel(PanelContext& ctx) {
             role = " (handle)";
     }
     ImGui::Text("Point %d%s", sel, role);
+    if (has_handle_types(cur) && handle_type_owner(cur, sel) < static_cast<int>(cur.points.size())) {
+        // The same choice as the V menu on the canvas.
+        const HandleType type = handle_type(cur, sel);
+        ImGui::AlignTextToFramePadding();
+        ImGui::TextUnformatted("Handles");
+        ImGui::SameLine(ImGui::GetFontSize() * 5.5f);
+        ImGui::SetNextItemWidth(-1.0f);
+        if (ImGui::BeginCombo("##handle_type", handle_type_label(type))) {
+            for (HandleType t : all_handle_types)
+                if (ImGui::Selectable(handle_type_label(t), t == type) && t != type) {
+                    ctx.apply(std::string("Handle type: ") + handle_type_label(t),
+                              SetHandleTypes{{sel, sel}, t});
+                    ctx.say(info_message(std::string(handle_type_label(t)) + " handles at point " +
+                                         std::to_string(handle_type_owner(cur, sel))));
+                }
+            ImGui::EndCombo();
+        }
+        tooltip("Handle type of this point (Bezier: of its anchor): Free, Aligned (G1), Mirrored "
+                "(C1), Auto (smooth through the neighbours) or Vector (pointing at them). "
+                "Shortcut on the canvas: V. Alt-drag makes a point Free.");
+    }
     // Typed values apply on Enter, as one undo step each.
     constexpr ImGuiInputTextFlags enter = ImGuiInputTextFlags_EnterReturnsTrue;
     glm::dvec2 p = cur.points[static_cast<std::size_t>(sel)];

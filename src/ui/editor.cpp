@@ -1,5 +1,7 @@
 #include "editor.hpp"
 
+#include "handle_type_menu.hpp"
+
 #include "panels.hpp"
 #include "theme.hpp"
 #include "widgets.hpp"
@@ -475,7 +477,8 @@ void Editor::frame(double now) {
     float menu_h = 0.0f;
     std::vector<EditorAction> actions = draw_menu_bar(ms, &menu_h);
 
-    const bool keys_free = !io.WantTextInput && !modal_open();
+    // The V menu (handle_type_menu.hpp) has the number keys while it is open.
+    const bool keys_free = !io.WantTextInput && !modal_open() && !m_handle_menu_open;
     if (keys_free) {
         for (EditorAction a : shortcut_actions())
             actions.push_back(a);
@@ -585,6 +588,7 @@ void Editor::draw_left_panel() {
                      m_tools,       m_model.playback(),
                      motion(),      m_model.derived().continuity_summary(),
                      m_now,         {}};
+    ctx.joints = m_model.derived().joints();
     section_header("CURVE");
     draw_curve_panel(ctx);
     section_header("MOTION");
@@ -666,6 +670,11 @@ void Editor::draw_canvas_window() {
         if (r.edit_committed) on_edit_committed();
         if (r.view_changed) m_view_is_fit = false;
     }
+    HandleTypeMenuFrame menu =
+        draw_handle_type_menu(m_doc, m_tools, !io.WantTextInput && !modal_open());
+    m_handle_menu_open = menu.open;
+    if (menu.message) say(std::move(*menu.message));
+    if (menu.edited) on_edit_committed();
 
     // Overlays: the pointer's scene position, zoom, and a hint on an empty board.
     ImDrawList* dl = ImGui::GetWindowDrawList();

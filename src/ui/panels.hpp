@@ -12,6 +12,7 @@
 #include "core/motion.hpp"
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -44,6 +45,9 @@ struct PanelContext {
     // The timeline's selection (timeline.hpp): the motion panel edits this span and key.
     int selected_span = 0;
     int selected_key = -1;
+    // Each joint's continuity (DerivedData::joints, kept in step while dragging): the curve
+    // panel names the joints that are only C0 or G1 (joint_readout.hpp).
+    std::span<const Continuity> joints;
 
     void say(StatusMessage m) { status.set(std::move(m), now); }
     void apply(std::string label, SceneEdit edit) {

@@ -91,8 +91,8 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                                                "/curve/points/" + std::to_string(e.first + i));
                         !s)
                         return s.error();
-                std::copy(e.positions.begin(), e.positions.end(), c.points.begin() + e.first);
-                return points_changed(e.first, e.first + count - 1);
+                const PointRange all = move_points(c, e.first, e.positions);
+                return points_changed(all.first, all.last);
             },
             [&](const SetTangent& e) -> Expected<SceneChange> {
                 if (Status s = check_index(c, e.index, "point"); !s) return s.error();
@@ -101,28 +101,48 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 if (Status s = check_value(e.tangent, "/curve/tangents/" + std::to_string(e.index));
                     !s)
                     return s.error();
+                const bool had_in = c.tangents_in.size() == c.points.size();
                 set_hermite_tangent(c, e.index, e.tangent);
+                // A free point's first own in tangent stores them all (still the same values).
+                if (!had_in && !c.tangents_in.empty()) return curve_changed();
                 return points_changed(e.index, e.index);
             },
             [&](const ResetTangent& e) -> Expected<SceneChange> {
                 if (Status s = check_index(c, e.index, "point"); !s) return s.error();
                 if (!tangents_in_step(c))
                     return Error{"", "/curve/tangents", "the curve has no tangents to reset"};
-                // The default at one point needs only its neighbours (O(1), not all defaults).
-                const auto i = static_cast<std::size_t>(e.index);
-                glm::dvec2 t(0.0);
-                if (n >= 2) {
-                    const std::size_t lo = i == 0 ? 0 : i - 1;
-                    const std::size_t hi = std::min(i + 1, static_cast<std::size_t>(n - 1));
-                    t = (c.points[hi] - c.points[lo]) / (i == 0 || hi == i ? 1.0 : 2.0);
+                // Auto at one point needs only its neighbours (O(1), not all defaults).
+                if (c.kind == CurveKind::hermite || handle_types_stored(c)) {
+                    const bool had_types = handle_types_stored(c);
+                    set_handle_type(c, {e.index, e.index}, HandleType::automatic);
+                    if (!had_types) return curve_changed();
+                } else {
+                    // Tangents kept for a later Hermite life: just the default value.
+                    c.tangents[static_cast<std::size_t>(e.index)] = auto_tangent(c.points, e.index);
+                    if (!c.tangents_in.empty())
+                        c.tangents_in[static_cast<std::size_t>(e.index)] =
+                            c.tangents[static_cast<std::size_t>(e.index)];
                 }
-                c.tangents[i] = t;
-                if (!c.tangents_in.empty()) c.tangents_in[i] = t;
                 return points_changed(e.index, e.index);
             },
             [&](const ResetTangents&) -> Expected<SceneChange> {
                 c.tangents = default_hermite_tangents(c.points);
                 c.tangents_in.clear();
+                c.handle_types.assign(c.points.size(), HandleType::automatic);
+                return curve_changed();
+            },
+            [&](const SetHandleTypes& e) -> Expected<SceneChange> {
+                if (e.points.empty()) return SceneChange{};
+                if (Status s = check_index(c, e.points.first, "point"); !s) return s.error();
+                if (Status s = check_index(c, e.points.last, "point"); !s) return s.error();
+                if (c.kind != CurveKind::bezier && c.kind != CurveKind::hermite)
+                    return Error{"", "/curve/handle_types",
+                                 "only Bezier anchors and Hermite points have handle types"};
+                if (c.kind == CurveKind::hermite && !tangents_in_step(c))
+                    return Error{"", "/curve/tangents", "the curve has no tangents to set"};
+                // Types, tangents_in and the handles may all change: the curve is rebuilt whole
+                // (a menu choice, not a drag).
+                set_handle_type(c, e.points, e.type);
                 return curve_changed();
             },
             [&](const AppendPoint& e) -> Expected<SceneChange> {
@@ -170,12 +190,20 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 c.points.insert(c.points.end(), e.points.begin(), e.points.end());
                 if (with_tangents) c.tangents.resize(c.points.size(), glm::dvec2(0.0));
                 if (!c.tangents_in.empty()) c.tangents_in.resize(c.points.size(), glm::dvec2(0.0));
+                if (!c.handle_types.empty()) {
+                    // The pen's new tail has the types its geometry shows (a dragged anchor's
+                    // mirrored handles: mirrored; a clicked corner: free).
+                    c.handle_types.resize(c.points.size(), HandleType::free);
+                    for (std::size_t i = static_cast<std::size_t>(e.first); i < c.points.size(); ++i)
+                        c.handle_types[i] = inferred_handle_type(c, static_cast<int>(i));
+                }
                 return curve_changed();
             },
             [&](const ClearPoints&) -> Expected<SceneChange> {
                 c.points.clear();
                 c.tangents.clear();
                 c.tangents_in.clear();
+                c.handle_types.clear();
                 return curve_changed();
             },
             [&](const SetCurveKind& e) -> Expected<SceneChange> {
@@ -183,6 +211,8 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 if (e.kind == CurveKind::hermite && c.tangents.size() != c.points.size()) {
                     c.tangents = default_hermite_tangents(c.points);
                     c.tangents_in.clear();
+                    // The defaults are the auto tangents: they follow the points from now on.
+                    if (!c.points.empty()) c.handle_types.assign(c.points.size(), HandleType::automatic);
                 }
                 return curve_changed();
             },

@@ -23,7 +23,8 @@ namespace mp {
 // The edits
 
 // Points first .. first + positions.size() - 1 move to `positions` (a drag under the handle rules
-// of curve_edit.hpp writes a contiguous run: an anchor with its handles, a mirrored pair).
+// of curve_edit.hpp writes a contiguous run: an anchor with its handles, a mirrored pair). The
+// auto and vector handles that read them follow (core/curve_edit.hpp move_points), in the same change.
 struct MovePoints {
     int first = 0;
     std::vector<glm::dvec2> positions;
@@ -33,12 +34,20 @@ struct SetTangent {
     int index = 0;
     glm::dvec2 tangent{0.0};
 };
-// Hermite: the tangent at `index` back to the finite-difference default (both sides).
+// Hermite: the point at `index` back to auto: its tangent the finite-difference default (both
+// sides), recomputed from then on when a neighbour moves.
 struct ResetTangent {
     int index = 0;
 };
-// Every Hermite tangent back to the default (and the in tangents dropped: every joint C1).
+// Every Hermite point back to auto: every tangent the default (and the in tangents dropped: every
+// joint C1).
 struct ResetTangents {};
+// The handle type of the points governing points.first .. points.last (Bezier: their anchors),
+// applied at once (core/handle_type_rules.hpp set_handle_type): one undo step.
+struct SetHandleTypes {
+    PointRange points;
+    HandleType type = HandleType::automatic;
+};
 struct AppendPoint {
     glm::dvec2 position{0.0};
 };
@@ -75,9 +84,10 @@ struct SetCurve {
 };
 
 using SceneEdit =
-    std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
-                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion, SetCurve,
-                 AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan>;
+    std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, SetHandleTypes, AppendPoint,
+                 InsertPoint, DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha,
+                 SetMotion, SetCurve, AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey,
+                 SetSpan>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed
@@ -106,7 +116,8 @@ SegmentRange segments_touched_by_points(const CurveSpec& spec, PointRange points
 // Applies `edit` to `scene`. Checks only what the edit writes (a moved coordinate must be finite
 // and within max_edit_coordinate; indices must exist; a Bezier handle cannot be deleted alone):
 // an Error naming the field ("/curve/points/3/0") and nothing changed when refused.
-// Cost: MovePoints / SetTangent / ResetTangent O(points written); the rest O(points).
+// Cost: MovePoints / SetTangent / ResetTangent / SetHandleTypes O(points written); the rest
+// O(points).
 Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit);
 
 // Edited coordinates are kept within this, far inside max_coordinate, whatever the zoom.

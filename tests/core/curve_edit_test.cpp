@@ -182,7 +182,7 @@ TEST(CurveEdit, MirroredHandleKeepsItsPartnerMirrored) {
     CurveSpec spec = test::random_walk(CurveKind::bezier, 2, 3);
     spec.points[4] = 2.0 * spec.points[3] - spec.points[2]; // mirror joint 3
     const DragBase base = drag_base(spec, 2);
-    EXPECT_TRUE(base.mirrored);
+    EXPECT_EQ(base.type, HandleType::mirrored);
     const glm::dvec2 target{400.25, 120.5};
     const PointsWrite w = drag_point(spec, base, target, false);
     ASSERT_EQ(w.first, 2);
@@ -192,7 +192,7 @@ TEST(CurveEdit, MirroredHandleKeepsItsPartnerMirrored) {
     EXPECT_EQ(w.positions[2], 2.0 * spec.points[3] - target);
     // Not mirrored: the handle moves alone.
     CurveSpec broken = test::random_walk(CurveKind::bezier, 2, 3);
-    EXPECT_FALSE(drag_base(broken, 2).mirrored);
+    EXPECT_NE(drag_base(broken, 2).type, HandleType::mirrored);
     EXPECT_EQ(drag_point(broken, drag_base(broken, 2), target, false).positions.size(), 1u);
 }
 

@@ -388,5 +388,83 @@ TEST(BezierRole, CyclesAnchorOutIn) {
     EXPECT_EQ(bezier_role(3), BezierRole::anchor);
 }
 
+// Handle types: three Hermite clicks give the auto curve, the V menu's choice is one undo step,
+// Alt-drag breaks the pair.
+
+TEST_F(Tools, ThreeHermiteClicksGiveTheAutoMiddleTangent) {
+    (void)doc.apply("kind", SetCurveKind{CurveKind::hermite});
+    click({200.0, 300.0});
+    click({400.0, 250.0});
+    click({600.0, 320.0});
+    const CurveSpec& c = doc.scene().curve;
+    ASSERT_EQ(c.points.size(), 3u);
+    EXPECT_EQ(c.tangents[1], 0.5 * (c.points[2] - c.points[0]));
+    EXPECT_EQ(handle_type(c, 1), HandleType::automatic);
+    // Dragging the last point keeps the middle auto tangent in step.
+    drag({600.0, 320.0}, {650.0, 200.0}, /*shift=*/true);
+    EXPECT_EQ(doc.scene().curve.tangents[1],
+              0.5 * (doc.scene().curve.points[2] - doc.scene().curve.points[0]));
+}
+
+TEST_F(Tools, VMenuChoiceSetsTheSelectedPointsTypeInOneUndoStep) {
+    set_points(CurveKind::bezier,
+               {{10, 10}, {30, 40}, {60, 50}, {80, 20}, {100, -10}, {130, 0}, {150, 30}});
+    EXPECT_TRUE(tools.set_selected_handle_type(doc, HandleType::vector).has_value());
+    EXPECT_FALSE(doc.can_undo()) << "nothing selected: nothing changes";
+    click(px({100.0, -10.0})); // the out handle of anchor 3 selects it
+    ASSERT_EQ(tools.selected_point(), 4);
+    const std::optional<StatusMessage> m = tools.set_selected_handle_type(doc, HandleType::mirrored);
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->severity, Severity::info);
+    EXPECT_NE(m->text.find("anchor 3"), std::string::npos) << m->text;
+    const CurveSpec& c = doc.scene().curve;
+    EXPECT_EQ(handle_type(c, 3), HandleType::mirrored);
+    EXPECT_EQ(c.points[2], 2.0 * c.points[3] - c.points[4]) << "the in handle mirrored";
+    EXPECT_EQ(doc.undo_label(), "Handle type: Mirrored");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.scene().curve.points[2], glm::dvec2(60.0, 50.0));
+    EXPECT_TRUE(doc.scene().curve.handle_types.empty()) << "one step takes it all back";
+    // Catmull-Rom points have no handles: a warning, no edit.
+    set_points(CurveKind::catmull_rom, {{0, 0}, {50, 0}});
+    tools.select(1);
+    const auto w = tools.set_selected_handle_type(doc, HandleType::automatic);
+    ASSERT_TRUE(w);
+    EXPECT_EQ(w->severity, Severity::warning);
+    EXPECT_FALSE(doc.can_undo());
+}
+
+TEST_F(Tools, AltDragOnABezierHandleBreaksTheMirroredPair) {
+    set_points(CurveKind::bezier,
+               {{10, 10}, {30, 40}, {60, 50}, {80, 20}, {100, -10}, {130, 0}, {150, 30}});
+    (void)doc.apply("mirror", SetHandleTypes{{3, 3}, HandleType::mirrored});
+    const glm::dvec2 in_before = points()[2];
+    // A plain drag keeps the pair mirrored...
+    drag(px(points()[4]), px({110.0, -20.0}));
+    EXPECT_EQ(points()[2], 2.0 * points()[3] - points()[4]);
+    EXPECT_NE(points()[2], in_before);
+    // ...an Alt-drag makes the anchor free and moves the handle alone, as one undo step.
+    const glm::dvec2 in_mirrored = points()[2];
+    drag(px(points()[4]), px({120.0, 10.0}), false, /*alt=*/true);
+    EXPECT_EQ(handle_type(doc.scene().curve, 3), HandleType::free);
+    EXPECT_EQ(points()[2], in_mirrored) << "the other handle stays";
+    expect_near(points()[4], {120.0, 10.0}, 0.5, "the dragged handle");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(handle_type(doc.scene().curve, 3), HandleType::mirrored);
+}
+
+TEST_F(Tools, AltDragFromAHermitePointSetsOnlyItsOutTangent) {
+    (void)doc.apply("kind", SetCurveKind{CurveKind::hermite});
+    click({200.0, 300.0});
+    click({400.0, 250.0});
+    click({600.0, 320.0});
+    const glm::dvec2 in_before = hermite_in_tangent(doc.scene().curve, 1);
+    drag({400.0, 250.0}, {430.0, 180.0}, false, /*alt=*/true);
+    const CurveSpec& c = doc.scene().curve;
+    EXPECT_EQ(handle_type(c, 1), HandleType::free);
+    EXPECT_EQ(hermite_in_tangent(c, 1), in_before) << "the in tangent stays: the pair is broken";
+    EXPECT_NE(hermite_out_tangent(c, 1), in_before);
+    EXPECT_LT(Curve(c).joint_continuity_at(0), Continuity::C1);
+}
+
 } // namespace
 } // namespace mp
