@@ -254,6 +254,9 @@ Status read_curve(const Json& j, CurveSpec& curve) {
                                     "\" (expected free, aligned, mirrored, auto or vector)");
             curve.handle_types.push_back(*type);
         }
+        // Types that are all the inferred ones read as none: the writer omits them, so every
+        // scene read round-trips exactly.
+        if (handle_types_are_inferred(curve)) curve.handle_types.clear();
     }
 
     if (const Json* alpha = member(j, "alpha")) {

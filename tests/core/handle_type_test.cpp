@@ -282,9 +282,18 @@ TEST(HandleType, SceneFileStoresTypesOnlyWhenChosen) {
     ASSERT_TRUE(old_back);
     EXPECT_TRUE(old_back->curve.handle_types.empty());
     EXPECT_EQ(scene_to_json(*old_back), old_text);
-    // Stored types that equal the inferred ones are not written either.
+    // Stored types that equal the inferred ones are not written either, and such a list in a
+    // file reads as none (so a read scene writes back exactly).
     store_handle_types(old.curve);
     EXPECT_EQ(scene_to_json(old), old_text);
+    const std::size_t end_of_tangents = old_text.find("\"alpha\"");
+    const std::string listed = old_text.substr(0, end_of_tangents) +
+                               "\"handle_types\": [\"mirrored\", \"mirrored\", \"mirrored\"],\n    " +
+                               old_text.substr(end_of_tangents);
+    Expected<Scene> listed_back = parse_scene(listed, "listed.json");
+    ASSERT_TRUE(listed_back) << listed_back.error().describe();
+    EXPECT_TRUE(listed_back->curve.handle_types.empty());
+    EXPECT_EQ(scene_to_json(*listed_back), old_text);
 }
 
 TEST(HandleType, SceneFileRefusesBadTypes) {
