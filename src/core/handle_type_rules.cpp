@@ -246,8 +246,8 @@ PointRange set_handle_type(CurveSpec& spec, PointRange points, HandleType type) 
         const glm::dvec2 a = at(spec.points, o);
         const glm::dvec2 out = at(spec.points, o + 1) - a;
         glm::dvec2& in = at(spec.points, o - 1);
-        const glm::dvec2 side = type == HandleType::mirrored ? -out
-                                                             : with_length(-out, glm::length(in - a));
+        const glm::dvec2 side =
+            type == HandleType::mirrored ? -out : with_length(-out, glm::length(in - a));
         if (side != glm::dvec2(0.0) || type == HandleType::mirrored) in = a + side;
         written = merged(written, {o - 1, o - 1});
     }

@@ -54,10 +54,10 @@ Status validate(const Scene& scene) {
             "when given, one in tangent per point: " + std::to_string(curve.points.size()) +
                 " points but " + std::to_string(curve.tangents_in.size()) + " in tangents"};
     if (!curve.handle_types.empty() && curve.handle_types.size() != curve.points.size())
-        return Error{"", "/curve/handle_types",
-                     "when given, one handle type per point: " +
-                         std::to_string(curve.points.size()) + " points but " +
-                         std::to_string(curve.handle_types.size()) + " handle types"};
+        return Error{
+            "", "/curve/handle_types",
+            "when given, one handle type per point: " + std::to_string(curve.points.size()) +
+                " points but " + std::to_string(curve.handle_types.size()) + " handle types"};
     if (!std::isfinite(curve.alpha) || curve.alpha < 0.0 || curve.alpha > 1.0)
         return Error{"", "/curve/alpha",
                      "must be between 0 (uniform) and 1 (chordal), got " + num(curve.alpha)};

@@ -192,9 +192,8 @@ Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string&
 }
 
 Status read_curve(const Json& j, CurveSpec& curve) {
-    if (Status s =
-            check_object(j, "/curve",
-                         {"kind", "points", "tangents", "tangents_in", "handle_types", "alpha"});
+    if (Status s = check_object(
+            j, "/curve", {"kind", "points", "tangents", "tangents_in", "handle_types", "alpha"});
         !s)
         return s;
     const Json* kind = member(j, "kind");
@@ -237,12 +236,13 @@ Status read_curve(const Json& j, CurveSpec& curve) {
         if (!types->is_array())
             return at("/curve/handle_types",
                       "must be an array of handle types (free, aligned, mirrored, auto, vector), "
-                      "got " + describe(*types));
+                      "got " +
+                          describe(*types));
         if (types->size() != curve.points.size())
-            return at("/curve/handle_types",
-                      "when given, one handle type per point: " +
-                          std::to_string(curve.points.size()) + " points but " +
-                          std::to_string(types->size()) + " handle types");
+            return at(
+                "/curve/handle_types",
+                "when given, one handle type per point: " + std::to_string(curve.points.size()) +
+                    " points but " + std::to_string(types->size()) + " handle types");
         curve.handle_types.reserve(types->size());
         for (std::size_t i = 0; i < types->size(); ++i) {
             const std::string path = "/curve/handle_types/" + std::to_string(i);

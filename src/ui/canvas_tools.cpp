@@ -241,8 +241,8 @@ StatusMessage set_point_handle_type(Document& doc, int index, HandleType type) {
     if (owner < 0 || owner >= static_cast<int>(c.points.size()))
         return warning_message("This handle has no anchor yet",
                                "Place the next anchor first, then set its type");
-    const std::string what = (c.kind == CurveKind::bezier ? "anchor " : "point ") +
-                             std::to_string(owner);
+    const std::string what =
+        (c.kind == CurveKind::bezier ? "anchor " : "point ") + std::to_string(owner);
     if (Expected<bool> r = doc.apply(std::string("Handle type: ") + handle_type_label(type),
                                      SetHandleTypes{{index, index}, type});
         !r)
@@ -250,8 +250,7 @@ StatusMessage set_point_handle_type(Document& doc, int index, HandleType type) {
     return info_message(std::string(handle_type_label(type)) + " handles at " + what);
 }
 
-std::optional<StatusMessage> CanvasTools::set_selected_handle_type(Document& doc,
-                                                                    HandleType type) {
+std::optional<StatusMessage> CanvasTools::set_selected_handle_type(Document& doc, HandleType type) {
     if (dragging()) return std::nullopt;
     return set_point_handle_type(doc, m_selected, type);
 }

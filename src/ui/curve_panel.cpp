@@ -209,7 +209,8 @@ void draw_curve_panel(PanelContext& ctx) {
             role = " (handle)";
     }
     ImGui::Text("Point %d%s", sel, role);
-    if (has_handle_types(cur) && handle_type_owner(cur, sel) < static_cast<int>(cur.points.size())) {
+    if (has_handle_types(cur) &&
+        handle_type_owner(cur, sel) < static_cast<int>(cur.points.size())) {
         // The same choice as the V menu on the canvas.
         const HandleType type = handle_type(cur, sel);
         ImGui::AlignTextToFramePadding();

@@ -187,7 +187,7 @@ private:
     bool m_started = false;
     bool m_fit_pending = true;
     bool m_handle_menu_open = false; // the V menu (handle_type_menu.hpp) is open
-    bool m_view_is_fit = false; // the view is a fit the user has not panned or zoomed since
+    bool m_view_is_fit = false;      // the view is a fit the user has not panned or zoomed since
     bool m_quit = false;
     UnsavedChanges m_unsaved;
     bool m_open_confirm = false; // the modal opens on the next draw

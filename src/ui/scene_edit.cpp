@@ -194,7 +194,8 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                     // The pen's new tail has the types its geometry shows (a dragged anchor's
                     // mirrored handles: mirrored; a clicked corner: free).
                     c.handle_types.resize(c.points.size(), HandleType::free);
-                    for (std::size_t i = static_cast<std::size_t>(e.first); i < c.points.size(); ++i)
+                    for (std::size_t i = static_cast<std::size_t>(e.first); i < c.points.size();
+                         ++i)
                         c.handle_types[i] = inferred_handle_type(c, static_cast<int>(i));
                 }
                 return curve_changed();
@@ -212,7 +213,8 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                     c.tangents = default_hermite_tangents(c.points);
                     c.tangents_in.clear();
                     // The defaults are the auto tangents: they follow the points from now on.
-                    if (!c.points.empty()) c.handle_types.assign(c.points.size(), HandleType::automatic);
+                    if (!c.points.empty())
+                        c.handle_types.assign(c.points.size(), HandleType::automatic);
                 }
                 return curve_changed();
             },

@@ -24,7 +24,8 @@ namespace mp {
 
 // Points first .. first + positions.size() - 1 move to `positions` (a drag under the handle rules
 // of curve_edit.hpp writes a contiguous run: an anchor with its handles, a mirrored pair). The
-// auto and vector handles that read them follow (core/curve_edit.hpp move_points), in the same change.
+// auto and vector handles that read them follow (core/curve_edit.hpp move_points), in the same
+// change.
 struct MovePoints {
     int first = 0;
     std::vector<glm::dvec2> positions;
@@ -83,11 +84,10 @@ struct SetCurve {
     CurveSpec curve;
 };
 
-using SceneEdit =
-    std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, SetHandleTypes, AppendPoint,
-                 InsertPoint, DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha,
-                 SetMotion, SetCurve, AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey,
-                 SetSpan>;
+using SceneEdit = std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, SetHandleTypes,
+                               AppendPoint, InsertPoint, DeletePoint, ReplaceTail, ClearPoints,
+                               SetCurveKind, SetAlpha, SetMotion, SetCurve, AddKey, RetimeKey,
+                               MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed

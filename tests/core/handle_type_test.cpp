@@ -257,8 +257,8 @@ TEST(HandleType, InsertKeepsTheShapeOfAutoCurves) {
               (std::vector<HandleType>{HandleType::aligned, HandleType::aligned,
                                        HandleType::aligned, HandleType::automatic}));
     expect_near(spec.points[1], at, 1e-12, "the split point");
-    expect_near(Curve(spec).position(CurveParam{2, 0.5}), before.position(CurveParam{1, 0.5}),
-                1e-9, "the untouched segment");
+    expect_near(Curve(spec).position(CurveParam{2, 0.5}), before.position(CurveParam{1, 0.5}), 1e-9,
+                "the untouched segment");
 }
 
 TEST(HandleType, SceneFileStoresTypesOnlyWhenChosen) {
@@ -287,9 +287,10 @@ TEST(HandleType, SceneFileStoresTypesOnlyWhenChosen) {
     store_handle_types(old.curve);
     EXPECT_EQ(scene_to_json(old), old_text);
     const std::size_t end_of_tangents = old_text.find("\"alpha\"");
-    const std::string listed = old_text.substr(0, end_of_tangents) +
-                               "\"handle_types\": [\"mirrored\", \"mirrored\", \"mirrored\"],\n    " +
-                               old_text.substr(end_of_tangents);
+    const std::string listed =
+        old_text.substr(0, end_of_tangents) +
+        "\"handle_types\": [\"mirrored\", \"mirrored\", \"mirrored\"],\n    " +
+        old_text.substr(end_of_tangents);
     Expected<Scene> listed_back = parse_scene(listed, "listed.json");
     ASSERT_TRUE(listed_back) << listed_back.error().describe();
     EXPECT_TRUE(listed_back->curve.handle_types.empty());
@@ -300,7 +301,8 @@ TEST(HandleType, SceneFileRefusesBadTypes) {
     Scene scene;
     scene.curve = clicked_hermite(three);
     std::string text = scene_to_json(scene);
-    const std::string bad = text.substr(0, text.find("\"auto\", \"auto\"")) + "\"auto\", \"smooth\"" +
+    const std::string bad = text.substr(0, text.find("\"auto\", \"auto\"")) +
+                            "\"auto\", \"smooth\"" +
                             text.substr(text.find("\"auto\", \"auto\"") + 14);
     Expected<Scene> r = parse_scene(bad, "bad.json");
     ASSERT_FALSE(r);

@@ -413,7 +413,8 @@ TEST_F(Tools, VMenuChoiceSetsTheSelectedPointsTypeInOneUndoStep) {
     EXPECT_FALSE(doc.can_undo()) << "nothing selected: nothing changes";
     click(px({100.0, -10.0})); // the out handle of anchor 3 selects it
     ASSERT_EQ(tools.selected_point(), 4);
-    const std::optional<StatusMessage> m = tools.set_selected_handle_type(doc, HandleType::mirrored);
+    const std::optional<StatusMessage> m =
+        tools.set_selected_handle_type(doc, HandleType::mirrored);
     ASSERT_TRUE(m);
     EXPECT_EQ(m->severity, Severity::info);
     EXPECT_NE(m->text.find("anchor 3"), std::string::npos) << m->text;
