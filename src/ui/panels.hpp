@@ -47,7 +47,7 @@ struct PanelContext {
     int selected_key = -1;
     // Each joint's continuity (DerivedData::joints, kept in step while dragging): the curve
     // panel names the joints that are only C0 or G1 (joint_readout.hpp).
-    std::span<const Continuity> joints;
+    std::span<const Continuity> joints{};
 
     void say(StatusMessage m) { status.set(std::move(m), now); }
     void apply(std::string label, SceneEdit edit) {
