@@ -32,7 +32,7 @@ double cross(glm::dvec2 a, glm::dvec2 b) {
     return a.x * b.y - a.y * b.x;
 }
 
-// `v` with the length of `length_of` (zero when v is zero: there is no direction to keep).
+// `v` scaled to `length` (zero when v is zero: there is no direction to keep).
 glm::dvec2 with_length(glm::dvec2 v, double length) {
     const double l = glm::length(v);
     return l > 0.0 ? v * (length / l) : glm::dvec2(0.0);
@@ -46,7 +46,6 @@ void store_in_tangents(CurveSpec& spec) {
 // The Bezier anchors' positions as Hermite-like points: anchor k is control point 3k.
 struct BezierAnchors {
     const CurveSpec& spec;
-    int anchors() const { return (count(spec) + 2) / 3; } // 3k < n
     glm::dvec2 anchor(int k) const { return at(spec.points, 3 * k); }
 };
 
