@@ -13,6 +13,7 @@
 #include "video_writer.hpp"
 
 #include <core/motion.hpp>
+#include <io/image_file.hpp>
 #include <io/scene_file.hpp>
 #include <render/canvas_renderer.hpp>
 #include <render/offscreen_osmesa.hpp>
@@ -206,8 +207,10 @@ std::string frame_name(long index, int digits) {
 // Everything needed to draw one frame of the scene at some t.
 class FrameRenderer {
 public:
+    // An image of the scene (sprite, reference) that cannot be read is a warning on `warn`; the
+    // frames are drawn without it (the arrow stands in for a sprite).
     static std::optional<FrameRenderer> create(const Scene& scene, const Options& o,
-                                               std::string& error) {
+                                               std::string& error, std::ostream& warn) {
         FrameRenderer r;
         auto ctx = OffscreenContext::create(o.width, o.height);
         if (!ctx) {
@@ -229,6 +232,7 @@ public:
         const glm::dvec2 canvas(r.m_canvas_width, o.height);
         const SceneBounds box = scene_bounds(scene, r.m_motion->curve(), r.m_style.tangent_scale);
         r.m_view = ViewTransform::fit(box.lo, box.hi, canvas);
+        r.load_images(o.scene, warn);
         r.m_size = {o.width, o.height};
         return r;
     }
@@ -239,6 +243,16 @@ public:
         frame.scene = m_scene;
         frame.motion = &*m_motion;
         frame.t = t;
+        const MotionSample sample = m_motion->at(std::clamp(t, 0.0, 1.0));
+        frame.sample = &sample;
+        const ObjectDrawing object =
+            object_drawing(m_scene->object, m_heading, *m_motion, sample, pixels_of(m_sprite));
+        frame.object = &object;
+        ReferenceLayer reference;
+        if (m_reference) {
+            reference = reference_layer(*m_scene->reference_image, pixels_of(*m_reference));
+            frame.reference = &reference;
+        }
         m_canvas->draw(frame, m_view, m_style, {0, 0});
         if (m_plots)
             m_plots->draw(m_series, t, {m_canvas_width, 0}, {m_size.x - m_canvas_width, m_size.y});
@@ -247,6 +261,32 @@ public:
 
 private:
     FrameRenderer() = default;
+    static ImagePixels pixels_of(const std::optional<RgbaImage>& image) {
+        if (!image) return {};
+        return {image->rgba.data(), image->width, image->height, 0};
+    }
+    void load_images(const fs::path& scene_file, std::ostream& warn) {
+        m_heading = make_heading_track(*m_motion, heading_options(m_scene->object));
+        if (m_scene->object.shape == ObjectShape::sprite) {
+            Expected<RgbaImage> sprite =
+                read_image_file(resolve_scene_relative(scene_file, m_scene->object.sprite));
+            if (sprite)
+                m_sprite = std::move(sprite).value();
+            else
+                warn << "motionpath render: warning: /object/sprite: "
+                     << sprite.error().describe() << " (drawn as an arrow)\n";
+        }
+        if (const auto& spec = m_scene->reference_image) {
+            Expected<RgbaImage> image = read_image_file(resolve_scene_relative(scene_file, spec->path));
+            if (image)
+                m_reference = std::move(image).value();
+            else
+                warn << "motionpath render: warning: /reference_image/path: "
+                     << image.error().describe() << " (drawn without it)\n";
+        }
+    }
+    HeadingTrack m_heading;
+    std::optional<RgbaImage> m_sprite, m_reference;
     std::unique_ptr<OffscreenContext> m_context;
     std::unique_ptr<CanvasRenderer> m_canvas;
     std::unique_ptr<PlotRenderer> m_plots;
@@ -265,7 +305,7 @@ int render_one(const Scene& scene, const Options& o, std::ostream& err) {
         return exit_bad_input;
     }
     std::string error;
-    auto renderer = FrameRenderer::create(scene, o, error);
+    auto renderer = FrameRenderer::create(scene, o, error, err);
     if (!renderer) {
         err << "motionpath render: " << error << "\n";
         return exit_internal_error;
@@ -301,7 +341,7 @@ int render_sequence(const Scene& scene, const Options& o, std::ostream& err) {
         return exit_bad_input;
     }
     std::string error;
-    auto renderer = FrameRenderer::create(scene, o, error);
+    auto renderer = FrameRenderer::create(scene, o, error, err);
     if (!renderer) {
         created.remove_all_empty();
         err << "motionpath render: " << error << "\n";
@@ -370,7 +410,7 @@ int render_video(const Scene& scene, const Options& o, std::ostream& err) {
         return exit_bad_input;
     }
     std::string error;
-    auto renderer = FrameRenderer::create(scene, o, error);
+    auto renderer = FrameRenderer::create(scene, o, error, err);
     if (!renderer) {
         err << "motionpath render: " << error << "\n";
         return exit_internal_error;

@@ -111,6 +111,9 @@ Status validate(const Scene& scene) {
                              "limit of " + num(max_table_samples) +
                              "; use a coarser resolution or the exact method"};
     }
+    if (Status s = validate_moving_object(scene.object); !s) return s;
+    if (scene.reference_image)
+        if (Status s = validate_reference_image(*scene.reference_image); !s) return s;
     return Status::ok();
 }
 

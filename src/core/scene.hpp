@@ -3,6 +3,8 @@
 
 #include "arc_length.hpp"
 #include "curve_spec.hpp"
+#include "moving_object.hpp"
+#include "reference_image_spec.hpp"
 #include "timing.hpp"
 
 #include <optional>
@@ -80,6 +82,8 @@ long last_frame_of(double duration, double fps);
 struct Scene {
     CurveSpec curve;
     MotionSpec motion;
+    MovingObject object;                               // "/object", written when not the ball
+    std::optional<ReferenceImageSpec> reference_image; // "/reference_image", when there is one
     bool operator==(const Scene&) const = default;
 };
 

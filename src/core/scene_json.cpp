@@ -509,6 +509,80 @@ Status read_motion_v2(const Json& j, MotionSpec& motion) {
     return read_arc_length(j, motion);
 }
 
+// "/object" (optional; absent means the ball with the defaults of moving_object.hpp).
+Status read_object(const Json& j, MovingObject& object) {
+    if (Status s = check_object(j, "/object",
+                                {"shape", "sprite", "angle_offset_deg", "corner_turn_frames"});
+        !s)
+        return s;
+    if (const Json* shape = member(j, "shape")) {
+        Expected<std::string> name = read_string(*shape, "/object/shape");
+        if (!name) return name.error();
+        const std::optional<ObjectShape> parsed = object_shape_from_string(*name);
+        if (!parsed)
+            return at("/object/shape",
+                      "unknown shape \"" + *name + "\" (expected ball, arrow or sprite)");
+        object.shape = *parsed;
+    }
+    if (const Json* sprite = member(j, "sprite")) {
+        Expected<std::string> path = read_string(*sprite, "/object/sprite");
+        if (!path) return path.error();
+        object.sprite = *path;
+    }
+    if (const Json* a = member(j, "angle_offset_deg")) {
+        Expected<double> x = read_number(*a, "/object/angle_offset_deg");
+        if (!x) return x.error();
+        object.angle_offset_deg = *x;
+    }
+    if (const Json* f = member(j, "corner_turn_frames")) {
+        Expected<double> x = read_number(*f, "/object/corner_turn_frames");
+        if (!x) return x.error();
+        if (*x != std::floor(*x) || *x < 0.0 || *x > max_corner_turn_frames)
+            return at("/object/corner_turn_frames",
+                      "must be a whole number of frames from 0 to " +
+                          std::to_string(max_corner_turn_frames) + ", got " + num(*x));
+        object.corner_turn_frames = static_cast<int>(*x);
+    }
+    return Status::ok();
+}
+
+// "/reference_image" (optional): path is required, the rest default (reference_image_spec.hpp).
+Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& out) {
+    if (Status s =
+            check_object(j, "/reference_image", {"path", "opacity", "origin", "width"});
+        !s)
+        return s;
+    ReferenceImageSpec image;
+    const Json* path = member(j, "path");
+    if (!path) return at("/reference_image/path", "missing (the image file, PNG or JPEG)");
+    Expected<std::string> text = read_string(*path, "/reference_image/path");
+    if (!text) return text.error();
+    image.path = *text;
+    if (const Json* o = member(j, "opacity")) {
+        Expected<double> x = read_number(*o, "/reference_image/opacity");
+        if (!x) return x.error();
+        image.opacity = *x;
+    }
+    if (const Json* o = member(j, "origin")) {
+        if (!o->is_array() || o->size() != 2)
+            return at("/reference_image/origin",
+                      "must be an array [x, y] of two numbers, got " + describe(*o));
+        for (int axis = 0; axis < 2; ++axis) {
+            Expected<double> x =
+                read_number((*o)[axis], "/reference_image/origin/" + std::to_string(axis));
+            if (!x) return x.error();
+            image.origin[axis] = *x;
+        }
+    }
+    if (const Json* w = member(j, "width")) {
+        Expected<double> x = read_number(*w, "/reference_image/width");
+        if (!x) return x.error();
+        image.width = *x;
+    }
+    out = image;
+    return Status::ok();
+}
+
 Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
     if (!j.is_object()) return at("", "a scene must be a JSON object, got " + describe(j));
     // The version first: a newer file may have fields this reader does not know.
@@ -519,7 +593,9 @@ Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
     if (*v != 1.0 && *v != 2.0)
         return at("/version",
                   "unsupported version " + num(*v) + " (this build reads versions 1 and 2)");
-    if (Status s = check_object(j, "", {"version", "curve", "motion"}); !s) return s;
+    if (Status s = check_object(j, "", {"version", "curve", "motion", "object", "reference_image"});
+        !s)
+        return s;
 
     const Json* curve = member(j, "curve");
     if (!curve) return at("/curve", "missing (an object with kind and points)");
@@ -532,6 +608,10 @@ Status read_document(const Json& j, Scene& scene, SceneReadOptions options) {
                              : read_motion_v2(*motion, scene.motion);
         !s)
         return s;
+    if (const Json* object = member(j, "object"))
+        if (Status s = read_object(*object, scene.object); !s) return s;
+    if (const Json* image = member(j, "reference_image"))
+        if (Status s = read_reference_image(*image, scene.reference_image); !s) return s;
 
     if (Status s = validate(scene); !s) return s;
     if (options.require_complete_curve)
@@ -748,6 +828,24 @@ void write_vectors(std::string& out, const char* name, const std::vector<glm::dv
     out += values.empty() ? "]" : "\n    ]";
 }
 
+// "/object" and "/reference_image", each only when it is not the default, so a scene without
+// them writes byte for byte as before.
+void write_object_and_reference(std::string& out, const Scene& scene) {
+    const MovingObject& o = scene.object;
+    if (o != MovingObject{}) {
+        out += ",\n  \"object\": {\"shape\": " + string_text(to_string(o.shape));
+        if (!o.sprite.empty()) out += ", \"sprite\": " + string_text(o.sprite);
+        out += ", \"angle_offset_deg\": " + number_text(o.angle_offset_deg);
+        out += ", \"corner_turn_frames\": " + std::to_string(o.corner_turn_frames) + "}";
+    }
+    if (const auto& r = scene.reference_image) {
+        out += ",\n  \"reference_image\": {\"path\": " + string_text(r->path);
+        out += ", \"opacity\": " + number_text(r->opacity);
+        out += ", \"origin\": [" + number_text(r->origin.x) + ", " + number_text(r->origin.y) + "]";
+        out += ", \"width\": " + number_text(r->width) + "}";
+    }
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -843,7 +941,9 @@ std::string scene_to_json(const Scene& scene) {
     out += motion.spans.empty() ? "],\n" : "\n    ],\n";
     out += "    \"arc_length\": { \"method\": " + string_text(to_string(motion.arc_length.method)) +
            ", \"resolution\": " + number_text(motion.arc_length.resolution) + " }\n";
-    out += "  }\n}\n";
+    out += "  }";
+    write_object_and_reference(out, scene);
+    out += "\n}\n";
     return out;
 }
 

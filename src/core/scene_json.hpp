@@ -28,7 +28,8 @@ inline constexpr std::size_t max_scene_file_bytes = 64u << 20;
 // 3 values per point and per tangent; its strings are names ("catmull-rom") and short keys.
 inline constexpr std::size_t max_scene_json_depth = 32;
 inline constexpr std::size_t max_scene_json_values = 6 * max_control_points + 1000;
-inline constexpr std::size_t max_scene_string_bytes = 80;
+// Image paths (/object/sprite, /reference_image/path) are the longest strings.
+inline constexpr std::size_t max_scene_string_bytes = 1024;
 // Characters of one number: a double needs at most 17 significant digits and an exponent.
 inline constexpr std::size_t max_scene_number_chars = 100;
 

@@ -154,6 +154,7 @@ bool on_canvas(glm::dvec2 p, const ViewTransform& view, double pad) {
 
 struct CanvasRenderer::Gl {
     std::unique_ptr<Painter> painter;
+    std::unique_ptr<ImageQuad> reference, sprite; // one texture each
     Strips strips;                         // scratch, reused frame to frame
     std::vector<glm::vec2> scratch_points; // control polygon, grid and arrow endpoints
 };
@@ -162,6 +163,10 @@ std::unique_ptr<CanvasRenderer> CanvasRenderer::create(std::string* error) {
     auto gl = std::make_unique<Gl>();
     gl->painter = Painter::create(error);
     if (!gl->painter) return nullptr;
+    gl->reference = ImageQuad::create(error);
+    if (!gl->reference) return nullptr;
+    gl->sprite = ImageQuad::create(error);
+    if (!gl->sprite) return nullptr;
     std::unique_ptr<CanvasRenderer> r(new CanvasRenderer());
     r->m_gl = std::move(gl);
     return r;
@@ -352,6 +357,13 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
     }
 
     if (style.show_grid) draw_grid(painter, m_gl->scratch_points, view, style);
+    // The reference image lies over the grid and under the path: the grid is flushed first.
+    const bool reference = frame.reference && !frame.reference->pixels.empty();
+    if (reference) {
+        painter.flush(viewport_origin, size, &style.background);
+        m_gl->reference->draw(frame.reference->pixels, reference_corners(*frame.reference, view),
+                              frame.reference->opacity, viewport_origin, size);
+    }
     draw_control_polygon(painter, m_gl->scratch_points, spec, view, style);
 
     std::optional<MotionSample> ball;
@@ -391,14 +403,28 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
         draw_tangents(painter, m_gl->scratch_points, frame, view, style);
     draw_points(painter, frame, view, style);
 
-    if (ball && frame.show_ball) {
-        const glm::dvec2 p = view.to_pixels(ball->position);
-        if (on_canvas(p, view, style.ball_radius_px + 2.0))
-            painter.disc({glm::vec2(p), style.ball_radius_px, 0.0f, 1.5f, style.ball,
+    const ObjectShape shape = frame.object ? frame.object->shape : ObjectShape::ball;
+    const bool sprite = shape == ObjectShape::sprite && !frame.object->sprite.empty();
+    const glm::dvec2 ball_px = ball ? view.to_pixels(ball->position) : glm::dvec2(0.0);
+    if (ball && frame.show_ball && shape == ObjectShape::ball) {
+        if (on_canvas(ball_px, view, style.ball_radius_px + 2.0))
+            painter.disc({glm::vec2(ball_px), style.ball_radius_px, 0.0f, 1.5f, style.ball,
                           with_alpha(style.background, 0.9f)});
+    } else if (ball && frame.show_ball && !sprite) { // an arrow, or a sprite that did not load
+        const float length = arrow_length_per_ball_radius * style.ball_radius_px;
+        record_arrow(painter, arrow_geometry(glm::vec2(ball_px), frame.object->heading, length),
+                     arrow_line_width_px, style.ball);
     }
 
-    painter.flush(viewport_origin, size, &style.background);
+    painter.flush(viewport_origin, size, reference ? nullptr : &style.background);
+    if (ball && frame.show_ball && sprite) {
+        const ImagePixels& px = frame.object->sprite;
+        m_gl->sprite->draw(px,
+                           sprite_corners(glm::vec2(ball_px), frame.object->heading, px.width,
+                                          px.height,
+                                          sprite_size_per_ball_radius * style.ball_radius_px),
+                           1.0f, viewport_origin, size);
+    }
 }
 
 } // namespace mp

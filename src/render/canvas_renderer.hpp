@@ -6,6 +6,9 @@
 // Painter (painter.hpp) and the shaders of shaders/, the same in the editor and headless.
 #pragma once
 
+#include "object_drawing.hpp"
+#include "reference_layer.hpp"
+
 #include <view/canvas_style.hpp>
 #include <view/grid_spacing.hpp>
 #include <view/point_role.hpp>
@@ -35,6 +38,10 @@ struct CanvasFrame {
     int hovered_point = -1;
     int selected_tangent = -1; // Hermite: index of the point whose tangent handle is selected
     int hovered_tangent = -1;
+    // Optional: the reference image under the path, and the moving object as an arrow or a
+    // sprite turned to its heading (without it, or with the ball shape, the ball is drawn).
+    const ReferenceLayer* reference = nullptr;
+    const ObjectDrawing* object = nullptr;
 };
 
 class CanvasRenderer {

@@ -108,7 +108,7 @@ TEST(SceneFrontEnd, HugeStringsAreQuotedShortWithTheirLength) {
     EXPECT_LT(e.describe().size(), 400u) << e.describe().substr(0, 400);
     EXPECT_NE(e.message.find("...\" (20000000 bytes)"), std::string::npos)
         << e.message.substr(0, 300);
-    EXPECT_NE(e.message.find("longer than the limit of 80 bytes"), std::string::npos);
+    EXPECT_NE(e.message.find("longer than the limit of 1024 bytes"), std::string::npos);
     // A 10 MB unknown key: the same.
     const std::string key(10'000'000, 'q');
     const mp::Error k = refusal(R"({"version": 1, ")" + key + R"(": 1})");
