@@ -82,8 +82,8 @@ long last_frame_of(double duration, double fps);
 struct Scene {
     CurveSpec curve;
     MotionSpec motion;
-    MovingObject object;                               // "/object", written when not the ball
-    std::optional<ReferenceImageSpec> reference_image; // "/reference_image", when there is one
+    MovingObject object{};                               // "/object", written when not the ball
+    std::optional<ReferenceImageSpec> reference_image{}; // "/reference_image", when there is one
     bool operator==(const Scene&) const = default;
 };
 

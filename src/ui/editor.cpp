@@ -409,6 +409,12 @@ void Editor::run_action(EditorAction action) {
     case A::show_about:
         m_open_about = true;
         break;
+    case A::show_object_window:
+        m_show_object_window = true;
+        break;
+    case A::show_reference_window:
+        m_show_reference_window = true;
+        break;
     }
 }
 
@@ -496,6 +502,7 @@ void Editor::frame(double now) {
     m_model.advance(m_now);
     draw_timeline_window();
     draw_right_panel();
+    draw_look_windows();
 
     m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
     m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height,
@@ -596,6 +603,19 @@ void Editor::draw_left_panel() {
     draw_playback_panel(ctx, m_model.shown_time());
     apply_panel_edits(ctx.edits);
     ImGui::End();
+}
+
+void Editor::draw_look_windows() {
+    if (!m_show_object_window && !m_show_reference_window) return;
+    PanelContext ctx{m_doc.scene(), m_model.status(),
+                     m_tools,       m_model.playback(),
+                     motion(),      m_model.derived().continuity_summary(),
+                     m_now,         {}};
+    if (m_show_object_window)
+        draw_object_window(ctx, m_look, m_model.sample().t, &m_show_object_window);
+    if (m_show_reference_window)
+        draw_reference_window(ctx, m_look, m_doc.path(), &m_show_reference_window);
+    apply_panel_edits(ctx.edits);
 }
 
 void Editor::apply_panel_edits(const std::vector<PanelEdit>& edits) {
@@ -920,6 +940,12 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
         frame.hovered_point = -1;
     }
     frame.selected_tangent = m_tools.active_tangent();
+    // The reference image and the object's shape and heading (ui/scene_look.hpp).
+    m_look.sync(m_doc.scene(), m_doc.path(), frame.motion, m_model.status(), m_now);
+    frame.reference = m_look.reference();
+    ObjectDrawing object;
+    if (frame.motion) object = m_look.object(m_doc.scene(), *frame.motion, m_model.sample());
+    frame.object = &object;
 
     // Sizes in the style are logical pixels; the renderer draws in framebuffer pixels.
     CanvasStyle style = m_style;

@@ -14,6 +14,8 @@
 #include "document.hpp"
 #include "editor_model.hpp"
 #include "file_dialog.hpp"
+#include "look_windows.hpp"
+#include "scene_look.hpp"
 #include "menu_bar.hpp"
 #include "panels.hpp"
 #include "playback.hpp"
@@ -140,6 +142,7 @@ private:
     void draw_left_panel();
     void draw_canvas_window();
     void draw_right_panel();
+    void draw_look_windows(); // View > Moving object, Reference image (look_windows.hpp)
     // K, the frame steps and Delete with a key selected; the timeline; key diamonds on the canvas.
     void key_shortcuts();
     void draw_timeline_window();
@@ -171,6 +174,9 @@ private:
     Autosave m_autosave;
     RecentFiles m_recent;
     FileDialog m_file_dialog;
+    SceneLook m_look; // the reference image, sprite and heading the canvas draws
+    bool m_show_object_window = false;
+    bool m_show_reference_window = false;
     exporting::ExportFormat m_export_format = exporting::ExportFormat::lottie;
     CanvasStyle m_style;
     ViewTransform m_view;

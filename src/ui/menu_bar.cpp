@@ -55,6 +55,9 @@ std::vector<EditorAction> draw_menu_bar(const MenuState& state, float* height) {
             ImGui::MenuItem("Tangent handles", nullptr, &state.style->show_tangents);
         }
         ImGui::Separator();
+        if (ImGui::MenuItem("Moving object...")) out.push_back(A::show_object_window);
+        if (ImGui::MenuItem("Reference image...")) out.push_back(A::show_reference_window);
+        ImGui::Separator();
         if (ImGui::MenuItem("Reset view", "F")) out.push_back(A::reset_view);
         ImGui::EndMenu();
     }

@@ -28,6 +28,8 @@ enum class EditorAction {
     redo,
     delete_point,
     reset_view,
+    show_object_window,    // View > Moving object...
+    show_reference_window, // View > Reference image...
     toggle_play,
     rewind,
     kind_linear,

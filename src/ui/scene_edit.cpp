@@ -52,6 +52,7 @@ void SceneChange::merge(const SceneChange& other) {
         points = {std::min(points.first, other.points.first),
                   std::max(points.last, other.points.last)};
     curve = curve || other.curve;
+    look = look || other.look;
     if (other.motion) {
         if (!motion) {
             key = other.key;
@@ -207,6 +208,21 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 if (Status s = validate(probe); !s) return s.error();
                 c = e.curve;
                 return curve_changed();
+            },
+            [&](const SetObject& e) -> Expected<SceneChange> {
+                if (Status s = validate_moving_object(e.object); !s) return s.error();
+                scene.object = e.object;
+                SceneChange change;
+                change.look = true;
+                return change;
+            },
+            [&](const SetReferenceImage& e) -> Expected<SceneChange> {
+                if (e.image)
+                    if (Status s = validate_reference_image(*e.image); !s) return s.error();
+                scene.reference_image = e.image;
+                SceneChange change;
+                change.look = true;
+                return change;
             },
             [&](const AddKey& e) { return apply_key_edit(scene, e); },
             [&](const RetimeKey& e) { return apply_key_edit(scene, e); },

@@ -74,10 +74,20 @@ struct SetCurve {
     CurveSpec curve;
 };
 
+// The moving object (shape, sprite, angle offset, corner frames) and the reference image (none,
+// or its file, opacity and placement): what is drawn, not how the ball moves.
+struct SetObject {
+    MovingObject object;
+};
+struct SetReferenceImage {
+    std::optional<ReferenceImageSpec> image;
+};
+
 using SceneEdit =
     std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
                  DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion, SetCurve,
-                 AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan>;
+                 AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan, SetObject,
+                 SetReferenceImage>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed
@@ -93,7 +103,8 @@ struct SceneChange {
     // -1 when more or anything else of the motion changed (the timing is rebuilt).
     int key = -1;
     int span = -1;
-    bool any() const { return curve || motion || !points.empty(); }
+    bool look = false; // the object or the reference image changed: nothing to rebuild
+    bool any() const { return curve || motion || look || !points.empty(); }
     // The union of two changes (point runs merge into the run that covers both).
     void merge(const SceneChange& other);
     static SceneChange everything() { return {{}, true, true}; }

@@ -62,7 +62,7 @@ TEST(CurveEdit, HermiteInsertKeepsTheShapeExactly) {
         if (u != 0.5) {
             EXPECT_EQ(c.joint_continuity_at(2), Continuity::G1) << "lengths differ: not C1";
         }
-        EXPECT_TRUE(validate(Scene{after, {}, {}, {}}).is_ok());
+        EXPECT_TRUE(validate(Scene{after, {}}).is_ok());
     }
 }
 
@@ -160,7 +160,7 @@ TEST(CurveEdit, DeleteKeepsInTangentsInStep) {
     erase_points(spec, {0, 0});
     EXPECT_EQ(spec.points.size(), spec.tangents.size());
     EXPECT_EQ(spec.points.size(), spec.tangents_in.size());
-    EXPECT_TRUE(validate(Scene{spec, {}, {}, {}}).is_ok());
+    EXPECT_TRUE(validate(Scene{spec, {}}).is_ok());
 }
 
 TEST(CurveEdit, AnchorDragCarriesItsHandles) {

@@ -1,0 +1,22 @@
+// View > Moving object... and View > Reference image...: two small windows over the canvas that
+// read the scene and return typed edits through PanelContext (SetObject, SetReferenceImage), one
+// undo step per slider drag, like the panels.
+#pragma once
+
+#include "panels.hpp"
+#include "scene_look.hpp"
+
+#include <filesystem>
+
+namespace mp {
+
+// The object's shape, sprite path, angle offset and corner frames, and a plot of the heading's
+// angular speed over the motion (rad/s) with the current time marked. `open` false closes it.
+void draw_object_window(PanelContext& ctx, const SceneLook& look, double t, bool* open);
+
+// The reference image's file (relative to the scene file when it has one), opacity, lower-left
+// corner and width in scene units; Remove drops it. Read errors are shown beside the path.
+void draw_reference_window(PanelContext& ctx, const SceneLook& look,
+                           const std::filesystem::path& scene_file, bool* open);
+
+} // namespace mp
