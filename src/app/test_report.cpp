@@ -75,8 +75,17 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   editor.tools().dragging() || editor.timeline().dragging() ? 1 : 0,
                   playback.playing() ? 1 : 0, editor.ball_t(), editor.modal_open() ? 1 : 0,
                   editor.asking_to_save() ? 1 : 0, doc.scene().motion.keys.size());
+    // Where the canvas draws (orient_e2e.sh computes pixels from these): the ball in scene
+    // units, the view's centre and zoom, the canvas rectangle in window pixels.
+    char placement[256];
+    const ViewTransform& view = editor.view();
+    std::snprintf(placement, sizeof placement,
+                  " ball=%.6f,%.6f view=%.6f,%.6f,%.9f canvas=%.1f,%.1f,%.1f,%.1f",
+                  editor.ball_position().x, editor.ball_position().y, view.center.x, view.center.y,
+                  view.pixels_per_unit, editor.canvas_origin().x, editor.canvas_origin().y,
+                  editor.canvas_size().x, editor.canvas_size().y);
     const std::string line =
-        std::string(numbers) + " status=" + printable_text(editor.status().message().text) + " .\n";
+        std::string(numbers) + placement + " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);
 }

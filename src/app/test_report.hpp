@@ -3,12 +3,14 @@
 // input and then wait until the editor has processed a frame after it, instead of sleeping:
 //
 //   frame=42 keys=3 buttons=4 mouse=512,300 revision=7 dirty=1 points=3 selected=2 dragging=0
-//   playing=0 t=0.250000 modal=0 asking=0 motion_keys=2 status=Added point 2 .
+//   playing=0 t=0.250000 modal=0 asking=0 motion_keys=2 ball=310.5,200 view=300,200,1.25
+//   canvas=280,20,900,600 status=Added point 2 .
 //
 // keys and buttons count the key and mouse-button RELEASES GLFW has delivered (a release is the
 // end of a tap or a click); mouse is the pointer in window coordinates as GLFW last reported it;
 // dragging is 1 while a canvas gesture or a timeline drag is under way; motion_keys is the
-// motion's key count; the rest is read through the Editor's public accessors; status is the last
+// motion's key count; ball (scene units), view (centre, pixels per unit) and canvas (origin and
+// size in window pixels) place the canvas's pixels; the rest is read through the Editor's public accessors; status is the last
 // status-bar message (printable, without newlines), and the line ends with " ." so a reader can
 // tell a complete line from one still being written. Off (no file, no callbacks) when the variable
 // is unset.

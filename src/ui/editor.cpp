@@ -503,6 +503,8 @@ void Editor::frame(double now) {
     draw_timeline_window();
     draw_right_panel();
     draw_look_windows();
+    // Images read (or their failure said) before the status bar is drawn this frame.
+    m_look.sync(m_doc.scene(), m_doc.path(), motion(), m_model.status(), m_now);
 
     m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
     m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height,

@@ -1,0 +1,97 @@
+// The images a scene names (ui/scene_look.hpp, io/image_file.hpp): a missing or unreadable
+// reference image or sprite is one status-bar message naming the field and the file, and the
+// scene is kept as it is, path included, in the editor too.
+#include "ui_test_support.hpp"
+
+#include "core/scene_json.hpp"
+#include "ui/scene_look.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace mp {
+namespace {
+
+Scene line_with_reference(const std::string& path) {
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points = {{10, 20}, {300, 140}};
+    scene.reference_image = ReferenceImageSpec{path, 0.4, {5.0, 6.0}, 120.0};
+    return scene;
+}
+
+TEST(SceneLook, MissingReferenceImageIsOneWarningAndNoLayer) {
+    test::TempDir dir;
+    const Scene scene = line_with_reference("layout/missing.png");
+    const Motion motion(scene);
+    StatusBar status;
+    SceneLook look;
+    look.sync(scene, dir / "scene.json", &motion, status, 1.0);
+    EXPECT_EQ(look.reference(), nullptr);
+    EXPECT_EQ(status.message().severity, Severity::warning);
+    EXPECT_NE(status.message().text.find("/reference_image/path"), std::string::npos)
+        << status.message().text;
+    EXPECT_NE(status.message().text.find((dir / "layout/missing.png").string()), std::string::npos)
+        << status.message().text;
+    // Said once: the next frames do not repeat it over newer messages.
+    status.set(info_message("Added point 3"), 2.0);
+    look.sync(scene, dir / "scene.json", &motion, status, 2.1);
+    EXPECT_EQ(status.message().text, "Added point 3");
+}
+
+TEST(SceneLook, UnreadableImageNamesTheFileAndTheProblem) {
+    test::TempDir dir;
+    std::ofstream(dir / "bad.png") << "this is not a PNG";
+    const Expected<RgbaImage> read = read_image_file(dir / "bad.png");
+    ASSERT_FALSE(read);
+    EXPECT_EQ(read.error().file, (dir / "bad.png").string());
+    EXPECT_NE(read.error().message.find("not a PNG or JPEG"), std::string::npos)
+        << read.error().describe();
+    const Scene scene = line_with_reference("bad.png");
+    StatusBar status;
+    SceneLook look;
+    look.sync(scene, dir / "scene.json", nullptr, status, 1.0);
+    EXPECT_EQ(look.reference(), nullptr);
+    EXPECT_NE(status.message().text.find("not a PNG or JPEG"), std::string::npos);
+}
+
+TEST(SceneLook, ReadsTheSpriteAndThePlacementRelativeToTheSceneFile) {
+    Scene scene = line_with_reference("sprites/plane.png");
+    scene.object.shape = ObjectShape::sprite;
+    scene.object.sprite = "sprites/plane.png";
+    const Motion motion(scene);
+    StatusBar status;
+    SceneLook look;
+    const std::filesystem::path scene_file =
+        std::filesystem::path(MOTIONPATH_SOURCE_DIR) / "assets" / "demo.json";
+    look.sync(scene, scene_file, &motion, status, 1.0);
+    EXPECT_TRUE(look.sprite_error().empty()) << look.sprite_error();
+    ASSERT_NE(look.reference(), nullptr) << look.reference_error();
+    // 48 x 32 pixels, 120 units wide from (5, 6): 80 units high.
+    EXPECT_EQ(look.reference()->pixels.width, 48);
+    EXPECT_EQ(look.reference()->hi, glm::dvec2(125.0, 86.0));
+    const ObjectDrawing d = look.object(scene, motion, motion.at(0.5));
+    EXPECT_EQ(d.sprite.width, 48);
+    EXPECT_EQ(d.sprite.height, 32);
+    EXPECT_NEAR(d.heading, std::atan2(120.0, 290.0), 1e-12);
+}
+
+TEST(SceneLook, EditorKeepsASceneWhoseReferenceImageIsMissing) {
+    test::TempDir dir;
+    const std::filesystem::path file = dir / "scene.json";
+    std::ofstream(file) << scene_to_json(line_with_reference("nowhere/ref.jpg"));
+    test::ImGuiHarness ui;
+    Editor editor(test::test_options(dir / "state", file));
+    ui.frames(editor, 3);
+    EXPECT_NE(editor.status().message().text.find("nowhere/ref.jpg"), std::string::npos)
+        << editor.status().message().text;
+    const Scene& scene = editor.document().scene();
+    EXPECT_EQ(scene.curve.points.size(), 2u);
+    ASSERT_TRUE(scene.reference_image);
+    EXPECT_EQ(scene.reference_image->path, "nowhere/ref.jpg");
+    EXPECT_NE(editor.motion(), nullptr);
+}
+
+} // namespace
+} // namespace mp
