@@ -140,8 +140,10 @@ double path_heading(const HeadingTrack& track, const Curve& curve, CurveParam p)
     const double a0 = track.samples[static_cast<std::size_t>(first + j)];
     const double a1 = track.samples[static_cast<std::size_t>(first + j + 1)];
     const double guess = a0 + (a1 - a0) * (x - j);
-    if (a0 == a1) return a0; // a constant piece (a straight or zero-length segment): exact
-    return guess + wrapped_difference(raw_angle(curve.segment(i), u), guess);
+    // A zero-length segment keeps the heading it was given (its own tangent is meaningless).
+    const CubicSegment& s = curve.segment(i);
+    if (glm::length(s.a) + glm::length(s.b) + glm::length(s.c) == 0.0) return a0;
+    return guess + wrapped_difference(raw_angle(s, u), guess);
 }
 
 HeadingSample heading_at(const HeadingTrack& track, const Motion& motion,
