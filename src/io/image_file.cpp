@@ -3,8 +3,10 @@
 #include "file_io.hpp"
 
 // stb_image is a single-header library: this file holds its implementation. Only the decoders of
-// the formats we promise, and no stdio (the bytes come from read_regular_file).
+// the formats we promise, and no stdio (the bytes come from read_regular_file). Static, so a
+// program that links this library may hold its own stb_image (the CLI tests decode PNGs with one).
 #define STB_IMAGE_IMPLEMENTATION
+#define STB_IMAGE_STATIC
 #define STBI_ONLY_PNG
 #define STBI_ONLY_JPEG
 #define STBI_NO_STDIO

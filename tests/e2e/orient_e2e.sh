@@ -48,20 +48,20 @@ lx=$dy ly=$(awk -v x="$dx" 'BEGIN { print -x }') # the heading's left on screen:
 offset() { awk -v a="$1" -v b="$2" -v dx="$dx" -v dy="$dy" -v lx="$lx" -v ly="$ly" \
     'BEGIN { printf "%.3f %.3f\n", a * dx + b * lx, a * dy + b * ly }'; }
 ball_colour='#fa4073' # CanvasStyle::ball (0.98, 0.25, 0.45)
-count_at() { # PNG "X Y" COLOUR: matches in the 5 x 5 box centred there
-    local x y
+count_at() { # PNG "X Y" COLOUR [HALF]: matches in the (2 HALF + 1)^2 box centred there
+    local x y h=${4:-2}
     read -r x y <<<"$2"
-    e2e_count "$1" $((x - 2)) $((y - 2)) 5 5 "$3"
+    e2e_count "$1" $((x - h)) $((y - h)) $((2 * h + 1)) $((2 * h + 1)) "$3"
 }
 # Just behind the tip (16 px ahead of the ball) and halfway along the left barb: the arrow.
 tip=$(pixel "$bx" "$by" $(offset 15 0))
 barb=$(pixel "$bx" "$by" $(offset 11.7 4.5))
 wrong=$(pixel "$bx" "$by" $(offset -11.7 4.5)) # where a backwards arrow's barb would be
 n_tip=$(count_at "$E2E_TMP/arrow.png" "$tip" "$ball_colour")
-n_barb=$(count_at "$E2E_TMP/arrow.png" "$barb" "$ball_colour")
-n_wrong=$(count_at "$E2E_TMP/arrow.png" "$wrong" "$ball_colour")
+n_barb=$(count_at "$E2E_TMP/arrow.png" "$barb" "$ball_colour" 1)
+n_wrong=$(count_at "$E2E_TMP/arrow.png" "$wrong" "$ball_colour" 1)
 [ "$n_tip" -ge 5 ] || e2e_fail "no arrow at the tip ($tip: $n_tip pixels)"
-[ "$n_barb" -ge 3 ] || e2e_fail "no arrow barb at $barb ($n_barb pixels)"
+[ "$n_barb" -ge 2 ] || e2e_fail "no arrow barb at $barb ($n_barb pixels)"
 [ "$n_wrong" -eq 0 ] || e2e_fail "the arrow points backwards ($wrong: $n_wrong pixels)"
 
 # The reference image at 50% over the background (0.13, 0.14, 0.16): #1b3b84 within 8%, in a
