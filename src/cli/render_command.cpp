@@ -250,7 +250,7 @@ public:
         frame.object = &object;
         ReferenceLayer reference;
         if (m_reference) {
-            reference = reference_layer(*m_scene->reference_image, pixels_of(*m_reference));
+            reference = reference_layer(*m_scene->reference_image, pixels_of(m_reference));
             frame.reference = &reference;
         }
         m_canvas->draw(frame, m_view, m_style, {0, 0});

@@ -165,14 +165,27 @@ HeadingSample heading_at(const HeadingTrack& track, const Motion& motion,
         out.angular_speed = kappa * sample.v * motion.length() / seconds;
     }
     // Corners: the raw heading already holds the full turn once the ball is past the joint; the
-    // eased share replaces that step by a sine ramp over [t0, t1].
-    for (const HeadingCorner& c : track.corners) {
-        const bool past = sample.param.segment > c.segment;
-        const double width = c.t1 - c.t0;
-        const double x = width > 0.0 ? (sample.t - c.t0) / width : (past ? 1.0 : 0.0);
-        out.angle += c.turn * (ease(x) - (past ? 1.0 : 0.0));
-        if (width > 0.0 && seconds > 0.0)
-            out.angular_speed += c.turn * ease_slope(x) / (width * seconds);
+    // eased share replaces that step by a sine ramp over [t0, t1]. Corners are in path order, so
+    // their times (and windows, all of one width) increase: only those whose window holds t
+    // contribute (found by binary search), plus a corner the ball is waiting at (a key on it),
+    // whose turn is due but not in the raw heading yet.
+    const auto& corners = track.corners;
+    const double t = sample.t;
+    auto first = std::upper_bound(corners.begin(), corners.end(), t,
+                                  [](double x, const HeadingCorner& c) { return x < c.t1; });
+    for (auto c = first; c != corners.end() && c->t0 < t; ++c) {
+        const bool past = sample.param.segment > c->segment;
+        const double width = c->t1 - c->t0;
+        const double x = (t - c->t0) / width;
+        out.angle += c->turn * (ease(x) - (past ? 1.0 : 0.0));
+        if (seconds > 0.0) out.angular_speed += c->turn * ease_slope(x) / (width * seconds);
+    }
+    if (sample.param.u >= 1.0) {
+        auto at_joint = std::lower_bound(
+            corners.begin(), first, sample.param.segment,
+            [](const HeadingCorner& c, int segment) { return c.segment < segment; });
+        if (at_joint != first && at_joint->segment == sample.param.segment)
+            out.angle += at_joint->turn;
     }
     return out;
 }
