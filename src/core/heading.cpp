@@ -41,12 +41,14 @@ double ease_slope(double x) {
     return 0.5 * pi * std::sin(pi * x);
 }
 
-// The first normalized time at which s(t) reaches `s_target` (s is non-decreasing).
-double time_at_place(const Motion& motion, double s_target) {
-    double lo = 0.0, hi = 1.0;
-    for (int i = 0; i < 60; ++i) {
+// The first normalized time in [lo, 1] at which s(t) reaches `s_target` (s is non-decreasing;
+// the timing alone, no arc-length lookup). Bisection until the bracket stops shrinking.
+double time_at_place(const KeyedTiming& timing, double s_target, double lo) {
+    double hi = 1.0;
+    for (int i = 0; i < 64 && hi - lo > 0.0; ++i) {
         const double mid = 0.5 * (lo + hi);
-        if (motion.at(mid).s < s_target)
+        if (mid <= lo || mid >= hi) break;
+        if (timing.evaluate(mid).s < s_target)
             lo = mid;
         else
             hi = mid;
@@ -118,10 +120,12 @@ HeadingTrack make_heading_track(const Motion& motion, HeadingOptions options) {
     const double window =
         duration > 0.0 && motion.fps() > 0.0 ? options.corner_turn_frames / motion.fps() / duration
                                              : 0.0;
+    double after = 0.0; // corners come in path order: each is reached after the one before
     for (HeadingCorner& c : track.corners) {
         const double s_joint =
             length > 0.0 ? motion.arc_length().segment_start(c.segment + 1) / length : 0.0;
-        c.t = time_at_place(motion, s_joint);
+        c.t = time_at_place(motion.timing(), s_joint, after);
+        after = c.t * (1.0 - 1e-15); // a hair before, so a corner at the same place finds it
         c.t0 = c.t - 0.5 * window;
         c.t1 = c.t + 0.5 * window;
     }
