@@ -45,7 +45,8 @@ void evaluate(benchmark::State& state, mp::CurveKind kind) {
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<double> ts(1024);
-    for (double& t : ts) t = unit(rng);
+    for (double& t : ts)
+        t = unit(rng);
     std::size_t i = 0;
     for (auto _ : state) {
         const mp::HeadingSample h = mp::heading_at(track, motion, ts[i++ & 1023]);
@@ -53,7 +54,9 @@ void evaluate(benchmark::State& state, mp::CurveKind kind) {
     }
 }
 
-BENCHMARK_CAPTURE(build_track, linear, mp::CurveKind::linear)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(build_track, linear, mp::CurveKind::linear)
+    ->Arg(1000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(build_track, catmull_rom, mp::CurveKind::catmull_rom)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond);

@@ -84,8 +84,8 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   editor.ball_position().x, editor.ball_position().y, view.center.x, view.center.y,
                   view.pixels_per_unit, editor.canvas_origin().x, editor.canvas_origin().y,
                   editor.canvas_size().x, editor.canvas_size().y);
-    const std::string line =
-        std::string(numbers) + placement + " status=" + printable_text(editor.status().message().text) + " .\n";
+    const std::string line = std::string(numbers) + placement +
+                             " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);
 }

@@ -10,10 +10,10 @@
 // end of a tap or a click); mouse is the pointer in window coordinates as GLFW last reported it;
 // dragging is 1 while a canvas gesture or a timeline drag is under way; motion_keys is the
 // motion's key count; ball (scene units), view (centre, pixels per unit) and canvas (origin and
-// size in window pixels) place the canvas's pixels; the rest is read through the Editor's public accessors; status is the last
-// status-bar message (printable, without newlines), and the line ends with " ." so a reader can
-// tell a complete line from one still being written. Off (no file, no callbacks) when the variable
-// is unset.
+// size in window pixels) place the canvas's pixels; the rest is read through the Editor's public
+// accessors; status is the last status-bar message (printable, without newlines), and the line ends
+// with " ." so a reader can tell a complete line from one still being written. Off (no file, no
+// callbacks) when the variable is unset.
 #pragma once
 
 #include <cstdio>

@@ -273,11 +273,12 @@ private:
             if (sprite)
                 m_sprite = std::move(sprite).value();
             else
-                warn << "motionpath render: warning: /object/sprite: "
-                     << sprite.error().describe() << " (drawn as an arrow)\n";
+                warn << "motionpath render: warning: /object/sprite: " << sprite.error().describe()
+                     << " (drawn as an arrow)\n";
         }
         if (const auto& spec = m_scene->reference_image) {
-            Expected<RgbaImage> image = read_image_file(resolve_scene_relative(scene_file, spec->path));
+            Expected<RgbaImage> image =
+                read_image_file(resolve_scene_relative(scene_file, spec->path));
             if (image)
                 m_reference = std::move(image).value();
             else

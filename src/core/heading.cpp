@@ -97,8 +97,8 @@ HeadingTrack make_heading_track(const Motion& motion, HeadingOptions options) {
         // Unwrap: each sample on the branch nearest its predecessor; the segment's first sample
         // nearest the previous segment's end (a smooth joint continues, a corner steps by its
         // turn in (-pi, pi]).
-        double value = have_previous ? previous_end + wrapped_difference(raw[0], previous_end)
-                                     : raw[0];
+        double value =
+            have_previous ? previous_end + wrapped_difference(raw[0], previous_end) : raw[0];
         const bool zero_length = glm::length(s.a) + glm::length(s.b) + glm::length(s.c) == 0.0;
         if (zero_length && have_previous) value = previous_end; // a repeated point keeps heading
         if (have_previous && !zero_length) {
@@ -117,9 +117,9 @@ HeadingTrack make_heading_track(const Motion& motion, HeadingOptions options) {
     // When the ball passes each corner, and the window of its eased turn.
     const double length = motion.length();
     const double duration = motion.duration();
-    const double window =
-        duration > 0.0 && motion.fps() > 0.0 ? options.corner_turn_frames / motion.fps() / duration
-                                             : 0.0;
+    const double window = duration > 0.0 && motion.fps() > 0.0
+                              ? options.corner_turn_frames / motion.fps() / duration
+                              : 0.0;
     double after = 0.0; // corners come in path order: each is reached after the one before
     for (HeadingCorner& c : track.corners) {
         const double s_joint =
@@ -160,7 +160,8 @@ HeadingSample heading_at(const HeadingTrack& track, const Motion& motion,
     }
     out.angle = path_heading(track, curve, sample.param) + track.angle_offset;
     // Within a segment: d angle / dt = curvature x speed, kappa = cross(P', P'') / |P'|^3.
-    const CubicSegment& s = curve.segment(std::clamp(sample.param.segment, 0, curve.segment_count() - 1));
+    const CubicSegment& s =
+        curve.segment(std::clamp(sample.param.segment, 0, curve.segment_count() - 1));
     const glm::dvec2 d1 = s.derivative(sample.param.u), d2 = s.second_derivative(sample.param.u);
     const double speed_du = glm::length(d1);
     const double seconds = track.seconds_per_t;

@@ -538,9 +538,9 @@ Status read_object(const Json& j, MovingObject& object) {
         Expected<double> x = read_number(*f, "/object/corner_turn_frames");
         if (!x) return x.error();
         if (*x != std::floor(*x) || *x < 0.0 || *x > max_corner_turn_frames)
-            return at("/object/corner_turn_frames",
-                      "must be a whole number of frames from 0 to " +
-                          std::to_string(max_corner_turn_frames) + ", got " + num(*x));
+            return at("/object/corner_turn_frames", "must be a whole number of frames from 0 to " +
+                                                        std::to_string(max_corner_turn_frames) +
+                                                        ", got " + num(*x));
         object.corner_turn_frames = static_cast<int>(*x);
     }
     return Status::ok();
@@ -548,9 +548,7 @@ Status read_object(const Json& j, MovingObject& object) {
 
 // "/reference_image" (optional): path is required, the rest default (reference_image_spec.hpp).
 Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& out) {
-    if (Status s =
-            check_object(j, "/reference_image", {"path", "opacity", "origin", "width"});
-        !s)
+    if (Status s = check_object(j, "/reference_image", {"path", "opacity", "origin", "width"}); !s)
         return s;
     ReferenceImageSpec image;
     const Json* path = member(j, "path");

@@ -33,13 +33,11 @@ Expected<RgbaImage> read_image_file(const std::filesystem::path& path) {
                          stbi_failure_reason() + ")"};
     if (w <= 0 || h <= 0 || w > max_image_side || h > max_image_side)
         return Error{file, "",
-                     "is " + std::to_string(w) + " x " + std::to_string(h) +
-                         " pixels; at most " + std::to_string(max_image_side) +
-                         " pixels a side are shown"};
+                     "is " + std::to_string(w) + " x " + std::to_string(h) + " pixels; at most " +
+                         std::to_string(max_image_side) + " pixels a side are shown"};
     stbi_uc* pixels = stbi_load_from_memory(data, size, &w, &h, &channels, 4);
     if (!pixels)
-        return Error{file, "",
-                     std::string("could not be decoded (") + stbi_failure_reason() + ")"};
+        return Error{file, "", std::string("could not be decoded (") + stbi_failure_reason() + ")"};
     RgbaImage image;
     image.width = w;
     image.height = h;

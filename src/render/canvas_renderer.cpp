@@ -154,9 +154,10 @@ bool on_canvas(glm::dvec2 p, const ViewTransform& view, double pad) {
 
 struct CanvasRenderer::Gl {
     std::unique_ptr<Painter> painter;
-    std::unique_ptr<ImageQuad> reference, sprite; // one texture each
     Strips strips;                         // scratch, reused frame to frame
     std::vector<glm::vec2> scratch_points; // control polygon, grid and arrow endpoints
+    // The reference image and the sprite: one texture each (image_quad.hpp).
+    std::unique_ptr<ImageQuad> reference, sprite;
 };
 
 std::unique_ptr<CanvasRenderer> CanvasRenderer::create(std::string* error) {

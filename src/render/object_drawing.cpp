@@ -11,8 +11,7 @@ HeadingOptions heading_options(const MovingObject& object) {
 }
 
 ObjectDrawing object_drawing(const MovingObject& object, const HeadingTrack& track,
-                             const Motion& motion, const MotionSample& sample,
-                             ImagePixels sprite) {
+                             const Motion& motion, const MotionSample& sample, ImagePixels sprite) {
     ObjectDrawing d;
     d.shape = object.shape;
     if (object.shape != ObjectShape::ball) d.heading = heading_at(track, motion, sample).angle;

@@ -16,8 +16,8 @@ namespace {
 bool input_path(const char* label, std::string& value) {
     std::array<char, 1024> buffer{};
     std::strncpy(buffer.data(), value.c_str(), buffer.size() - 1);
-    const bool entered = ImGui::InputText(label, buffer.data(), buffer.size(),
-                                          ImGuiInputTextFlags_EnterReturnsTrue);
+    const bool entered =
+        ImGui::InputText(label, buffer.data(), buffer.size(), ImGuiInputTextFlags_EnterReturnsTrue);
     value = buffer.data();
     return entered;
 }
@@ -72,8 +72,8 @@ void draw_object_window(PanelContext& ctx, const SceneLook& look, double t, bool
         float lo = 0.0f, hi = 0.0f;
         for (int i = 0; i < samples; ++i) {
             const double ti = static_cast<double>(i) / (samples - 1);
-            omega[static_cast<std::size_t>(i)] = static_cast<float>(
-                heading_at(look.heading(), *ctx.motion, ti).angular_speed);
+            omega[static_cast<std::size_t>(i)] =
+                static_cast<float>(heading_at(look.heading(), *ctx.motion, ti).angular_speed);
             lo = std::min(lo, omega[static_cast<std::size_t>(i)]);
             hi = std::max(hi, omega[static_cast<std::size_t>(i)]);
         }
@@ -97,7 +97,8 @@ void draw_reference_window(PanelContext& ctx, const SceneLook& look,
     static std::string typed;
     const auto& current = ctx.scene.reference_image;
     if (!ImGui::IsAnyItemActive() && current) typed = current->path;
-    ImGui::TextWrapped("A PNG or JPEG under the path; its path is kept relative to the scene file.");
+    ImGui::TextWrapped(
+        "A PNG or JPEG under the path; its path is kept relative to the scene file.");
     if (input_path("File (Enter)", typed) && !typed.empty()) {
         ReferenceImageSpec spec = current.value_or(ReferenceImageSpec{});
         // A path typed relative to the working directory is stored relative to the scene file.

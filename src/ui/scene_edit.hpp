@@ -83,11 +83,10 @@ struct SetReferenceImage {
     std::optional<ReferenceImageSpec> image;
 };
 
-using SceneEdit =
-    std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint, InsertPoint,
-                 DeletePoint, ReplaceTail, ClearPoints, SetCurveKind, SetAlpha, SetMotion, SetCurve,
-                 AddKey, RetimeKey, MoveKeyPlace, SetKeySmooth, DeleteKey, SetSpan, SetObject,
-                 SetReferenceImage>;
+using SceneEdit = std::variant<MovePoints, SetTangent, ResetTangent, ResetTangents, AppendPoint,
+                               InsertPoint, DeletePoint, ReplaceTail, ClearPoints, SetCurveKind,
+                               SetAlpha, SetMotion, SetCurve, AddKey, RetimeKey, MoveKeyPlace,
+                               SetKeySmooth, DeleteKey, SetSpan, SetObject, SetReferenceImage>;
 
 // -------------------------------------------------------------------------------------------------
 // What an edit changed

@@ -36,9 +36,9 @@ void SceneLook::sync(const Scene& scene, const std::filesystem::path& scene_file
     load(scene_file, scene.reference_image ? scene.reference_image->path : std::string(),
          "/reference_image/path", m_reference_path, m_reference, m_reference_error, status, now);
     if (m_reference && scene.reference_image)
-        m_layer = reference_layer(*scene.reference_image,
-                                  {m_reference->rgba.data(), m_reference->width,
-                                   m_reference->height, m_revision});
+        m_layer =
+            reference_layer(*scene.reference_image, {m_reference->rgba.data(), m_reference->width,
+                                                     m_reference->height, m_revision});
 
     if (!motion || scene.object.shape == ObjectShape::ball) return;
     if (motion == m_track_motion && scene.curve == m_track_curve &&

@@ -47,8 +47,8 @@ protected:
     int render(const fs::path& scene, const fs::path& out, std::string& err) const {
         const fs::path err_file = dir / "stderr.txt";
         const std::string command = "env -u DISPLAY '" MOTIONPATH_BINARY "' render '" +
-                                    scene.string() + "' --out '" + out.string() +
-                                    "' --t 0.3 2> '" + err_file.string() + "' > /dev/null";
+                                    scene.string() + "' --out '" + out.string() + "' --t 0.3 2> '" +
+                                    err_file.string() + "' > /dev/null";
         const int status = std::system(command.c_str());
         std::ifstream in(err_file);
         std::stringstream s;
@@ -111,7 +111,8 @@ TEST_F(RenderObject, ArrowAndReferenceImageAreDrawnAtTheirPlaces) {
         for (int dx = -3; dx <= 3; ++dx) {
             const std::array<int, 3> p = pixel(at + glm::dvec2(dx, dy));
             int d = 0;
-            for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(p[i] - expected[i]));
+            for (int i = 0; i < 3; ++i)
+                d = std::max(d, std::abs(p[i] - expected[i]));
             best = std::min(best, d);
         }
     EXPECT_LE(best, 3) << "no reference image colour around pixel (" << at.x << ", " << at.y << ")";

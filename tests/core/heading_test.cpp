@@ -119,9 +119,13 @@ TEST(Heading, CornerTurnsOverTheSetFramesWithTheSineEase) {
     EXPECT_NEAR(track.corners[0].turn, pi / 2.0, 1e-15);
     EXPECT_NEAR(track.corners[0].t, 0.5, 1e-12);
     // 6 frames at 24 fps = 0.25 s around 1.5 s: from frame 33 (1.375 s) to frame 39 (1.625 s).
-    auto frame_heading = [&](long n) { return heading_at(track, motion, motion.at_frame(n, 24.0)); };
-    for (long n = 0; n <= 33; ++n) EXPECT_NEAR(frame_heading(n).angle, 0.0, 1e-9) << n;
-    for (long n = 39; n <= 72; ++n) EXPECT_NEAR(frame_heading(n).angle, pi / 2.0, 1e-9) << n;
+    auto frame_heading = [&](long n) {
+        return heading_at(track, motion, motion.at_frame(n, 24.0));
+    };
+    for (long n = 0; n <= 33; ++n)
+        EXPECT_NEAR(frame_heading(n).angle, 0.0, 1e-9) << n;
+    for (long n = 39; n <= 72; ++n)
+        EXPECT_NEAR(frame_heading(n).angle, pi / 2.0, 1e-9) << n;
     double previous = 0.0;
     for (long n = 34; n <= 38; ++n) {
         const double a = frame_heading(n).angle;

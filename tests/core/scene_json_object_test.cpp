@@ -29,7 +29,8 @@ TEST(SceneJsonObject, ArrowAndReferenceImageRoundTrip) {
     scene.object.shape = ObjectShape::arrow;
     scene.object.angle_offset_deg = -12.5;
     scene.object.corner_turn_frames = 9;
-    scene.reference_image = ReferenceImageSpec{"layout/sketch one.png", 0.35, {-40.25, 12.0}, 333.5};
+    scene.reference_image =
+        ReferenceImageSpec{"layout/sketch one.png", 0.35, {-40.25, 12.0}, 333.5};
     const std::string text = scene_to_json(scene);
     const Expected<Scene> back = parse_scene(text, "a.json");
     ASSERT_TRUE(back) << back.error().describe();
@@ -47,8 +48,9 @@ TEST(SceneJsonObject, SpriteRoundTripsAndFieldsDefault) {
     EXPECT_EQ(*back, scene);
     // Left-out fields take the defaults.
     std::string text = scene_to_json(line());
-    text.replace(text.size() - 3, 3, ",\n  \"object\": {\"shape\": \"arrow\"},\n"
-                                     "  \"reference_image\": {\"path\": \"x.jpg\"}\n}\n");
+    text.replace(text.size() - 3, 3,
+                 ",\n  \"object\": {\"shape\": \"arrow\"},\n"
+                 "  \"reference_image\": {\"path\": \"x.jpg\"}\n}\n");
     const Expected<Scene> partial = parse_scene(text, "c.json");
     ASSERT_TRUE(partial) << partial.error().describe();
     EXPECT_EQ(partial->object.corner_turn_frames, default_corner_turn_frames);
@@ -63,8 +65,7 @@ std::string with(const std::string& member) {
     return text;
 }
 
-void expect_refused(const std::string& member, const std::string& field,
-                    const std::string& words) {
+void expect_refused(const std::string& member, const std::string& field, const std::string& words) {
     const Expected<Scene> s = parse_scene(with(member), "bad.json");
     ASSERT_FALSE(s) << member;
     EXPECT_EQ(s.error().file, "bad.json");
@@ -82,8 +83,8 @@ TEST(SceneJsonObject, BadFieldsAreNamed) {
     expect_refused(R"("reference_image": {"opacity": 0.5})", "/reference_image/path", "missing");
     expect_refused(R"("reference_image": {"path": "a.png", "opacity": 1.5})",
                    "/reference_image/opacity", "between 0 and 1");
-    expect_refused(R"("reference_image": {"path": "a.png", "width": 0})",
-                   "/reference_image/width", "more than 0");
+    expect_refused(R"("reference_image": {"path": "a.png", "width": 0})", "/reference_image/width",
+                   "more than 0");
     expect_refused(R"("reference_image": {"path": "a.png", "origin": [1]})",
                    "/reference_image/origin", "[x, y]");
 }

@@ -49,8 +49,8 @@ protected:
 Rgba8 over(glm::vec4 background, Rgba8 c, double opacity) {
     Rgba8 out{};
     for (int i = 0; i < 3; ++i)
-        out[i] = static_cast<int>(
-            std::lround(background[i] * 255.0 * (1.0 - opacity) + c[i] * opacity));
+        out[i] =
+            static_cast<int>(std::lround(background[i] * 255.0 * (1.0 - opacity) + c[i] * opacity));
     out[3] = 255;
     return out;
 }
@@ -141,14 +141,13 @@ TEST_F(ObjectReferenceTest, ReferenceImageLiesUnderThePathAtItsPlaceAndOpacity) 
     scene.curve.kind = CurveKind::linear;
     scene.curve.points = {{-60, 100}, {260, 100}};
     scene.reference_image = ReferenceImageSpec{"ref.png", 0.6, {0.0, 0.0}, 200.0};
-    const std::vector<std::uint8_t> rgba = {230, 30, 20, 255, 20, 200, 40,  255,
+    const std::vector<std::uint8_t> rgba = {230, 30, 20,  255, 20,  200, 40,  255,
                                             30,  40, 220, 255, 250, 250, 250, 255};
     const ReferenceLayer layer = reference_layer(*scene.reference_image, {rgba.data(), 2, 2, 7});
     EXPECT_EQ(layer.hi, glm::dvec2(200.0, 200.0));
     const Motion motion(scene);
-    for (const ViewTransform& view :
-         {ViewTransform{{100.0, 100.0}, 2.0, {canvas_w, canvas_h}},
-          ViewTransform{{60.0, 130.0}, 1.3, {canvas_w, canvas_h}}}) {
+    for (const ViewTransform& view : {ViewTransform{{100.0, 100.0}, 2.0, {canvas_w, canvas_h}},
+                                      ViewTransform{{60.0, 130.0}, 1.3, {canvas_w, canvas_h}}}) {
         CanvasFrame frame;
         frame.scene = &scene;
         frame.motion = &motion;
