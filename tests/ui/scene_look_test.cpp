@@ -4,6 +4,7 @@
 #include "ui_test_support.hpp"
 
 #include "core/scene_json.hpp"
+#include "ui/document.hpp"
 #include "ui/scene_look.hpp"
 
 #include <gtest/gtest.h>
@@ -92,6 +93,31 @@ TEST(SceneLook, EditorKeepsASceneWhoseReferenceImageIsMissing) {
     ASSERT_TRUE(scene.reference_image);
     EXPECT_EQ(scene.reference_image->path, "nowhere/ref.jpg");
     EXPECT_NE(editor.motion(), nullptr);
+}
+
+TEST(SceneLook, ObjectAndReferenceEditsAreUndoableAndChecked) {
+    Document doc(line_with_reference("a.png"), {});
+    MovingObject arrow;
+    arrow.shape = ObjectShape::arrow;
+    arrow.corner_turn_frames = 12;
+    const Expected<bool> set = doc.apply("Object shape", SetObject{arrow});
+    ASSERT_TRUE(set) << set.error().describe();
+    EXPECT_TRUE(*set);
+    EXPECT_EQ(doc.scene().object, arrow);
+    ASSERT_TRUE(doc.apply("Remove reference image", SetReferenceImage{}));
+    EXPECT_FALSE(doc.scene().reference_image);
+    ASSERT_TRUE(doc.undo());
+    ASSERT_TRUE(doc.scene().reference_image);
+    EXPECT_EQ(doc.scene().reference_image->path, "a.png");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(doc.scene().object, MovingObject{});
+    // Refused with the field named, nothing changed.
+    MovingObject bad = arrow;
+    bad.angle_offset_deg = 500.0;
+    const Expected<bool> refused = doc.apply("Object angle offset", SetObject{bad});
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().field, "/object/angle_offset_deg");
+    EXPECT_EQ(doc.scene().object, MovingObject{});
 }
 
 } // namespace
