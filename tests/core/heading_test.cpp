@@ -153,6 +153,35 @@ TEST(Heading, CornerWithZeroFramesSnaps) {
     EXPECT_NEAR(heading_at(track, motion, 0.5 + 1e-9).angle, pi / 2.0, 1e-12);
 }
 
+TEST(Heading, ABallRestingOnTheCornerHasTurnedOnceItsWindowIsOver) {
+    // Keys: the corner (place 1/2) at 1 s, a rest there until 2 s (a hold span between two keys
+    // on the same place), the end at 3 s. During the rest the ball sits at the joint; after the
+    // 6-frame window around 1 s the heading is the outgoing pi / 2, before it 0.
+    Scene scene = elbow();
+    scene.motion.keys = {{0.0, KeyPlace::at_fraction(0.0)},
+                         {1.0, KeyPlace::at_fraction(0.5)},
+                         {2.0, KeyPlace::at_fraction(0.5)},
+                         {3.0, KeyPlace::at_fraction(1.0)}};
+    scene.motion.spans = std::vector<TimingFunction>(3);
+    scene.motion.spans[1].kind = ProfileKind::hold;
+    ASSERT_TRUE(validate(scene)) << validate(scene).error().describe();
+    const Motion motion(scene);
+    const HeadingTrack track = make_heading_track(motion, {0.0, 6});
+    ASSERT_EQ(track.corners.size(), 1u);
+    // The sine span arrives with zero speed, so s(t) = 1/2 - c (t - t_k)^2 reaches 1/2 in doubles
+    // about sqrt(eps) early: the corner's time is found to ~1e-9, not to an ulp.
+    EXPECT_NEAR(track.corners[0].t, 1.0 / 3.0, 1e-8);
+    EXPECT_NEAR(heading_at(track, motion, 0.2).angle, 0.0, 1e-12);
+    EXPECT_NEAR(heading_at(track, motion, 1.0 / 3.0).angle, pi / 4.0, 1e-6);
+    for (const double seconds : {1.2, 1.5, 1.99}) {
+        const MotionSample m = motion.at(seconds / 3.0);
+        EXPECT_NEAR(m.s, 0.5, 1e-15) << seconds;
+        EXPECT_NEAR(heading_at(track, motion, m).angle, pi / 2.0, 1e-12) << seconds;
+        EXPECT_EQ(heading_at(track, motion, m).angular_speed, 0.0) << seconds;
+    }
+    EXPECT_NEAR(heading_at(track, motion, 0.9).angle, pi / 2.0, 1e-12);
+}
+
 TEST(Heading, UnwrapsAcrossPlusMinusPi) {
     // Leftwards (heading pi), then a small left turn... downwards-left: raw atan2 of (-100, -10)
     // is -pi + 0.0997, the unwrapped heading pi + 0.0997 (a turn of +0.0997, not -2 pi).
