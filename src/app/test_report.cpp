@@ -89,7 +89,16 @@ void TestReport::after_frame(int frame, Editor& editor) {
         spacing.overlay() ? spacing.overlay()->ticks.size() : std::size_t{0},
         spacing.onion() ? spacing.onion()->ghosts.size() : std::size_t{0}, spacing.current_frame(),
         origin.x, origin.y, k, chart.shown ? 1 : 0, chart.span, chart.x0, chart.x1, chart.y);
-    const std::string line = std::string(numbers) + more +
+    // Where the canvas draws (orient_e2e.sh computes pixels from these): the ball in scene
+    // units, the view's centre and zoom, the canvas rectangle in window pixels.
+    char placement[256];
+    const ViewTransform& view = editor.view();
+    std::snprintf(placement, sizeof placement,
+                  " ball=%.6f,%.6f view=%.6f,%.6f,%.9f canvas=%.1f,%.1f,%.1f,%.1f",
+                  editor.ball_position().x, editor.ball_position().y, view.center.x, view.center.y,
+                  view.pixels_per_unit, editor.canvas_origin().x, editor.canvas_origin().y,
+                  editor.canvas_size().x, editor.canvas_size().y);
+    const std::string line = std::string(numbers) + more + placement +
                              " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
     std::fflush(m_file);

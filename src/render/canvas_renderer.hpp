@@ -6,7 +6,9 @@
 // Painter (painter.hpp) and the shaders of shaders/, the same in the editor and headless.
 #pragma once
 
+#include "object_drawing.hpp"
 #include "onion_skin.hpp"
+#include "reference_layer.hpp"
 #include "spacing_overlay.hpp"
 
 #include <view/canvas_style.hpp>
@@ -43,6 +45,10 @@ struct CanvasFrame {
     // onion_skin.hpp).
     const SpacingOverlay* spacing = nullptr;
     const OnionSkin* onion = nullptr;
+    // Optional: the reference image under the path, and the moving object as an arrow or a
+    // sprite turned to its heading (without it, or with the ball shape, the ball is drawn).
+    const ReferenceLayer* reference = nullptr;
+    const ObjectDrawing* object = nullptr;
 };
 
 class CanvasRenderer {
