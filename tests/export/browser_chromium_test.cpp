@@ -120,6 +120,45 @@ TEST(BrowserChromium, SvgAnimateMotionFollowsTheCore) {
     check_in_chromium(ExportFormat::svg);
 }
 
+// The version 2 keyed scenes of tests/data/keyed_export (cubic-bezier, min-jerk, presets, holds,
+// reversals) as CSS and as SVG in Chromium: within 0.5 px of the core at every frame, on the
+// key's place at every key frame, and still through every hold.
+void check_keyed_in_chromium(ExportFormat format) {
+    const auto chromium = find_program("chromium");
+    if (!chromium) GTEST_SKIP() << "chromium not installed: the browser test is skipped";
+    const bool svg = format == ExportFormat::svg;
+    TempDir dir;
+    int run = 0;
+    for (const NamedScene& ns : keyed_export_scenes()) {
+        ExportOptions o;
+        o.format = format;
+        o.fps = ns.scene.motion.fps;
+        const auto r = export_motion(ns.scene, o);
+        ASSERT_TRUE(r.has_value()) << ns.name << ": " << r.error().describe();
+        const Positions browser =
+            play_in_chromium(*chromium, r->text, svg, r->frames, o.fps, dir.path(), run++);
+        ASSERT_EQ(static_cast<long>(browser.size()), r->frames) << ns.name;
+        const Motion motion(ns.scene);
+        const ExportFraming framing = frame_export(ns.scene, motion, o.width, o.height, o.fps);
+        const double worst = max_distance(browser, core_frame_positions(motion, framing));
+        const double at_keys = check_key_frames(std::string("chromium ") + (svg ? "svg " : "css ") +
+                                                    ns.name,
+                                                ns.scene, browser, max_browser_error_px);
+        std::printf("chromium %-4s keyed %-28s %3ld frames %3zu keys: max error %.3f px, %.3f px "
+                    "at the key frames\n",
+                    svg ? "svg" : "css", ns.name.c_str(), r->frames, r->keys, worst, at_keys);
+        EXPECT_LE(worst, max_browser_error_px) << ns.name;
+    }
+}
+
+TEST(BrowserChromium, CssKeyedScenesPlayAtTheirKeys) {
+    check_keyed_in_chromium(ExportFormat::css);
+}
+
+TEST(BrowserChromium, SvgKeyedScenesPlayAtTheirKeys) {
+    check_keyed_in_chromium(ExportFormat::svg);
+}
+
 // A hold and a reversal (forward to s = 0.6, hold, back to s = 0.2), fitted from the timing
 // directly as keyed timing will be, played as CSS and as SVG.
 TEST(BrowserChromium, HoldAndReversalPlayBack) {

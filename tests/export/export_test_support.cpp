@@ -1,13 +1,17 @@
 #include "export_test_support.hpp"
 
+#include <core/motion.hpp>
 #include <core/scene_json.hpp>
+#include <export/export_framing.hpp>
 #include <io/scene_file.hpp>
 
 #include <glm/geometric.hpp>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -43,6 +47,66 @@ std::vector<NamedScene> export_test_scenes() {
             out.push_back({curves[c] + "/" + std::string(to_string(profiles[p])), s});
         }
     return out;
+}
+
+std::vector<NamedScene> keyed_export_scenes() {
+    std::vector<NamedScene> out;
+    const std::filesystem::path dir = source_path_of("tests/data/keyed_export");
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir))
+        if (entry.path().extension() == ".json") files.push_back(entry.path());
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files) {
+        const auto scene = read_scene_file(file.string());
+        EXPECT_TRUE(scene.has_value()) << (scene ? "" : scene.error().describe());
+        if (scene) out.push_back({file.stem().string(), *scene});
+    }
+    EXPECT_GE(out.size(), 4u) << "tests/data/keyed_export holds the keyed scene set";
+    return out;
+}
+
+std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height) {
+    const Motion motion(scene);
+    const double fps = scene.motion.fps;
+    const exporting::ExportFraming framing = exporting::frame_export(scene, motion, width, height, fps);
+    std::vector<KeyFrame> out;
+    for (const Key& key : scene.motion.keys) {
+        const double n = std::round(key.time * fps);
+        if (std::abs(n - key.time * fps) > 1e-9) continue;
+        const glm::dvec2 place =
+            key.place.point
+                ? scene.curve.points[static_cast<std::size_t>(*key.place.point)]
+                : motion.curve().position(
+                      motion.arc_length().param_at_distance(key.place.fraction * motion.length()));
+        out.push_back({static_cast<long>(n), framing.to_pixels(place)});
+    }
+    return out;
+}
+
+double check_key_frames(const std::string& what, const Scene& scene,
+                        const exporting::Positions& played, double tolerance_px) {
+    const std::vector<KeyFrame> frames = key_frames_of(scene, 800, 600);
+    EXPECT_GE(frames.size(), scene.motion.keys.size()) << what << ": every key is on a frame";
+    double worst = 0.0;
+    for (const KeyFrame& k : frames) {
+        if (k.frame >= static_cast<long>(played.size())) {
+            ADD_FAILURE() << what << ": no frame " << k.frame;
+            continue;
+        }
+        const double e = glm::length(played[static_cast<std::size_t>(k.frame)] - k.pixel);
+        EXPECT_LE(e, tolerance_px) << what << ": key frame " << k.frame;
+        worst = std::max(worst, e);
+    }
+    // A hold: the ball stays on one pixel for every frame between its two keys.
+    for (std::size_t i = 0; i + 1 < frames.size(); ++i) {
+        if (glm::length(frames[i].pixel - frames[i + 1].pixel) > 1e-9) continue;
+        for (long n = frames[i].frame; n <= frames[i + 1].frame; ++n)
+            EXPECT_LT(glm::length(played[static_cast<std::size_t>(n)] -
+                                  played[static_cast<std::size_t>(frames[i].frame)]),
+                      0.05)
+                << what << ": hold from frame " << frames[i].frame << ", frame " << n;
+    }
+    return worst;
 }
 
 TempDir::TempDir() {

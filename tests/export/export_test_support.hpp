@@ -23,6 +23,26 @@ std::string source_path_of(const std::string& relative);
 Scene asset_scene(const std::string& name);
 // Every curve kind (the four asset scenes) with every profile: 16 scenes, durations 2-4 s.
 std::vector<NamedScene> export_test_scenes();
+// The version 2 keyed scenes of tests/data/keyed_export (one per curve kind: cubic-bezier with
+// overshoot and the flat-x (1, 0, 0, 1), min-jerk, presets, holds, reversals, point and smooth
+// keys), read through the scene reader; each is exported at its own fps.
+std::vector<NamedScene> keyed_export_scenes();
+
+// A frame that falls on a key time and where the ball must be then, computed from the key's
+// place alone (a point key: that control point; a fraction: the arc-length lookup), not from
+// the timing.
+struct KeyFrame {
+    long frame;
+    glm::dvec2 pixel;
+};
+// The key frames of `scene` in the export framing (800x600 at the scene's fps): the keys whose
+// time is a whole frame.
+std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height);
+// Checks the positions a consumer played against the key frames (within tolerance_px) and that
+// every hold (a span between two keys at the same place) stays within 0.05 px. Returns the
+// worst key-frame error.
+double check_key_frames(const std::string& what, const Scene& scene,
+                        const exporting::Positions& played, double tolerance_px);
 
 // A fresh empty directory under the system temp dir, removed by the destructor.
 class TempDir {

@@ -99,6 +99,41 @@ TEST(LottieRlottie, BallCentroidFollowsTheCoreAtEveryFrame) {
 #endif
 }
 
+// The version 2 keyed scenes (cubic-bezier with overshoot and with a flat x, min-jerk, presets,
+// holds, reversals, point and smooth keys) read from tests/data/keyed_export, exported at their
+// own fps and played by rlottie: within 0.5 px of the core at every frame, on the key's place at
+// every key frame, and still through every hold.
+TEST(LottieRlottie, KeyedScenesPlayAtTheirKeysInRlottie) {
+#ifndef MOTIONPATH_HAVE_RLOTTIE
+    GTEST_SKIP() << "rlottie not installed (librlottie-dev): the Lottie player test is skipped";
+#else
+    for (const NamedScene& ns : keyed_export_scenes()) {
+        ExportOptions o;
+        o.format = ExportFormat::lottie;
+        o.fps = ns.scene.motion.fps;
+        const auto r = export_motion(ns.scene, o);
+        ASSERT_TRUE(r.has_value()) << ns.name << ": " << r.error().describe();
+        const auto played = rlottie_centroids(r->text, r->frames, 800, 600);
+        ASSERT_TRUE(played.has_value()) << ns.name << ": rlottie refused the file";
+        const Motion motion(ns.scene);
+        const ExportFraming framing = frame_export(ns.scene, motion, 800, 600, o.fps);
+        const Positions core = core_frame_positions(motion, framing);
+        const double worst = max_distance(*played, core);
+        long worst_frame = 0;
+        for (long n = 0; n < r->frames; ++n)
+            if (glm::length((*played)[static_cast<std::size_t>(n)] -
+                            core[static_cast<std::size_t>(n)]) >= worst)
+                worst_frame = n;
+        const double at_keys = check_key_frames("rlottie " + ns.name, ns.scene, *played,
+                                                max_centroid_error_px);
+        std::printf("rlottie keyed %-28s %3ld frames %4zu keys: max centroid error %.3f px, "
+                    "%.3f px at the key frames (worst frame %ld)\n",
+                    ns.name.c_str(), r->frames, r->keys, worst, at_keys, worst_frame);
+        EXPECT_LE(worst, max_centroid_error_px) << ns.name;
+    }
+#endif
+}
+
 // Holds and a reversal, as keyed timing will produce them: forward to s = 0.6 with a cubic ease,
 // a hold, then back to s = 0.2 with a sine ease; fitted from the timing directly.
 TEST(LottieRlottie, HoldAndReversalPlayBackInRlottie) {
