@@ -1,6 +1,7 @@
 #include "svg_import.hpp"
 
 #include "svg_path.hpp"
+#include "svg_viewport.hpp"
 #include "xml_reader.hpp"
 
 #include <fstream>
@@ -15,6 +16,12 @@ namespace {
 bool is_template(std::string_view name) {
     return name == "defs" || name == "symbol" || name == "clipPath" || name == "mask" ||
            name == "pattern" || name == "marker";
+}
+
+// <svg> or a prefixed <x:svg>.
+bool is_svg(std::string_view name) {
+    return name == "svg" ||
+           (name.find(':') != std::string_view::npos && name.substr(name.find(':') + 1) == "svg");
 }
 
 std::string where(XmlPosition p) {
@@ -58,7 +65,7 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
     const std::string file(file_name);
     const Expected<XmlElement> root = parse_xml(text, file_name);
     if (!root) return root.error();
-    if (root->name != "svg" && root->name.substr(root->name.find(':') + 1) != "svg")
+    if (!is_svg(root->name))
         return Error{file, where(root->position),
                      "the root element is <" + root->name + ">, not <svg>"};
     Found found;
@@ -88,9 +95,20 @@ Expected<Scene> import_svg_path(std::string_view text, std::string_view file_nam
                 " subpaths (a second moveto here); only a single subpath can become a "
                 "curve: split it into one <path> per subpath and choose one with --path ID"};
 
-    // The element's own transform applies first, then each ancestor's, innermost to outermost.
+    // The element's own transform applies first, then each ancestor's, innermost to outermost;
+    // an <svg> ancestor (the root, or a nested one) maps its viewBox onto its viewport first.
     Affine m;
     auto apply = [&](const XmlElement& e) -> std::optional<Error> {
+        if (is_svg(e.name)) {
+            const auto viewport = svg_viewport_transform(e);
+            if (!viewport) {
+                const XmlAttribute* a = e.attribute(viewport.error().field);
+                return Error{file, where(a ? a->value_start : e.position),
+                             element_label(e) + " " + viewport.error().field + ": " +
+                                 viewport.error().message};
+            }
+            m = m.then(*viewport);
+        }
         const XmlAttribute* t = e.attribute("transform");
         if (!t) return {};
         const auto a = parse_transform(t->value);

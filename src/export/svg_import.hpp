@@ -1,9 +1,12 @@
 // SVG path import: the first <path> of an SVG file (or the one with a given id) as a composite
 // cubic Bezier curve (CurveKind::bezier, 3k + 1 points). Lines and quadratic Beziers become
 // cubics exactly, elliptical arcs cubics within 1e-7 of their size (svg_path.hpp), the element's
-// and its ancestors' transform attributes are applied. SVG's y axis points down and the scene's
-// up, so y is negated (the curve looks the same in the editor as in the SVG viewer). Units stay
-// SVG user units; the motion gets MotionSpec's defaults.
+// and its ancestors' transform attributes are applied, and so is every enclosing <svg>'s viewport
+// (viewBox onto width/height with preserveAspectRatio, svg_viewport.hpp), so the curve is in the
+// drawing's CSS pixels (mm, pt, in... at 96 px per inch). SVG's y axis points down and the
+// scene's up, so y is negated (the curve looks the same in the editor as in the SVG viewer). The
+// motion gets MotionSpec's defaults. A DOCTYPE is accepted; its plain-text internal entities are
+// expanded and other entity declarations refused (xml_reader.hpp).
 #pragma once
 
 #include <core/expected.hpp>

@@ -35,8 +35,8 @@ std::optional<double> take_number(std::string_view& s) {
 }
 
 struct Alignment {
-    bool none = false;  // scale x and y apart
-    double ax = 0.5;    // 0 min, 0.5 mid, 1 max
+    bool none = false; // scale x and y apart
+    double ax = 0.5;   // 0 min, 0.5 mid, 1 max
     double ay = 0.5;
     bool slice = false; // cover the viewport instead of fitting inside it
 };
@@ -89,21 +89,22 @@ Expected<std::optional<double>> length_attribute(const XmlElement& e, std::strin
 Expected<std::optional<double>> parse_svg_length(std::string_view text) {
     std::string_view s = trimmed(text);
     const auto v = take_number(s);
-    if (!v) return Error{"", "", "expected a length, got '" + std::string(text.substr(0, 40)) + "'"};
+    if (!v)
+        return Error{"", "", "expected a length, got '" + std::string(text.substr(0, 40)) + "'"};
     s = trimmed(s);
     if (s.empty() || s == "px") return std::optional<double>(*v);
     if (s == "%" || s == "em" || s == "ex") return std::optional<double>{};
     constexpr double px_per_inch = 96.0;
-    const std::array<std::pair<std::string_view, double>, 5> units{
-        {{"in", px_per_inch},
-         {"cm", px_per_inch / 2.54},
-         {"mm", px_per_inch / 25.4},
-         {"pt", px_per_inch / 72.0},
-         {"pc", px_per_inch / 6.0}}};
+    const std::array<std::pair<std::string_view, double>, 5> units{{{"in", px_per_inch},
+                                                                    {"cm", px_per_inch / 2.54},
+                                                                    {"mm", px_per_inch / 25.4},
+                                                                    {"pt", px_per_inch / 72.0},
+                                                                    {"pc", px_per_inch / 6.0}}};
     for (const auto& [unit, scale] : units)
         if (s == unit) return std::optional<double>(*v * scale);
-    return Error{"", "", "unknown unit '" + std::string(s.substr(0, 20)) + "' in '" +
-                             std::string(text.substr(0, 40)) + "' (px, pt, pc, mm, cm, in or %)"};
+    return Error{"", "",
+                 "unknown unit '" + std::string(s.substr(0, 20)) + "' in '" +
+                     std::string(text.substr(0, 40)) + "' (px, pt, pc, mm, cm, in or %)"};
 }
 
 Expected<Affine> svg_viewport_transform(const XmlElement& svg) {

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <cstdint>
+#include <map>
 #include <optional>
 
 namespace mp::exporting {
@@ -11,6 +12,10 @@ namespace mp::exporting {
 namespace {
 
 constexpr int max_nesting = 256;
+// Entity values cannot hold references, so an expansion is at most a value per reference; this
+// caps the sum over the file (a 64 MiB file of references to a long value would otherwise grow
+// to many GB).
+constexpr std::size_t max_expanded_bytes = std::size_t{16} << 20;
 
 std::string where(XmlPosition p) {
     return "line " + std::to_string(p.line) + ", column " + std::to_string(p.column);
@@ -36,6 +41,8 @@ private:
     std::string m_file;
     std::size_t m_at = 0;
     XmlPosition m_pos;
+    std::map<std::string, std::string, std::less<>> m_entities; // declared in the DOCTYPE
+    std::size_t m_expanded = 0; // bytes written by entity expansion so far
 
     bool at_end() const { return m_at >= m_text.size(); }
     char peek(std::size_t ahead = 0) const {
@@ -87,19 +94,121 @@ private:
             } else if (starts("<!--")) {
                 if (auto e = skip_past("-->", "a comment '<!--'")) return e;
             } else if (prolog && starts("<!DOCTYPE")) {
-                const XmlPosition start = m_pos;
-                int depth = 0;
-                while (!at_end() && !(peek() == '>' && depth == 0)) {
-                    if (peek() == '[') ++depth;
-                    if (peek() == ']') --depth;
-                    advance();
-                }
-                if (at_end()) return fail_at(start, "<!DOCTYPE is not closed by '>'");
-                advance();
+                if (auto e = doctype()) return e;
             } else {
                 return {};
             }
         }
+    }
+
+    // A quoted literal ("..." or '...') at the cursor, returned without its quotes.
+    std::optional<Error> literal(std::string_view what, std::string_view& out) {
+        const char quote = peek();
+        if (quote != '"' && quote != '\'')
+            return fail("expected a quoted " + std::string(what) + ", found " + found());
+        const XmlPosition start = m_pos;
+        advance();
+        const std::size_t first = m_at;
+        while (!at_end() && peek() != quote)
+            advance();
+        if (at_end())
+            return fail_at(start,
+                           "the " + std::string(what) + " is not closed by " + quoted(quote));
+        out = m_text.substr(first, m_at - first);
+        advance();
+        return {};
+    }
+
+    // Skips a markup declaration (<!ELEMENT, <!ATTLIST, <!NOTATION) to its '>', quotes included.
+    std::optional<Error> skip_declaration() {
+        const XmlPosition start = m_pos;
+        while (!at_end() && peek() != '>') {
+            if (peek() == '"' || peek() == '\'') {
+                std::string_view ignored;
+                if (auto e = literal("literal", ignored)) return e;
+            } else {
+                advance();
+            }
+        }
+        if (at_end()) return fail_at(start, "a declaration '<!' is not closed by '>'");
+        advance();
+        return {};
+    }
+
+    // <!ENTITY name "value">: an internal general entity whose value is plain text is kept for
+    // expansion in attribute values. Anything that could reach outside the file or grow without
+    // bound is refused: external entities (SYSTEM / PUBLIC), parameter entities (%), and values
+    // holding references or markup ('&', '%', '<'), so an expansion is never expanded again.
+    std::optional<Error> entity_declaration() {
+        const XmlPosition start = m_pos;
+        advance(8); // "<!ENTITY"
+        skip_space();
+        if (peek() == '%')
+            return fail_at(start, "parameter entities (<!ENTITY % ...>) are not supported");
+        const std::string entity = name();
+        if (entity.empty()) return fail("expected an entity name after <!ENTITY, found " + found());
+        skip_space();
+        if (starts("SYSTEM") || starts("PUBLIC"))
+            return fail_at(start, "entity '" + entity +
+                                      "' is external (SYSTEM or PUBLIC); SVG import never reads "
+                                      "other files: replace its references with their text");
+        std::string_view value;
+        if (auto e = literal("value of entity '" + entity + "'", value)) return e;
+        if (value.find_first_of("&%<") != std::string_view::npos)
+            return fail_at(start, "entity '" + entity +
+                                      "' holds a reference or markup ('&', '%' or '<'); only "
+                                      "plain-text entities are expanded");
+        skip_space();
+        if (peek() != '>')
+            return fail("expected '>' to close <!ENTITY " + entity + ", found " + found());
+        advance();
+        m_entities.emplace(entity, std::string(value)); // the first declaration binds (XML 4.2)
+        return {};
+    }
+
+    // <!DOCTYPE name [external id] [internal subset]>: the external DTD is never read; the
+    // internal subset's plain-text entities are kept, its other declarations skipped.
+    std::optional<Error> doctype() {
+        const XmlPosition start = m_pos;
+        advance(9); // "<!DOCTYPE"
+        while (!at_end() && peek() != '[' && peek() != '>') {
+            if (peek() == '"' || peek() == '\'') {
+                std::string_view ignored;
+                if (auto e = literal("DOCTYPE identifier", ignored)) return e;
+            } else {
+                advance();
+            }
+        }
+        if (at_end()) return fail_at(start, "<!DOCTYPE is not closed by '>'");
+        if (peek() == '[') {
+            advance();
+            for (;;) {
+                skip_space();
+                if (at_end())
+                    return fail_at(start, "the internal subset of <!DOCTYPE is not closed by ']'");
+                if (peek() == ']') {
+                    advance();
+                    break;
+                }
+                if (starts("<!--")) {
+                    if (auto e = skip_past("-->", "a comment '<!--'")) return e;
+                } else if (starts("<?")) {
+                    if (auto e = skip_past("?>", "a processing instruction '<?'")) return e;
+                } else if (starts("<!ENTITY")) {
+                    if (auto e = entity_declaration()) return e;
+                } else if (starts("<!")) {
+                    if (auto e = skip_declaration()) return e;
+                } else if (peek() == '%') {
+                    return fail("parameter entity references are not supported in <!DOCTYPE");
+                } else {
+                    return fail("expected a declaration or ']' in <!DOCTYPE, found " + found());
+                }
+            }
+            skip_space();
+        }
+        if (peek() != '>') return fail("expected '>' to close <!DOCTYPE, found " + found());
+        advance();
+        return {};
     }
 
     static bool name_char(char c) {
@@ -172,6 +281,13 @@ private:
                     out += static_cast<char>(0x80 | ((code >> 6) & 0x3F));
                     out += static_cast<char>(0x80 | (code & 0x3F));
                 }
+            } else if (const auto it = m_entities.find(entity); it != m_entities.end()) {
+                m_expanded += it->second.size();
+                if (m_expanded > max_expanded_bytes)
+                    return fail_at(start, "entity expansion exceeds " +
+                                              std::to_string(max_expanded_bytes >> 20) +
+                                              " MiB in total");
+                out += it->second;
             } else {
                 return fail_at(start, "unknown entity '&" + std::string(entity) + ";'");
             }

@@ -1,7 +1,11 @@
 // A small XML reader for SVG import and the SVG evaluator: elements and attributes with their
-// line and column; text, comments, processing instructions, CDATA and the DOCTYPE are skipped.
-// Entities: the five predefined ones and numeric character references. No namespaces beyond
-// keeping prefixes in names, no DTD processing.
+// line and column; text, comments, processing instructions and CDATA are skipped.
+// Entities: the five predefined ones, numeric character references, and the plain-text internal
+// entities a DOCTYPE declares (<!ENTITY ns_svg "http://www.w3.org/2000/svg">, as old Illustrator
+// files do), expanded in attribute values. Refused with the line and column: external (SYSTEM,
+// PUBLIC) and parameter (%) entities, and entity values holding '&', '%' or '<' (so nothing is
+// expanded twice: no "billion laughs"); expansion is capped at 16 MiB per file. The external DTD
+// is never read; other declarations are skipped. No namespaces beyond keeping prefixes in names.
 #pragma once
 
 #include <core/expected.hpp>

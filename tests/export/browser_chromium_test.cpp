@@ -141,9 +141,9 @@ void check_keyed_in_chromium(ExportFormat format) {
         const Motion motion(ns.scene);
         const ExportFraming framing = frame_export(ns.scene, motion, o.width, o.height, o.fps);
         const double worst = max_distance(browser, core_frame_positions(motion, framing));
-        const double at_keys = check_key_frames(std::string("chromium ") + (svg ? "svg " : "css ") +
-                                                    ns.name,
-                                                ns.scene, browser, max_browser_error_px);
+        const double at_keys =
+            check_key_frames(std::string("chromium ") + (svg ? "svg " : "css ") + ns.name, ns.scene,
+                             browser, max_browser_error_px);
         std::printf("chromium %-4s keyed %-28s %3ld frames %3zu keys: max error %.3f px, %.3f px "
                     "at the key frames\n",
                     svg ? "svg" : "css", ns.name.c_str(), r->frames, r->keys, worst, at_keys);

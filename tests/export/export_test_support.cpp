@@ -68,16 +68,16 @@ std::vector<NamedScene> keyed_export_scenes() {
 std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height) {
     const Motion motion(scene);
     const double fps = scene.motion.fps;
-    const exporting::ExportFraming framing = exporting::frame_export(scene, motion, width, height, fps);
+    const exporting::ExportFraming framing =
+        exporting::frame_export(scene, motion, width, height, fps);
     std::vector<KeyFrame> out;
     for (const Key& key : scene.motion.keys) {
         const double n = std::round(key.time * fps);
         if (std::abs(n - key.time * fps) > 1e-9) continue;
         const glm::dvec2 place =
-            key.place.point
-                ? scene.curve.points[static_cast<std::size_t>(*key.place.point)]
-                : motion.curve().position(
-                      motion.arc_length().param_at_distance(key.place.fraction * motion.length()));
+            key.place.point ? scene.curve.points[static_cast<std::size_t>(*key.place.point)]
+                            : motion.curve().position(motion.arc_length().param_at_distance(
+                                  key.place.fraction * motion.length()));
         out.push_back({static_cast<long>(n), framing.to_pixels(place)});
     }
     return out;

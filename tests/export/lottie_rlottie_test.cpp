@@ -124,8 +124,8 @@ TEST(LottieRlottie, KeyedScenesPlayAtTheirKeysInRlottie) {
             if (glm::length((*played)[static_cast<std::size_t>(n)] -
                             core[static_cast<std::size_t>(n)]) >= worst)
                 worst_frame = n;
-        const double at_keys = check_key_frames("rlottie " + ns.name, ns.scene, *played,
-                                                max_centroid_error_px);
+        const double at_keys =
+            check_key_frames("rlottie " + ns.name, ns.scene, *played, max_centroid_error_px);
         std::printf("rlottie keyed %-28s %3ld frames %4zu keys: max centroid error %.3f px, "
                     "%.3f px at the key frames (worst frame %ld)\n",
                     ns.name.c_str(), r->frames, r->keys, worst, at_keys, worst_frame);
