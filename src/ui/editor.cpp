@@ -357,7 +357,10 @@ void Editor::run_action(EditorAction action) {
     case A::redo: {
         const bool undo = action == A::undo;
         const std::string label(undo ? m_doc.undo_label() : m_doc.redo_label());
+        const MotionSpec before = m_doc.scene().motion;
         if (undo ? m_doc.undo() : m_doc.redo()) {
+            m_timeline.follow_keys(before, m_doc.scene().motion); // the key, not the index
+
             m_tools.on_document_changed(m_doc);
             on_edit_committed();
             say(info_message(std::string(undo ? "Undid: " : "Redid: ") + label));
@@ -493,6 +496,7 @@ void Editor::frame(double now) {
     if (keys_free) key_shortcuts(); // after the rebuild: K keys the motion as it is now
     m_model.rebuild();
     if (m_fit_pending) fit_view();
+    m_timeline.range().keep_playing_within(m_model.playback(), m_now, m_doc.scene().motion);
     m_model.advance(m_now);
     draw_timeline_window();
     draw_right_panel();

@@ -33,6 +33,18 @@ void Editor::key_shortcuts() {
         if (m.severity == Severity::info) on_edit_committed();
         say(m);
     }
+    // The playback range's ends at the current frame; Alt+X clears it.
+    const ImGuiIO& io = ImGui::GetIO();
+    if (!io.KeyCtrl && !io.KeyAlt) {
+        const long f = KeyTimeline::current_frame(spec, m_model.shown_time());
+        if (ImGui::IsKeyPressed('I', false)) say(m_timeline.range().set_in(spec, f));
+        if (ImGui::IsKeyPressed('O', false)) say(m_timeline.range().set_out(spec, f));
+    }
+    if (io.KeyAlt && !io.KeyCtrl && ImGui::IsKeyPressed('X', false) &&
+        m_timeline.range().active()) {
+        m_timeline.range().clear();
+        say(info_message("Playback range cleared: play loops over the whole motion"));
+    }
     // , and . step one frame (held: repeat), pausing playback.
     for (const auto& [key, delta] : {std::pair{',', -1}, std::pair{'.', 1}}) {
         if (!ImGui::IsKeyPressed(key, true)) continue;

@@ -8,6 +8,8 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cctype>
+#include <charconv>
 #include <cmath>
 #include <limits>
 
@@ -298,6 +300,51 @@ KeyPlace place_near(const Motion& motion, const CurveSpec& curve, glm::dvec2 poi
     }
     const double refined = 0.5 * (a + b);
     return KeyPlace::at_fraction(distance_at(refined) < best_d ? refined : best);
+}
+
+Expected<KeyPlace> parse_key_place(std::string_view text) {
+    auto is_space = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
+    while (!text.empty() && is_space(text.front()))
+        text.remove_prefix(1);
+    while (!text.empty() && is_space(text.back()))
+        text.remove_suffix(1);
+    const std::string shown(text.substr(0, 40));
+    const auto refuse = [&] {
+        return Error{"", "place",
+                     "'" + shown +
+                         "' is not a place: type a percentage (35 %), a fraction in [0, 1] "
+                         "(0.35) or a control point (p3)"};
+    };
+    if (text.empty()) return refuse();
+    std::string_view rest = text;
+    const bool point = rest.front() == 'p' || rest.front() == 'P';
+    if (point) {
+        rest.remove_prefix(rest.substr(0, 5) == "point" ? 5 : 1);
+        while (!rest.empty() && is_space(rest.front()))
+            rest.remove_prefix(1);
+        int index = -1;
+        const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), index);
+        if (r.ec != std::errc() || r.ptr != rest.data() + rest.size() || index < 0) return refuse();
+        return KeyPlace::at_point(index);
+    }
+    double v = 0.0;
+    const auto r = std::from_chars(rest.data(), rest.data() + rest.size(), v);
+    if (r.ec != std::errc() || !std::isfinite(v)) return refuse();
+    rest.remove_prefix(static_cast<std::size_t>(r.ptr - rest.data()));
+    while (!rest.empty() && is_space(rest.front()))
+        rest.remove_prefix(1);
+    const bool percent = rest == "%";
+    if (!rest.empty() && !percent) return refuse();
+    const double fraction = percent ? v / 100.0 : v;
+    if (!(fraction >= 0.0 && fraction <= 1.0))
+        return Error{"", "place",
+                     "'" + shown + "' is off the path: a place is from 0 to 1 (0 % to 100 %)"};
+    return KeyPlace::at_fraction(fraction);
+}
+
+std::string place_text(const KeyPlace& place) {
+    if (place.point) return std::string("p").append(std::to_string(*place.point));
+    return format_readable(place.fraction * 100.0, 6) + " %";
 }
 
 } // namespace mp

@@ -16,6 +16,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace mp {
 
@@ -90,6 +91,14 @@ struct RetimeGesture {
     std::optional<StatusMessage> message;
 };
 RetimeGesture retime_to_frame(const MotionSpec& spec, int index, long frame);
+
+// A key's place typed in the panel: "35 %" or "35%" (of the path), "0.35" (a fraction in [0, 1]),
+// or "p3" / "point 3" (control point 3, which the key then follows). The text of a place as the
+// field shows it is place_text. Errors (field "place") say what was typed and what is accepted;
+// whether the point exists and can be keyed is the edit's check (apply_key_edit). place_text
+// shows a fraction as a percentage to 6 significant digits (so it reads back within 5e-7).
+Expected<KeyPlace> parse_key_place(std::string_view text);
+std::string place_text(const KeyPlace& place);
 
 // Deleting key `index` as the Delete key asks: the edit, or why not (first and last keys).
 Expected<DeleteKey> delete_key_gesture(const MotionSpec& spec, int index);

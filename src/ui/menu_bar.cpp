@@ -129,6 +129,7 @@ const std::vector<std::pair<const char*, const char*>>& shortcut_table() {
         {", and .", "One frame back / forward (pauses playback)"},
         {"Drag a timeline marker", "Retime that key (between its neighbours)"},
         {"Drag a key's diamond", "Move its place along the path (snaps to points)"},
+        {"I / O, Alt+X", "Playback range in / out at this frame; clear it"},
         {"Middle drag, Space+drag", "Pan the view"},
         {"Mouse wheel", "Zoom at the cursor"},
         {"F", "Reset the view to fit the curve"},

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace mp {
@@ -220,12 +221,23 @@ void key_controls(PanelContext& ctx) {
     ImGui::AlignTextToFramePadding();
     ImGui::TextUnformatted("Place");
     ImGui::SameLine(label_width());
-    const std::string place = k.place.point
-                                  ? "control point " + std::to_string(*k.place.point)
-                                  : format_readable(k.place.fraction * 100.0, 4) + " % of the path";
-    ImGui::TextUnformatted(place.c_str());
-    tooltip("Drag the key's diamond on the canvas to move it; near a control point it snaps and "
-            "then follows that point.");
+    ImGui::SetNextItemWidth(-1.0f);
+    // Refreshed every frame: while the field is being typed in, ImGui keeps its own copy.
+    static char place_buf[64];
+    const std::string place = place_text(k.place);
+    std::snprintf(place_buf, sizeof place_buf, "%s", place.c_str());
+    if (ImGui::InputText("##keyplace", place_buf, sizeof place_buf,
+                         ImGuiInputTextFlags_EnterReturnsTrue) &&
+        place != place_buf) { // Enter on the text as shown keeps the exact place
+        if (const Expected<KeyPlace> typed = parse_key_place(place_buf); !typed)
+            ctx.say(warning_message("Key " + std::to_string(ki) + " not moved: " +
+                                    typed.error().message));
+        else
+            ctx.apply("Move key " + std::to_string(ki), MoveKeyPlace{ki, *typed});
+    }
+    tooltip("Type a place and press Enter: 35 % (of the path length), 0.35 (a fraction) or p3 "
+            "(control point 3, which the key then follows). Or drag the key's diamond on the "
+            "canvas; near a control point it snaps.");
 
     bool smooth = k.smooth;
     if (ImGui::Checkbox("Smooth (same speed both sides)", &smooth))

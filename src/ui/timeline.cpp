@@ -30,6 +30,44 @@ void KeyTimeline::select_span(const MotionSpec& spec, int span) {
 void KeyTimeline::keep_valid(const MotionSpec& spec) {
     if (m_key >= key_count(spec)) m_key = -1;
     select_span(spec, m_span);
+    m_range.keep_valid(spec);
+}
+
+int follow_key(const MotionSpec& before, const MotionSpec& after, int key) {
+    const int n = key_count(before), m = key_count(after);
+    if (key < 0 || key >= n) return -1;
+    if (m == n) return key;
+    const auto time_of = [](const MotionSpec& s, int i) {
+        return s.keys[static_cast<std::size_t>(i)].time;
+    };
+    if (m == n - 1 || m == n + 1) {
+        // The first index where the two differ is the key removed (from before) or added (to
+        // after); before it the keys are the same, past it shifted by one.
+        const int shorter = std::min(n, m);
+        int changed = shorter;
+        for (int i = 0; i < shorter; ++i)
+            if (time_of(before, i) != time_of(after, i) ||
+                before.keys[static_cast<std::size_t>(i)].place !=
+                    after.keys[static_cast<std::size_t>(i)].place) {
+                changed = i;
+                break;
+            }
+        if (key < changed) return key;
+        if (m == n - 1) return key == changed ? -1 : key - 1;
+        return key + 1;
+    }
+    for (int i = 0; i < m; ++i)
+        if (time_of(after, i) == time_of(before, key)) return i;
+    return -1;
+}
+
+void KeyTimeline::follow_keys(const MotionSpec& before, const MotionSpec& after) {
+    const int key = follow_key(before, after, m_key);
+    if (key >= 0)
+        select_key(after, key);
+    else
+        m_key = -1;
+    keep_valid(after);
 }
 
 long KeyTimeline::current_frame(const MotionSpec& spec, double shown_time) {

@@ -8,12 +8,15 @@
 //   drag marker  retime the key, clamped between its neighbours (the reason in the status bar)
 //   drag diamond slide the key's place along the path, snapping to a control point
 //   Delete       delete the selected key (not the first or last: says so)
+//   I, O, Alt+X  the playback range's in and out at the current frame, clear it
+//   (timeline_range.hpp)
 #pragma once
 
 #include "document.hpp"
 #include "key_edits.hpp"
 #include "playback.hpp"
 #include "status_bar.hpp"
+#include "timeline_range.hpp"
 
 #include "core/motion.hpp"
 
@@ -22,6 +25,13 @@
 #include <optional>
 
 namespace mp {
+
+// Where key `key` of `before` is in `after` (-1: gone), for a selection that follows its key
+// across an undo or redo. The same key count: the same index (retimes stay between their
+// neighbours, so keys never swap). One key more or less: the index shifts past the key added or
+// removed (found as the first index whose time differs); the removed key itself is gone.
+// Anything else (a whole new motion): the key at the same time, if any.
+int follow_key(const MotionSpec& before, const MotionSpec& after, int key);
 
 class KeyTimeline {
 public:
@@ -35,6 +45,13 @@ public:
     // After anything may have changed the keys (undo, open, a new scene): keeps the selection
     // within the keys and spans there are.
     void keep_valid(const MotionSpec& spec);
+    // After an undo or redo changed the keys from `before`: the selected key follows its key
+    // (follow_key), the span selection with it.
+    void follow_keys(const MotionSpec& before, const MotionSpec& after);
+
+    // The playback range (view state, not in the scene).
+    PlaybackRange& range() { return m_range; }
+    const PlaybackRange& range() const { return m_range; }
 
     // The frame the ball is on: nearest_frame of the shown time.
     static long current_frame(const MotionSpec& spec, double shown_time);
@@ -76,6 +93,7 @@ private:
     Document::EditScope m_drag;
     Mode m_mode = Mode::retime;
     int m_drag_key = -1;
+    PlaybackRange m_range;
 };
 
 } // namespace mp

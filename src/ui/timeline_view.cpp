@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace mp {
@@ -31,6 +32,8 @@ constexpr ImU32 key_colour =
 constexpr ImU32 jump_colour = theme::rgba(255, 90, 90);
 constexpr ImU32 span_colour = theme::rgba(45, 60, 82);
 constexpr ImU32 span_selected = theme::rgba(50, 100, 170);
+constexpr ImU32 range_colour = theme::rgba(120, 220, 140);
+constexpr ImU32 range_outside = theme::rgba(0, 0, 0, 120);
 
 void diamond(ImDrawList* dl, ImVec2 c, float r, ImU32 fill, ImU32 outline) {
     dl->AddQuadFilled(ImVec2(c.x, c.y - r), ImVec2(c.x + r, c.y), ImVec2(c.x, c.y + r),
@@ -129,9 +132,21 @@ bool draw_timeline(TimelineContext& ctx, glm::dvec2 origin, glm::dvec2 size) {
         }
     }
 
+    // The playback range's handles, in the band above the track (keys take precedence).
+    PlaybackRange& range = ctx.timeline.range();
+    std::optional<PlaybackRange::End> hovered_end;
+    if (range.active() && hovered && hovered_key < 0 && mouse.y < track_top) {
+        const double din = std::abs(mouse.x - scale.x_of(static_cast<double>(range.in_frame())));
+        const double dout = std::abs(mouse.x - scale.x_of(static_cast<double>(range.out_frame())));
+        if (std::min(din, dout) <= key_r * 1.6)
+            hovered_end = din <= dout ? PlaybackRange::End::in : PlaybackRange::End::out;
+    }
+
     bool committed = false;
     const long pointer_frame = scale.frame_at(mouse.x);
-    if (pressed) {
+    if (pressed && hovered_end) {
+        range.begin_drag(*hovered_end);
+    } else if (pressed) {
         if (hovered_key >= 0) {
             ctx.timeline.begin_retime(ctx.doc, hovered_key);
             const Key& k = spec.keys[static_cast<std::size_t>(hovered_key)];
@@ -145,14 +160,36 @@ bool draw_timeline(TimelineContext& ctx, glm::dvec2 origin, glm::dvec2 size) {
             ctx.timeline.select_span(spec, span_at_time(spec, frame_time(pointer_frame, fps)));
         }
     }
-    if (active && ctx.timeline.retiming()) {
+    if (active && range.dragging()) {
+        if (auto m = range.drag_to(spec, pointer_frame)) ctx.status.set(*m, ctx.now);
+        ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    } else if (active && ctx.timeline.retiming()) {
         if (auto m = ctx.timeline.drag_retime(ctx.doc, pointer_frame)) ctx.status.set(*m, ctx.now);
         ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
     } else if (active) {
         KeyTimeline::go_to_frame(ctx.playback, ctx.now, spec, pointer_frame);
     }
     if (ImGui::IsItemDeactivated() && ctx.timeline.retiming()) committed = ctx.timeline.end_drag();
-    if (hovered_key >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+    if (ImGui::IsItemDeactivated()) range.end_drag();
+    if (hovered_key >= 0 || hovered_end) ImGui::SetMouseCursor(ImGuiMouseCursor_Hand);
+
+    // The playback range: the frames outside it dimmed, a bracket at each end.
+    if (range.active()) {
+        const auto xi = static_cast<float>(scale.x_of(static_cast<double>(range.in_frame())));
+        const auto xo = static_cast<float>(scale.x_of(static_cast<double>(range.out_frame())));
+        const auto left = static_cast<float>(scale.x0), right = static_cast<float>(scale.x1);
+        if (xi > left)
+            dl->AddRectFilled(ImVec2(left, track_top), ImVec2(xi, track_bottom), range_outside);
+        if (xo < right)
+            dl->AddRectFilled(ImVec2(xo, track_top), ImVec2(right, track_bottom), range_outside);
+        const float top = track_top - fs * 0.75f, h = fs * 0.6f;
+        dl->AddLine(ImVec2(xi, top), ImVec2(xi, track_bottom), range_colour, 2.0f);
+        dl->AddTriangleFilled(ImVec2(xi, top), ImVec2(xi + h, top + h * 0.5f), ImVec2(xi, top + h),
+                              range_colour);
+        dl->AddLine(ImVec2(xo, top), ImVec2(xo, track_bottom), range_colour, 2.0f);
+        dl->AddTriangleFilled(ImVec2(xo, top), ImVec2(xo - h, top + h * 0.5f), ImVec2(xo, top + h),
+                              range_colour);
+    }
 
     // Key markers: lit when selected, red-outlined where the speed jumps.
     const MotionSpec& now = ctx.doc.scene().motion; // after this frame's retime
