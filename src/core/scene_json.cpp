@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <initializer_list>
+#include <iterator>
 #include <optional>
 #include <unordered_set>
 #include <utility>
@@ -22,6 +24,120 @@ namespace mp {
 namespace {
 
 using Json = nlohmann::json;
+
+// ---------------------------------------------------------------------------------------------
+// The text in chunks: every pass reads the source from its first byte through a fixed buffer, so
+// a 64 MiB file is never held whole (docs/reliability.md: the reader's memory).
+
+class ChunkReader {
+public:
+    explicit ChunkReader(SceneTextSource& source) : m_source(source) {}
+    // Starts a pass at byte 0.
+    void restart() {
+        m_offset = 0;
+        m_pos = m_len = 0;
+        m_at_end = false;
+    }
+    // The next byte, or -1 at the end of the text (or after a read error, then in error()).
+    int next() {
+        if (m_pos == m_len && !fill()) return -1;
+        return static_cast<unsigned char>(m_buffer[m_pos++]);
+    }
+    // Bytes handed out in this pass.
+    std::size_t offset() const { return m_offset - (m_len - m_pos); }
+    const std::optional<Error>& error() const { return m_error; }
+
+private:
+    static constexpr std::size_t chunk_bytes = std::size_t{1} << 16;
+    SceneTextSource& m_source;
+    std::array<char, chunk_bytes> m_buffer{};
+    std::size_t m_offset = 0; // of the end of the buffered bytes
+    std::size_t m_pos = 0, m_len = 0;
+    bool m_at_end = false;
+    std::optional<Error> m_error;
+
+    bool fill() {
+        if (m_at_end) return false;
+        const Expected<std::size_t> n = m_source.read_at(m_offset, m_buffer.data(), chunk_bytes);
+        if (!n)
+            m_error = n.error();
+        else if (m_offset + *n > max_scene_file_bytes)
+            // The text grew past the limit while it was read.
+            m_error = Error{"", "",
+                            "is larger than the limit of " + std::to_string(max_scene_file_bytes) +
+                                " bytes"};
+        if (!n || *n == 0 || m_error) {
+            m_at_end = true;
+            return false;
+        }
+        m_offset += *n;
+        m_pos = 0;
+        m_len = *n;
+        return true;
+    }
+};
+
+// An input iterator over a ChunkReader's pass, for nlohmann's parsers (which read one character
+// at a time from an iterator pair). A default-constructed one is the end.
+class ChunkIterator {
+public:
+    using iterator_category = std::input_iterator_tag;
+    using value_type = char;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const char*;
+    using reference = const char&;
+
+    ChunkIterator() = default;
+    explicit ChunkIterator(ChunkReader& reader) : m_reader(&reader) { advance(); }
+    reference operator*() const { return m_char; }
+    ChunkIterator& operator++() {
+        advance();
+        return *this;
+    }
+    ChunkIterator operator++(int) {
+        ChunkIterator before = *this;
+        advance();
+        return before;
+    }
+    // Only comparisons with the end are meaningful (as for any input iterator).
+    bool operator==(const ChunkIterator& other) const {
+        return (m_reader == nullptr) == (other.m_reader == nullptr);
+    }
+    bool operator!=(const ChunkIterator& other) const { return !(*this == other); }
+
+private:
+    ChunkReader* m_reader = nullptr;
+    char m_char = 0;
+    void advance() {
+        const int c = m_reader->next();
+        if (c < 0)
+            m_reader = nullptr;
+        else
+            m_char = static_cast<char>(c);
+    }
+};
+
+// A pass from byte 0 as nlohmann's iterator pair.
+std::pair<ChunkIterator, ChunkIterator> pass(ChunkReader& reader) {
+    reader.restart();
+    return {ChunkIterator(reader), ChunkIterator()};
+}
+
+// Text in memory as a source (parse_scene of a string).
+class MemorySource : public SceneTextSource {
+public:
+    explicit MemorySource(std::string_view text) : m_text(text) {}
+    Expected<std::size_t> read_at(std::uint64_t offset, char* buffer,
+                                  std::size_t capacity) override {
+        if (offset >= m_text.size()) return std::size_t{0};
+        const std::size_t n = std::min<std::size_t>(capacity, m_text.size() - offset);
+        std::copy_n(m_text.data() + offset, n, buffer);
+        return n;
+    }
+
+private:
+    std::string_view m_text;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Finding where a number overflowed. nlohmann refuses 1e999 (it would be infinite) with an
@@ -552,9 +668,10 @@ std::string strip_exception_id(const char* what) {
     return printable_text(text);
 }
 
-Error overflow_error(std::string_view text) {
+Error overflow_error(ChunkReader& text) {
     PathTracker tracker;
-    Json::sax_parse(text, &tracker);
+    auto [first, last] = pass(text);
+    Json::sax_parse(first, last, &tracker);
     const std::string& token = tracker.error_token;
     return at(tracker.error_path,
               "the number " + (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
@@ -566,80 +683,111 @@ Error overflow_error(std::string_view text) {
 // The front end: limits checked before any JSON tree is built, so that every file under
 // max_scene_file_bytes costs one pass over its bytes and a bounded tree (docs/reliability.md).
 
-// "line 3, column 7 (byte 41)" of byte `offset`.
-std::string position_of(std::string_view text, std::size_t offset) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
+// Where a byte is: "line 3, column 7 (byte 41)".
+struct TextPosition {
+    std::size_t line = 1, column = 1, byte = 0;
+    std::string text() const {
+        return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (byte " +
+               std::to_string(byte) + ")";
     }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column) + " (byte " +
-           std::to_string(offset) + ")";
+};
+
+// A token too long for the front end's limits, quoted as quoted_text() quotes: its first bytes
+// and, when longer, an ellipsis and its length (counted to its end without keeping it).
+std::string quoted_token(const std::string& head, std::size_t length) {
+    if (length <= max_quoted_chars) return quoted_text(head);
+    const std::string q = quoted_text(head); // head holds more than max_quoted_chars bytes
+    return q.substr(0, q.rfind(" (")) + " (" + std::to_string(length) + " bytes)";
 }
 
-// On the raw bytes: no NUL anywhere (nlohmann stops reading at one, so "{...}\0garbage" would
-// pass), and no string longer than max_scene_string_bytes (refused before the parser copies a
-// 20 MB token into memory and a message).
-Status check_raw_text(std::string_view text) {
+// One pass over the raw bytes: NUL bytes, over-long numbers (bare tokens) and strings, each with
+// its position. Also says whether the text is only white space.
+Status check_raw_text(ChunkReader& text, bool& blank) {
+    constexpr std::string_view number_bytes = "0123456789+-.eE";
+    text.restart();
+    blank = true;
     bool in_string = false;
     bool escaped = false;
-    std::size_t string_start = 0;
-    std::size_t number_chars = 0; // of the number (or other bare token) being read
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
+    TextPosition here, token_start;
+    std::string head;             // the first bytes of the token being read, for a message
+    std::size_t token_length = 0; // of the number or the string body being read
+    for (int ch = text.next(); ch >= 0; ch = text.next()) {
+        const char c = static_cast<char>(ch);
+        if (blank && c != ' ' && c != '\t' && c != '\r' && c != '\n') blank = false;
         if (c == '\0')
-            return at("", "has a NUL byte at " + position_of(text, i) +
+            return at("", "has a NUL byte at " + here.text() +
                               " (a scene is JSON text; nothing may follow it but white space)");
         if (!in_string) {
-            if (c == '"') {
-                in_string = true;
-                string_start = i;
+            const bool bare = number_bytes.find(c) != std::string_view::npos;
+            if (bare) {
+                if (token_length == 0) {
+                    token_start = here;
+                    head.clear();
+                }
+                ++token_length;
+                if (head.size() <= max_quoted_chars) head += c;
+            } else {
+                token_length = 0;
             }
-            const bool bare =
-                (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.' || c == 'e' || c == 'E';
-            number_chars = bare ? number_chars + 1 : 0;
-            if (number_chars > max_scene_number_chars) {
-                const std::size_t start = i + 1 - number_chars;
-                std::size_t end = start;
-                while (end < text.size() && std::string_view("0123456789+-.eE").find(text[end]) !=
-                                                std::string_view::npos)
-                    ++end;
-                return at("", "the number at " + position_of(text, start) + ", " +
-                                  quoted_text(text.substr(start, end - start)) +
+            if (token_length > max_scene_number_chars) {
+                // The rest of the number, counted.
+                int more = text.next();
+                while (more >= 0 &&
+                       number_bytes.find(static_cast<char>(more)) != std::string_view::npos) {
+                    ++token_length;
+                    more = text.next();
+                }
+                return at("", "the number at " + token_start.text() + ", " +
+                                  quoted_token(head, token_length) +
                                   ", is longer than the limit of " +
                                   std::to_string(max_scene_number_chars) + " characters");
             }
-            continue;
-        }
-        if (escaped) {
+            if (c == '"') {
+                in_string = true;
+                token_start = here;
+                head.clear();
+                token_length = 0;
+            }
+        } else if (escaped) {
             escaped = false;
         } else if (c == '\\') {
             escaped = true;
         } else if (c == '"') {
             in_string = false;
-            continue;
+            token_length = 0;
         }
-        if (i - string_start > max_scene_string_bytes) {
-            std::size_t end = text.find('"', i);
-            while (end != std::string_view::npos && text[end - 1] == '\\')
-                end = text.find('"', end + 1); // good enough for the length in a message
-            const std::string_view body =
-                text.substr(string_start + 1,
-                            (end == std::string_view::npos ? text.size() : end) - string_start - 1);
-            return at("", "the string at " + position_of(text, string_start) + ", " +
-                              quoted_text(body) + ", is longer than the limit of " +
-                              std::to_string(max_scene_string_bytes) + " bytes");
+        if (in_string && here.byte != token_start.byte) {
+            ++token_length;
+            if (head.size() <= max_quoted_chars) head += c;
+            if (token_length > max_scene_string_bytes) {
+                // The rest of the string, counted to its closing quote.
+                for (int more = text.next(); more >= 0; more = text.next()) {
+                    if (escaped) {
+                        escaped = false;
+                    } else if (more == '\\') {
+                        escaped = true;
+                    } else if (more == '"') {
+                        break;
+                    }
+                    ++token_length;
+                }
+                return at("", "the string at " + token_start.text() + ", " +
+                                  quoted_token(head, token_length) +
+                                  ", is longer than the limit of " +
+                                  std::to_string(max_scene_string_bytes) + " bytes");
+            }
+        }
+        ++here.byte;
+        if (c == '\n') {
+            ++here.line;
+            here.column = 1;
+        } else {
+            ++here.column;
         }
     }
     return Status::ok();
 }
 
-// A SAX pass over the text: nesting depth, number of values, duplicate keys. It stops at the first
-// problem, so 33 M nested arrays or 21 M empty ones cost a few microseconds, not a 2 GB tree.
 // A syntax error ends the pass silently: the parse that follows reports it with its position.
 class StructureCheck : public nlohmann::json_sax<Json> {
 public:
@@ -719,9 +867,10 @@ private:
     }
 };
 
-Status check_structure(std::string_view text) {
+Status check_structure(ChunkReader& text) {
     StructureCheck check;
-    Json::sax_parse(text, &check);
+    auto [first, last] = pass(text);
+    Json::sax_parse(first, last, &check);
     if (check.error) return *check.error;
     return Status::ok();
 }
@@ -758,31 +907,54 @@ Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_na
 
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
                             SceneReadOptions options) {
+    if (json_text.size() > max_scene_file_bytes) {
+        Error e =
+            at("", "is " + std::to_string(json_text.size()) + " bytes, more than the limit of " +
+                       std::to_string(max_scene_file_bytes));
+        e.file = std::string(file_name);
+        return e;
+    }
+    MemorySource source(json_text);
+    return parse_scene(source, file_name, options);
+}
+
+Expected<Scene> parse_scene(SceneTextSource& source, std::string_view file_name,
+                            SceneReadOptions options) {
     // Every message leaves here printable: a key with a newline or a terminal escape sequence
     // is shown escaped, never raw.
     auto with_file = [&](Error e) {
-        e.file = std::string(file_name);
+        if (e.file.empty()) e.file = std::string(file_name);
         e.field = printable_text(e.field);
         e.message = printable_text(e.message);
         return e;
     };
-    if (json_text.size() > max_scene_file_bytes)
-        return with_file(at("", "is " + std::to_string(json_text.size()) +
-                                    " bytes, more than the limit of " +
-                                    std::to_string(max_scene_file_bytes)));
-    if (json_text.find_first_not_of(" \t\r\n") == std::string_view::npos)
-        return with_file(at("", "is empty (expected a JSON scene object)"));
+    ChunkReader text(source);
+    // A read error in any pass is the answer, whatever the parser made of the truncated text.
+    auto read_failed = [&]() -> std::optional<Error> {
+        if (text.error()) return with_file(*text.error());
+        return std::nullopt;
+    };
     try {
-        if (Status s = check_raw_text(json_text); !s) return with_file(s.error());
-        if (Status s = check_structure(json_text); !s) return with_file(s.error());
-        const Json j = Json::parse(json_text);
+        bool blank = true;
+        const Status raw = check_raw_text(text, blank);
+        if (auto e = read_failed()) return *e;
+        if (!raw) return with_file(raw.error());
+        if (blank) return with_file(at("", "is empty (expected a JSON scene object)"));
+        const Status structure = check_structure(text);
+        if (auto e = read_failed()) return *e;
+        if (!structure) return with_file(structure.error());
+        auto [first, last] = pass(text);
+        const Json j = Json::parse(first, last);
+        if (auto e = read_failed()) return *e;
         Scene scene;
         if (Status s = read_document(j, scene, options); !s) return with_file(s.error());
         return scene;
     } catch (const Json::parse_error& e) {
+        if (auto r = read_failed()) return *r;
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const Json::out_of_range& e) {
-        if (e.id == 406) return with_file(overflow_error(json_text));
+        if (auto r = read_failed()) return *r;
+        if (e.id == 406) return with_file(overflow_error(text));
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const std::exception& e) {
         return with_file(at("", std::string("cannot be read: ") + e.what()));

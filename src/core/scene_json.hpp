@@ -6,6 +6,7 @@
 #include "scene.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -39,6 +40,22 @@ struct SceneReadOptions {
     bool require_complete_curve = true;
 };
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
+                            SceneReadOptions options);
+
+// The scene text read in chunks, so that a large file is never held whole: the reader makes up
+// to four passes from byte 0 (the raw bytes' limits, the structure's limits, the tree, and after
+// a number overflow the search for its path), each through one 64 KiB buffer. No I/O here:
+// src/io implements it over a file (read_scene_file). Text past max_scene_file_bytes is refused.
+class SceneTextSource {
+public:
+    virtual ~SceneTextSource() = default;
+    // Up to `capacity` bytes from byte `offset` of the text into `buffer`; 0 at its end. An
+    // Error (naming the file and what failed) ends the reading with that Error.
+    virtual Expected<std::size_t> read_at(std::uint64_t offset, char* buffer,
+                                          std::size_t capacity) = 0;
+};
+// As parse_scene of the whole text, with the same messages.
+Expected<Scene> parse_scene(SceneTextSource& text, std::string_view file_name,
                             SceneReadOptions options);
 
 // Serializes with full round-trip precision (parse_scene(scene_to_json(s)) == s). Writes every

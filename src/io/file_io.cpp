@@ -94,7 +94,7 @@ fs::path write_target(const fs::path& requested) {
 
 } // namespace
 
-Expected<std::string> read_regular_file(const fs::path& path, std::size_t max_bytes) {
+Expected<RegularFile> RegularFile::open(const fs::path& path, std::size_t max_bytes) {
     Fd fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
     if (fd.get() < 0) return io_error(path, "cannot open", errno);
     struct stat st {};
@@ -110,17 +110,33 @@ Expected<std::string> read_regular_file(const fs::path& path, std::size_t max_by
     // meaning for it anyway.
     const int flags = ::fcntl(fd.get(), F_GETFL);
     if (flags >= 0) ::fcntl(fd.get(), F_SETFL, flags & ~O_NONBLOCK);
+    return RegularFile(fd.release(), static_cast<std::uint64_t>(st.st_size), path);
+}
+
+RegularFile::~RegularFile() {
+    if (m_fd >= 0) ::close(m_fd);
+}
+
+Expected<std::size_t> RegularFile::read_at(std::uint64_t offset, char* buffer,
+                                           std::size_t capacity) const {
+    for (;;) {
+        const ssize_t n = ::pread(m_fd, buffer, capacity, static_cast<off_t>(offset));
+        if (n >= 0) return static_cast<std::size_t>(n);
+        if (errno != EINTR) return io_error(m_path, "cannot read", errno);
+    }
+}
+
+Expected<std::string> read_regular_file(const fs::path& path, std::size_t max_bytes) {
+    Expected<RegularFile> file = RegularFile::open(path, max_bytes);
+    if (!file) return file.error();
     std::string text;
-    text.reserve(static_cast<std::size_t>(st.st_size));
+    text.reserve(static_cast<std::size_t>(file->size_when_opened()));
     char buffer[1 << 16];
     for (;;) {
-        const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            return io_error(path, "cannot read", errno);
-        }
-        if (n == 0) break;
-        text.append(buffer, static_cast<std::size_t>(n));
+        const Expected<std::size_t> n = file->read_at(text.size(), buffer, sizeof buffer);
+        if (!n) return n.error();
+        if (*n == 0) break;
+        text.append(buffer, *n);
         // The file may grow while it is read.
         if (text.size() > max_bytes)
             return Error{path.string(), "",

@@ -6,6 +6,7 @@
 #include "core/expected.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -17,6 +18,32 @@ namespace mp {
 // be swapped in: anything but a regular file (directory, FIFO, device, socket) is refused with
 // what it is. Errors name the file; nothing throws.
 Expected<std::string> read_regular_file(const std::filesystem::path& path, std::size_t max_bytes);
+
+// The same opening and checks, without reading: a regular file of at most `max_bytes`, open for
+// blocking reads, for a reader that reads it in chunks (the scene reader). Closed by the
+// destructor.
+class RegularFile {
+public:
+    static Expected<RegularFile> open(const std::filesystem::path& path, std::size_t max_bytes);
+    RegularFile(RegularFile&& other) noexcept
+        : m_fd(other.m_fd), m_size(other.m_size), m_path(std::move(other.m_path)) {
+        other.m_fd = -1;
+    }
+    RegularFile& operator=(RegularFile&&) = delete;
+    RegularFile(const RegularFile&) = delete;
+    ~RegularFile();
+    // Up to `capacity` bytes from `offset` (pread, EINTR retried); 0 at the end.
+    Expected<std::size_t> read_at(std::uint64_t offset, char* buffer, std::size_t capacity) const;
+    const std::filesystem::path& path() const { return m_path; }
+    std::uint64_t size_when_opened() const { return m_size; }
+
+private:
+    RegularFile(int fd, std::uint64_t size, std::filesystem::path path)
+        : m_fd(fd), m_size(size), m_path(std::move(path)) {}
+    int m_fd = -1;
+    std::uint64_t m_size = 0;
+    std::filesystem::path m_path;
+};
 
 // Atomic: writes a temporary file in the same directory (a short name, ".mp-<pid>-<n>.tmp", so a
 // target name of up to NAME_MAX bytes saves), fsyncs it, renames it over the target and fsyncs
