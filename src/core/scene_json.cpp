@@ -711,9 +711,21 @@ Status check_raw_text(ChunkReader& text, bool& blank) {
     TextPosition here, token_start;
     std::string head;             // the first bytes of the token being read, for a message
     std::size_t token_length = 0; // of the number or the string body being read
+    std::size_t blank_run = 0;    // white space in a row outside strings
+    TextPosition blank_start;
     for (int ch = text.next(); ch >= 0; ch = text.next()) {
         const char c = static_cast<char>(ch);
-        if (blank && c != ' ' && c != '\t' && c != '\r' && c != '\n') blank = false;
+        const bool space = c == ' ' || c == '\t' || c == '\r' || c == '\n';
+        if (blank && !space) blank = false;
+        if (space && !in_string) {
+            if (blank_run++ == 0) blank_start = here;
+            if (blank_run > max_scene_blank_run)
+                return at("", "has more than " + std::to_string(max_scene_blank_run) +
+                                  " bytes of white space in a row from " + blank_start.text() +
+                                  " (a scene's indentation needs far less)");
+        } else {
+            blank_run = 0;
+        }
         if (c == '\0')
             return at("", "has a NUL byte at " + here.text() +
                               " (a scene is JSON text; nothing may follow it but white space)");

@@ -32,6 +32,9 @@ inline constexpr std::size_t max_scene_json_values = 6 * max_control_points + 10
 inline constexpr std::size_t max_scene_string_bytes = 80;
 // Characters of one number: a double needs at most 17 significant digits and an exponent.
 inline constexpr std::size_t max_scene_number_chars = 100;
+// Bytes of white space in a row outside strings: the JSON lexer keeps the white space before each
+// token, so without a limit 64 MiB of spaces would cost 64 MiB. Indentation needs far less.
+inline constexpr std::size_t max_scene_blank_run = std::size_t{1} << 16;
 
 // The reader's strictness. The default is what a scene file must be; the editor's autosave
 // recovery reads a curve still being built (0 or 1 points, a Bezier short of 4) with
