@@ -69,7 +69,7 @@ void TestReport::after_frame(int frame, Editor& editor) {
     std::snprintf(numbers, sizeof numbers,
                   "frame=%d keys=%ld buttons=%ld mouse=%.0f,%.0f revision=%llu dirty=%d points=%zu "
                   "selected=%d dragging=%d playing=%d t=%.6f modal=%d asking=%d motion_keys=%zu "
-                  "key=%d range=%ld,%ld",
+                  "key=%d range=%ld,%ld replacing=%d",
                   frame, g_input.keys, g_input.buttons, g_input.mouse_x, g_input.mouse_y,
                   static_cast<unsigned long long>(doc.revision()), doc.dirty() ? 1 : 0,
                   doc.scene().curve.points.size(), editor.tools().selected_point(),
@@ -78,7 +78,8 @@ void TestReport::after_frame(int frame, Editor& editor) {
                   editor.asking_to_save() ? 1 : 0, doc.scene().motion.keys.size(),
                   editor.timeline().selected_key(),
                   editor.timeline().range().active() ? editor.timeline().range().in_frame() : -1L,
-                  editor.timeline().range().active() ? editor.timeline().range().out_frame() : -1L);
+                  editor.timeline().range().active() ? editor.timeline().range().out_frame() : -1L,
+                  editor.asking_to_replace() ? 1 : 0);
     const std::string line =
         std::string(numbers) + " status=" + printable_text(editor.status().message().text) + " .\n";
     std::fputs(line.c_str(), m_file);
