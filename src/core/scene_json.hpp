@@ -6,6 +6,7 @@
 #include "scene.hpp"
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 
@@ -32,6 +33,9 @@ inline constexpr std::size_t max_scene_json_values = 6 * max_control_points + 10
 inline constexpr std::size_t max_scene_string_bytes = 1024;
 // Characters of one number: a double needs at most 17 significant digits and an exponent.
 inline constexpr std::size_t max_scene_number_chars = 100;
+// Bytes of white space in a row outside strings: the JSON lexer keeps the white space before each
+// token, so without a limit 64 MiB of spaces would cost 64 MiB. Indentation needs far less.
+inline constexpr std::size_t max_scene_blank_run = std::size_t{1} << 16;
 
 // The reader's strictness. The default is what a scene file must be; the editor's autosave
 // recovery reads a curve still being built (0 or 1 points, a Bezier short of 4) with
@@ -40,6 +44,22 @@ struct SceneReadOptions {
     bool require_complete_curve = true;
 };
 Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_name,
+                            SceneReadOptions options);
+
+// The scene text read in chunks, so that a large file is never held whole: the reader makes up
+// to four passes from byte 0 (the raw bytes' limits, the structure's limits, the tree, and after
+// a number overflow the search for its path), each through one 64 KiB buffer. No I/O here:
+// src/io implements it over a file (read_scene_file). Text past max_scene_file_bytes is refused.
+class SceneTextSource {
+public:
+    virtual ~SceneTextSource() = default;
+    // Up to `capacity` bytes from byte `offset` of the text into `buffer`; 0 at its end. An
+    // Error (naming the file and what failed) ends the reading with that Error.
+    virtual Expected<std::size_t> read_at(std::uint64_t offset, char* buffer,
+                                          std::size_t capacity) = 0;
+};
+// As parse_scene of the whole text, with the same messages.
+Expected<Scene> parse_scene(SceneTextSource& text, std::string_view file_name,
                             SceneReadOptions options);
 
 // Serializes with full round-trip precision (parse_scene(scene_to_json(s)) == s). Writes every

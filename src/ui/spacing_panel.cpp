@@ -130,7 +130,7 @@ void draw_spacing_panel(SpacingPanelContext& ctx) {
     tooltip("Write the frame number beside every N-th dot (0: none).");
     frame_step_buttons(ctx);
 
-    ImGui::Checkbox("Onion skin (O)", &s.onion);
+    ImGui::Checkbox("Onion skin (Shift+O)", &s.onion);
     tooltip("Ghosts of the ball at the frames before (red) and after (green) the one shown, "
             "fading with distance.");
     ImGui::AlignTextToFramePadding();
@@ -160,7 +160,8 @@ void spacing_shortcuts(SpacingSettings& settings, StatusBar& status, double now)
         settings.show_dots = !settings.show_dots;
         status.set(info_message(settings.show_dots ? "Frame dots on" : "Frame dots off"), now);
     }
-    if (ImGui::IsKeyPressed('O', false)) {
+    // Shift+O: plain O sets the playback range's out point (editor_keys.cpp), as I sets its in.
+    if (io.KeyShift && ImGui::IsKeyPressed('O', false)) {
         settings.onion = !settings.onion;
         status.set(info_message(settings.onion ? "Onion skin on" : "Onion skin off"), now);
     }

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # End to end: the spacing display and the onion skin. Open the demo (4 s at 24 fps), step to
-# frame 24 with '.', switch the frame dots on with J and the onion skin with O, and check the
+# frame 24 with '.', switch the frame dots on with J and the onion skin with Shift+O, and check the
 # screenshots at the positions the core gives for each frame (`motionpath sample --fps 24`, mapped
 # to window pixels by the report's map=ox,oy,k): a dot of the dot colour at every frame clear of
 # the ball and the control points, and at each ghost's frame the ghost colour blended over the
@@ -29,7 +29,7 @@ e2e_wait shown_frame '==' 24
 e2e_key j
 e2e_wait dots '==' 97
 e2e_shot "$E2E_TMP/dots.png"
-e2e_key o
+e2e_key shift+o
 e2e_wait ghosts '==' 6 # 3 before, 3 after (the panel's default N, step 1)
 e2e_shot "$E2E_TMP/onion.png"
 map=$(e2e_field map)
@@ -110,7 +110,7 @@ far = frames[80]
 assert dist(pixel(onion, *far), pixel(dots, *far)) <= 2, "the onion skin changed frame 80's dot"
 print(f"dots checked at {checked} frames; {ghosts_checked} of 6 ghost centres checked")
 PY
-e2e_key o
+e2e_key shift+o
 e2e_wait ghosts '==' 0
 e2e_key j
 e2e_wait dots '==' 0
