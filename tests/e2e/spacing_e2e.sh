@@ -23,7 +23,9 @@ e2e_start "$bin" "$scene" --window-size 1280x800
 
 e2e_wait playing '==' 0
 e2e_key Home
-# Each tap waits only for its release to arrive; the frame shown tells when all 24 were taken.
+# A burst of 24 taps, each waiting only for its release to arrive: every tap must be one step,
+# even two taps inside one event poll (src/app/key_latch.hpp keeps a key up for a frame between
+# two presses). The frame shown tells when all 24 were taken.
 for _ in $(seq 1 24); do e2e_send_keys period; done
 e2e_wait shown_frame '==' 24
 e2e_key j
