@@ -190,9 +190,11 @@ void draw_curve_panel(PanelContext& ctx) {
         ImGui::PushStyleColor(ImGuiCol_Text, theme::warning_text);
         ImGui::TextWrapped("%s", jumps.c_str());
         ImGui::PopStyleColor();
-        tooltip("At these joints dP/du jumps: in length (G1, the direction is continuous) or in "
-                "direction too (C0, a corner). Anything moving by the curve parameter jumps in "
-                "speed there. Select the point and press V: Auto or Mirrored makes it C1.");
+        tooltip("At a corner (C0) the direction turns at once: the ball's velocity jumps there "
+                "whatever the timing. At a G1 joint only dP/du jumps in length: the exact "
+                "arc-length motion keeps the profile's speed through it, but a table lookup (or "
+                "anything moving by the curve parameter) shows a speed jump. Select the point "
+                "and press V: Auto or Mirrored makes it C1.");
     }
 
     // The selected point, for exact values.

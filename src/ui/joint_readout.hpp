@@ -16,8 +16,8 @@ namespace mp {
 // The control point joint `joint` sits at: point joint + 1, or anchor 3 (joint + 1) for Bezier.
 int joint_point(const CurveSpec& spec, int joint);
 
-// "Speed jumps at point 2 (G1), point 5 (C0)" naming at most `listed` joints ("... and 3 more");
-// "" when every joint is C1 or better. O(joints).
+// "Corners (C0) at point 5; Only G1 at point 2, point 3" naming at most `listed` joints ("... and
+// 3 more"); "" when every joint is C1 or better. O(joints).
 std::string speed_jump_readout(const CurveSpec& spec, std::span<const Continuity> joints,
                                int listed = 6);
 

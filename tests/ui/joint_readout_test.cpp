@@ -13,11 +13,11 @@ TEST(JointReadout, NamesEveryJointThatIsOnlyC0OrG1) {
     hermite.kind = CurveKind::hermite;
     const std::vector<Continuity> joints{Continuity::C2, Continuity::G1, Continuity::C1,
                                          Continuity::C0};
-    EXPECT_EQ(speed_jump_readout(hermite, joints), "Speed jumps at point 2 (G1), point 4 (C0)");
+    EXPECT_EQ(speed_jump_readout(hermite, joints), "Corners (C0) at point 4; Only G1 at point 2");
     CurveSpec bezier;
     bezier.kind = CurveKind::bezier;
-    EXPECT_EQ(speed_jump_readout(bezier, joints), "Speed jumps at anchor 6 (G1), anchor 12 (C0)");
-    EXPECT_EQ(speed_jump_readout(hermite, joints, 1), "Speed jumps at point 2 (G1) and 1 more");
+    EXPECT_EQ(speed_jump_readout(bezier, joints), "Corners (C0) at anchor 12; Only G1 at anchor 6");
+    EXPECT_EQ(speed_jump_readout(hermite, joints, 1), "Corners (C0) at point 4 and 1 more");
     const std::vector<Continuity> smooth{Continuity::C1, Continuity::C2};
     EXPECT_EQ(speed_jump_readout(hermite, smooth), "");
 }
@@ -32,7 +32,7 @@ TEST(JointReadout, FollowsAHandleTypeEdit) {
     EXPECT_EQ(speed_jump_readout(scene.curve, Curve(scene.curve).joint_continuity()), "");
     ASSERT_TRUE(apply_edit(scene, SetHandleTypes{{1, 1}, HandleType::vector}));
     EXPECT_EQ(speed_jump_readout(scene.curve, Curve(scene.curve).joint_continuity()),
-              "Speed jumps at point 1 (C0)");
+              "Corners (C0) at point 1");
 }
 
 } // namespace
