@@ -227,4 +227,45 @@ e2e_xdo mouseup 1
 e2e_wait dragging '==' 0
 quit
 
+# 10. Spacing at the frame rate: the demo stepped to frame 30, frame dots (J) and the onion skin
+# (Shift+O) on, the SPACING panel beside them.
+run "$root/assets/scenes/demo.json"
+e2e_wait playing '==' 0
+e2e_key Home
+for _ in $(seq 1 30); do e2e_send_keys period; done
+e2e_wait shown_frame '==' 30
+e2e_key j
+e2e_wait dots '>' 0
+e2e_key shift+o
+e2e_wait ghosts '>' 0
+save spacing-onion "$board"
+quit
+
+# 11. Handle types: three Hermite clicks (Auto points: a smooth curve), the middle one selected
+# and V pressed: the handle-type menu.
+run "$work/hermite.json"
+e2e_key 4
+for p in "0.30 0.66" "0.46 0.36" "0.64 0.62"; do read -r x y < <(e2e_at $p); e2e_click "$x" "$y"; done
+read -r x y < <(e2e_at 0.46 0.36)
+e2e_click "$x" "$y"
+e2e_wait selected '==' 1
+e2e_key v
+save handle-types "$board"
+quit
+
+# 12. Orientation and a reference image: the demo path with the sprite turning along it over a
+# layout drawing (made here with ImageMagick), played to about the middle.
+mkdir -p "$work/layout"
+convert -size 640x400 xc:'#e8e0cc' -fill none -stroke '#8a7a5a' -strokewidth 3 \
+    -draw "bezier 40,360 160,40 420,380 600,60" -stroke '#b0a080' -strokewidth 1 \
+    -draw "line 0,200 640,200" -draw "line 320,0 320,400" "$work/layout/sketch.png"
+cp "$root/assets/sprites/plane.png" "$work/plane.png"
+scene look "s['object'] = {'shape': 'sprite', 'sprite': 'plane.png'}; s['reference_image'] = {'path': 'layout/sketch.png', 'opacity': 0.45, 'origin': [60, 40], 'width': 720}"
+run "$work/look.json"
+e2e_key space
+e2e_wait t '>=' 0.45
+e2e_key space
+save orientation-reference "$board"
+quit
+
 echo "done: $out"
