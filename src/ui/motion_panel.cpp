@@ -230,8 +230,8 @@ void key_controls(PanelContext& ctx) {
                          ImGuiInputTextFlags_EnterReturnsTrue) &&
         place != place_buf) { // Enter on the text as shown keeps the exact place
         if (const Expected<KeyPlace> typed = parse_key_place(place_buf); !typed)
-            ctx.say(warning_message("Key " + std::to_string(ki) + " not moved: " +
-                                    typed.error().message));
+            ctx.say(warning_message("Key " + std::to_string(ki) +
+                                    " not moved: " + typed.error().message));
         else
             ctx.apply("Move key " + std::to_string(ki), MoveKeyPlace{ki, *typed});
     }

@@ -30,7 +30,7 @@ struct SpacingPanelContext {
     const Motion* motion = nullptr; // built from doc's scene as it is now; null otherwise
     int selected_span = 0;
     double now = 0.0;
-    bool committed = false;     // out: a chart drag ended with a change of the scene
+    bool committed = false;       // out: a chart drag ended with a change of the scene
     SpacingChartGeometry chart{}; // out
 
     void say(StatusMessage m) { status.set(std::move(m), now); }
