@@ -257,7 +257,7 @@ PointRange move_points(CurveSpec& spec, int first, const std::vector<glm::dvec2>
     return merged(moved, recompute_handles_near(spec, moved));
 }
 
-void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent) {
+void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent, TangentSide side) {
     assert(tangents_in_step(spec) && index >= 0 && index < static_cast<int>(spec.points.size()) &&
            "a tangent that exists");
     const auto i = static_cast<std::size_t>(index);
@@ -266,17 +266,28 @@ void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent) {
     // free). Auto and vector are never inferred, so the types are stored here.
     if (type == HandleType::automatic) type = spec.handle_types[i] = HandleType::aligned;
     if (type == HandleType::vector) type = spec.handle_types[i] = HandleType::free;
-    if (type == HandleType::free) make_in_tangents_explicit(spec);
-    if (spec.tangents_in.size() == spec.points.size()) {
-        const double out = glm::length(spec.tangents[i]);
-        const double in = glm::length(spec.tangents_in[i]);
-        if (type == HandleType::mirrored)
-            spec.tangents_in[i] = tangent;
-        else if (type == HandleType::aligned)
-            // Same direction, the old ratio of lengths; equal when there is no ratio to keep.
-            spec.tangents_in[i] = out > 0.0 ? tangent * (in / out) : tangent;
+    // Setting the in side on its own needs in tangents of its own.
+    if (type == HandleType::free || side == TangentSide::in) make_in_tangents_explicit(spec);
+    if (spec.tangents_in.size() != spec.points.size()) { // mirrored, out side: one tangent
+        spec.tangents[i] = tangent;
+        return;
     }
-    spec.tangents[i] = tangent;
+    glm::dvec2& set = side == TangentSide::out ? spec.tangents[i] : spec.tangents_in[i];
+    glm::dvec2& other = side == TangentSide::out ? spec.tangents_in[i] : spec.tangents[i];
+    const double set_length = glm::length(set);
+    const double other_length = glm::length(other);
+    if (type == HandleType::mirrored)
+        other = tangent;
+    else if (type == HandleType::aligned)
+        // Same direction, the old ratio of lengths; equal when there is no ratio to keep.
+        other = set_length > 0.0 ? tangent * (other_length / set_length) : tangent;
+    set = tangent;
+}
+
+bool hermite_in_handle_shown(const CurveSpec& spec, int index) {
+    if (spec.kind != CurveKind::hermite || !tangents_in_step(spec)) return false;
+    const HandleType type = handle_type(spec, index);
+    return type == HandleType::free || type == HandleType::aligned || type == HandleType::vector;
 }
 
 std::vector<glm::dvec2> bezier_pen_tail(int base_count, glm::dvec2 last, glm::dvec2 anchor,

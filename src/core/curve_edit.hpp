@@ -105,13 +105,23 @@ PointsWrite drag_point(const CurveSpec& spec, const DragBase& base, glm::dvec2 t
 // inside the points. O(run).
 PointRange move_points(CurveSpec& spec, int first, const std::vector<glm::dvec2>& positions);
 
-// Sets the Hermite tangent at point `index` as a drag of its arrow does: the out tangent becomes
-// `tangent`, and the in tangent follows the point's handle type: mirrored: the same; aligned (and
-// auto, which becomes aligned, as in Blender): the same direction, keeping its length ratio to the
-// out tangent, so a joint made by an exact insert stays smooth (G1); free (and vector, which
-// becomes free): unchanged (tangents_in is stored). Precondition: tangents_in_step(spec),
-// 0 <= index < points.size().
-void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent);
+// Which of a Hermite point's two tangents: the one leaving it (`tangents`) or arriving (the in
+// tangent, `tangents_in`).
+enum class TangentSide { out, in };
+
+// Sets the Hermite tangent at point `index` as a drag of its arrow (out) or of its in handle does:
+// that side becomes `tangent`, and the other side follows the point's handle type: mirrored: the
+// same; aligned (and auto, which becomes aligned, as in Blender): the same direction, keeping its
+// length ratio to the side set, so a joint made by an exact insert stays smooth (G1); free (and
+// vector, which becomes free): unchanged (tangents_in is stored). Precondition:
+// tangents_in_step(spec), 0 <= index < points.size().
+void set_hermite_tangent(CurveSpec& spec, int index, glm::dvec2 tangent,
+                         TangentSide side = TangentSide::out);
+
+// True when point `index`'s in tangent is its own handle on the canvas: a Hermite point of type
+// free, aligned or vector, whose in tangent may differ from the out one in direction or length.
+// Mirrored and auto points show one arrow: their in tangent is the out tangent.
+bool hermite_in_handle_shown(const CurveSpec& spec, int index);
 
 // The Bezier pen: on a curve of `base_count` points ending in `last` (as they were before the
 // gesture), places the next anchor `anchor` with its out handle `handle` and the in handle

@@ -2,6 +2,8 @@
 
 #include "painter.hpp"
 
+#include <core/curve_edit.hpp>
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -278,10 +280,25 @@ void draw_tangents(Painter& painter, std::vector<glm::vec2>& scratch, const Canv
                                         across * (side * head_half_width * head / head_length)));
         }
     }
+    // In handles of the points whose in tangent is their own: a shaft from P back to
+    // P - T_in * scale (the equivalent Bezier in handle), no head: the tangent arrives at P.
+    std::vector<std::pair<glm::dvec2, int>> in_handles;
+    for (std::size_t i = 0; i < spec.points.size(); ++i) {
+        const int index = static_cast<int>(i);
+        if (!hermite_in_handle_shown(spec, index)) continue;
+        const glm::dvec2 t_in = hermite_in_tangent(spec, index);
+        if (t_in == glm::dvec2(0.0)) continue;
+        const glm::dvec2 p = view.to_pixels(spec.points[i]);
+        const glm::dvec2 q = view.to_pixels(spec.points[i] - t_in * double(style.tangent_scale));
+        if (!on_canvas(p, view, pad) && !on_canvas(q, view, pad)) continue;
+        in_handles.emplace_back(q, index);
+        const double length = glm::distance(p, q);
+        if (length <= handle_radius + 1.0) continue;
+        scratch.push_back(glm::vec2(p));
+        scratch.push_back(glm::vec2(q + (p - q) * (handle_radius / length)));
+    }
     painter.segments(scratch, shaft_width, style.tangent);
-    for (const auto& [q, i] : handles) {
-        const bool selected = i == frame.selected_tangent;
-        const bool hovered = i == frame.hovered_tangent;
+    const auto draw_handle = [&](glm::dvec2 q, bool selected, bool hovered) {
         if (hovered)
             painter.disc({glm::vec2(q),
                           float(handle_radius) + 4.0f,
@@ -295,7 +312,13 @@ void draw_tangents(Painter& painter, std::vector<glm::vec2>& scratch, const Canv
                       0.0f,
                       selected ? style.selected_point : style.tangent,
                       {}});
-    }
+    };
+    for (const auto& [q, i] : handles)
+        draw_handle(q, i == frame.selected_tangent && !frame.selected_tangent_in,
+                    i == frame.hovered_tangent && !frame.hovered_tangent_in);
+    for (const auto& [q, i] : in_handles)
+        draw_handle(q, i == frame.selected_tangent && frame.selected_tangent_in,
+                    i == frame.hovered_tangent && frame.hovered_tangent_in);
 }
 
 void draw_points(Painter& painter, const CanvasFrame& frame, const ViewTransform& view,

@@ -40,6 +40,10 @@ struct CanvasFrame {
     int hovered_point = -1;
     int selected_tangent = -1; // Hermite: index of the point whose tangent handle is selected
     int hovered_tangent = -1;
+    // Which handle of that point: its arrow's tip (false) or its in handle (true), drawn at
+    // P - T_in * tangent_scale where hermite_in_handle_shown (core/curve_edit.hpp).
+    bool selected_tangent_in = false;
+    bool hovered_tangent_in = false;
     // Optional: the spacing display (frame dots; replaces the trace's equal-time ticks) and the
     // onion skin's ghosts (under the ball), both computed by the caller (spacing_overlay.hpp,
     // onion_skin.hpp).

@@ -152,13 +152,19 @@ CanvasHit CanvasTools::hit_test(const Scene& scene, const ViewTransform& view, g
     }
     if (c.kind == CurveKind::hermite && tangents_in_step(c)) {
         for (std::size_t i = 0; i < c.points.size(); ++i) {
-            if (c.tangents[i] == glm::dvec2(0.0)) continue; // its handle is the point itself
-            const glm::dvec2 tip = c.points[i] + c.tangents[i] * m_tangent_scale;
-            const double d = glm::length(view.to_pixels(tip) - mouse);
-            if (d < best) {
-                best = d;
-                hit = {CanvasHit::Kind::tangent_handle, static_cast<int>(i), 0.0, tip};
-            }
+            const auto consider = [&](glm::dvec2 tangent, TangentSide side) {
+                if (tangent == glm::dvec2(0.0)) return; // its handle is the point itself
+                const glm::dvec2 tip = c.points[i] + tangent * m_tangent_scale;
+                const double d = glm::length(view.to_pixels(tip) - mouse);
+                if (d < best) {
+                    best = d;
+                    hit = {CanvasHit::Kind::tangent_handle, static_cast<int>(i), 0.0, tip, side};
+                }
+            };
+            const int index = static_cast<int>(i);
+            consider(c.tangents[i], TangentSide::out);
+            if (hermite_in_handle_shown(c, index))
+                consider(-hermite_in_tangent(c, index), TangentSide::in);
         }
     }
     if (hit.kind != CanvasHit::Kind::none || curve == nullptr) return hit;
@@ -208,6 +214,11 @@ int CanvasTools::hovered_point() const {
 int CanvasTools::active_tangent() const {
     if (const auto* g = std::get_if<gesture::MoveTangent>(&m_gesture)) return g->index;
     return -1;
+}
+
+TangentSide CanvasTools::active_tangent_side() const {
+    if (const auto* g = std::get_if<gesture::MoveTangent>(&m_gesture)) return g->side;
+    return TangentSide::out;
 }
 
 void CanvasTools::on_document_changed(const Document& doc) {
@@ -359,11 +370,12 @@ void CanvasTools::press(Document& doc, const ViewTransform& view, const CanvasIn
     case CanvasHit::Kind::tangent_handle: {
         const std::string i = std::to_string(hit.index);
         m_selected = hit.index;
-        Document::EditScope edit(doc, "Set tangent of point " + i);
-        std::string done = "Set the tangent of point " + i;
+        const char* what = hit.side == TangentSide::out ? "tangent" : "in tangent";
+        Document::EditScope edit(doc, std::string("Set ") + what + " of point " + i);
+        std::string done = std::string("Set the ") + what + " of point " + i;
         if (in.alt) done = break_pair(doc, edit, hit.index) + done;
-        m_gesture = gesture::MoveTangent{hit.index, hit.position - at, done, selected_before,
-                                         std::move(edit)};
+        m_gesture = gesture::MoveTangent{hit.index,       hit.position - at, done,
+                                         selected_before, std::move(edit),   hit.side};
         return;
     }
     case CanvasHit::Kind::point: {
@@ -483,7 +495,10 @@ void CanvasTools::drag(Document& doc, ViewTransform& view, const CanvasInput& in
             return;
         const glm::dvec2 tip = tidy(at + g->grab_offset, m_step);
         const glm::dvec2 p = c.points[static_cast<std::size_t>(g->index)];
-        (void)g->edit.apply(SetTangent{g->index, tidy((tip - p) / m_tangent_scale, m_step)});
+        // The in handle sits at P - T_in * scale: the in tangent points from it to P.
+        const double sign = g->side == TangentSide::out ? 1.0 : -1.0;
+        (void)g->edit.apply(
+            SetTangent{g->index, tidy(sign * (tip - p) / m_tangent_scale, m_step), g->side});
         return;
     }
     if (auto* g = std::get_if<gesture::BezierPen>(&m_gesture)) {

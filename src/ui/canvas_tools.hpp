@@ -15,7 +15,8 @@
 //   V (editor, handle_type_menu) the selected point's handle type: free, aligned, mirrored,
 //                                auto, vector (set_selected_handle_type, one undo step)
 //   Hermite: drag from a point   draw its tangent; drag the arrow's handle to change it again;
-//                                Shift+drag moves the point instead
+//                                Shift+drag moves the point instead; a free, aligned or vector
+//                                point's in handle (P - T_in / 3) sets its in tangent
 //   Bezier: click-drag on empty  place an anchor and pull out its two mirrored handles (C1 joint);
 //                                a plain click places the next control point (a corner anchor when
 //                                it is an anchor's turn)
@@ -73,6 +74,7 @@ struct CanvasHit {
     int index = -1;           // point / tangent handle: the point; curve: the segment
     double u = 0.0;           // curve: local parameter of the closest curve point
     glm::dvec2 position{0.0}; // scene position of what was hit (curve: the closest curve point)
+    TangentSide side = TangentSide::out; // tangent handle: the arrow's tip, or the in handle
 };
 
 // The status bar's standing advice for the next step with this curve, e.g.
@@ -127,6 +129,7 @@ struct MoveTangent {
     std::string done_text;
     int selected_before = -1;
     Document::EditScope edit;
+    TangentSide side = TangentSide::out; // the in handle: P - T_in * tangent_scale
 };
 // Bezier pen: a click places the next control point, a drag turns it into a smooth anchor.
 struct BezierPen {
@@ -149,7 +152,8 @@ using Gesture = std::variant<gesture::Idle, gesture::PressOnPoint, gesture::Move
 class CanvasTools {
 public:
     // `tangent_scale`: a Hermite tangent T is drawn as the arrow P -> P + T * tangent_scale (the
-    // renderer's CanvasStyle::tangent_scale); its handle sits at the arrow's tip.
+    // renderer's CanvasStyle::tangent_scale); its handle sits at the arrow's tip. A point whose in
+    // tangent is its own (hermite_in_handle_shown) has a second handle at P - T_in * tangent_scale.
     explicit CanvasTools(double tangent_scale = 1.0 / 3.0) : m_tangent_scale(tangent_scale) {}
 
     struct Result {
@@ -179,8 +183,9 @@ public:
     int hovered_point() const;
     bool dragging() const { return !std::holds_alternative<gesture::Idle>(m_gesture); }
     const Gesture& gesture() const { return m_gesture; }
-    // The point whose Hermite tangent is being drawn or dragged, -1 otherwise.
+    // The point whose Hermite tangent is being drawn or dragged, -1 otherwise, and which side.
     int active_tangent() const;
+    TangentSide active_tangent_side() const;
     // True once the current Space press has been used to pan (so its release is not play/pause).
     bool space_panned() const { return m_space_panned; }
 

@@ -965,9 +965,11 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     const CanvasHit& hover = m_tools.hovered();
     if (hover.kind == CanvasHit::Kind::tangent_handle) {
         frame.hovered_tangent = hover.index;
+        frame.hovered_tangent_in = hover.side == TangentSide::in;
         frame.hovered_point = -1;
     }
     frame.selected_tangent = m_tools.active_tangent();
+    frame.selected_tangent_in = m_tools.active_tangent_side() == TangentSide::in;
     // The reference image and the object's shape and heading (ui/scene_look.hpp).
     m_look.sync(m_doc.scene(), m_doc.path(), frame.motion, m_model.status(), m_now);
     frame.reference = m_look.reference();

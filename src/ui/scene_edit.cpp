@@ -99,11 +99,12 @@ Expected<SceneChange> apply_edit(Scene& scene, const SceneEdit& edit) {
                 if (Status s = check_index(c, e.index, "point"); !s) return s.error();
                 if (!tangents_in_step(c))
                     return Error{"", "/curve/tangents", "the curve has no tangents to set"};
-                if (Status s = check_value(e.tangent, "/curve/tangents/" + std::to_string(e.index));
-                    !s)
+                const char* field =
+                    e.side == TangentSide::out ? "/curve/tangents/" : "/curve/tangents_in/";
+                if (Status s = check_value(e.tangent, field + std::to_string(e.index)); !s)
                     return s.error();
                 const bool had_in = c.tangents_in.size() == c.points.size();
-                set_hermite_tangent(c, e.index, e.tangent);
+                set_hermite_tangent(c, e.index, e.tangent, e.side);
                 // A free point's first own in tangent stores them all (still the same values).
                 if (!had_in && !c.tangents_in.empty()) return curve_changed();
                 return points_changed(e.index, e.index);

@@ -30,10 +30,12 @@ struct MovePoints {
     int first = 0;
     std::vector<glm::dvec2> positions;
 };
-// Hermite: the tangent at `index` (set_hermite_tangent: a separate in tangent keeps its ratio).
+// Hermite: the out (or in) tangent at `index`; the other side follows the handle type
+// (set_hermite_tangent).
 struct SetTangent {
     int index = 0;
     glm::dvec2 tangent{0.0};
+    TangentSide side = TangentSide::out;
 };
 // Hermite: the point at `index` back to auto: its tangent the finite-difference default (both
 // sides), recomputed from then on when a neighbour moves.

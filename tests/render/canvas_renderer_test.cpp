@@ -264,6 +264,33 @@ TEST_F(CanvasPixels, HermiteTangentHandlesSitAtTheArrowTips) {
     }
 }
 
+TEST_F(CanvasPixels, AFreeHermitePointShowsItsInHandleOnlyThen) {
+    Scene scene = make_scene(CurveKind::hermite);
+    const Motion motion(scene);
+    const ViewTransform view = view_for(scene, motion);
+    CanvasStyle style;
+    style.show_grid = false;
+    const std::size_t i = 1;
+    const glm::dvec2 in_tangent = scene.curve.tangents[i] * glm::dvec2(0.5, -1.5);
+    const auto in_rim = [&](const Scene& s) {
+        const glm::dvec2 p = view.to_pixels(s.curve.points[i]);
+        const glm::dvec2 q =
+            view.to_pixels(s.curve.points[i] - in_tangent * double(style.tangent_scale));
+        return q + glm::normalize(q - p) * (style.point_radius_px - 1.0);
+    };
+    // Mirrored (every point of a file without in tangents): one arrow, no in handle.
+    const Image one = render(scene, &motion, 0.0, view, style);
+    EXPECT_GT(one.nearest_distance(in_rim(scene), to_rgba8(style.tangent), 1), solid);
+    // Free with its own in tangent: a ring at P - T_in * tangent_scale.
+    scene.curve.tangents_in = scene.curve.tangents;
+    scene.curve.tangents_in[i] = in_tangent;
+    scene.curve.handle_types.assign(scene.curve.points.size(), HandleType::mirrored);
+    scene.curve.handle_types[i] = HandleType::free;
+    const Motion free_motion(scene);
+    const Image two = render(scene, &free_motion, 0.0, view, style);
+    EXPECT_LE(two.nearest_distance(in_rim(scene), to_rgba8(style.tangent), 1), solid);
+}
+
 TEST_F(CanvasPixels, GridSpacingFollowsZoomAndLinesLandOnComputedColumns) {
     // 1-2-5 steps: at 2 px per unit the smallest step >= 24 px is 20 units, majors every 100.
     EXPECT_EQ(grid_spacing(2.0, 24.0).minor, 20.0);

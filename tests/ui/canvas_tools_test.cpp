@@ -467,5 +467,45 @@ TEST_F(Tools, AltDragFromAHermitePointSetsOnlyItsOutTangent) {
     EXPECT_LT(Curve(c).joint_continuity_at(0), Continuity::C1);
 }
 
+TEST_F(Tools, TheInHandleOfAFreeHermitePointSetsOnlyItsInTangent) {
+    (void)doc.apply("kind", SetCurveKind{CurveKind::hermite});
+    click({200.0, 300.0});
+    click({400.0, 250.0});
+    click({600.0, 320.0});
+    const CurveSpec& c = doc.scene().curve;
+    EXPECT_FALSE(hermite_in_handle_shown(c, 1)) << "an auto point shows one arrow";
+    (void)doc.apply("free", SetHandleTypes{{1, 1}, HandleType::free});
+    ASSERT_TRUE(hermite_in_handle_shown(c, 1));
+    const glm::dvec2 p1 = c.points[1];
+    const glm::dvec2 out_before = hermite_out_tangent(c, 1);
+    const glm::dvec2 handle = p1 - hermite_in_tangent(c, 1) / 3.0; // the in handle's place
+    const CanvasHit hit = tools.hit_test(doc.scene(), view, px(handle), 1.0, nullptr);
+    ASSERT_EQ(hit.kind, CanvasHit::Kind::tangent_handle);
+    EXPECT_EQ(hit.index, 1);
+    EXPECT_EQ(hit.side, TangentSide::in);
+    const glm::dvec2 to = handle + glm::dvec2(-30.0, 40.0);
+    const glm::dvec2 in_before = hermite_in_tangent(c, 1);
+    drag(px(handle), px(to));
+    EXPECT_EQ(doc.undo_label(), "Set in tangent of point 1");
+    EXPECT_EQ(hermite_out_tangent(c, 1), out_before) << "free: the out tangent stays";
+    expect_near(hermite_in_tangent(c, 1), 3.0 * (p1 - to), 1.5, "the in tangent points at P");
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(hermite_in_tangent(c, 1), in_before) << "one drag, one undo step";
+    ASSERT_TRUE(doc.redo());
+    // Aligned: the out tangent turns with the in one and keeps its length ratio to it.
+    (void)doc.apply("aligned", SetHandleTypes{{1, 1}, HandleType::aligned});
+    const double ratio =
+        glm::length(hermite_out_tangent(c, 1)) / glm::length(hermite_in_tangent(c, 1));
+    const glm::dvec2 handle2 = p1 - hermite_in_tangent(c, 1) / 3.0;
+    drag(px(handle2), px(handle2 + glm::dvec2(20.0, 25.0)));
+    const glm::dvec2 in = hermite_in_tangent(c, 1), out = hermite_out_tangent(c, 1);
+    EXPECT_NEAR(glm::length(out) / glm::length(in), ratio, 1e-12 * ratio);
+    EXPECT_NEAR(in.x * out.y - in.y * out.x, 0.0, 1e-9 * glm::length(in) * glm::length(out));
+    EXPECT_GT(glm::dot(in, out), 0.0) << "the same direction: G1 at the point";
+    ASSERT_TRUE(doc.undo());
+    ASSERT_TRUE(doc.undo());
+    EXPECT_EQ(handle_type(c, 1), HandleType::free);
+}
+
 } // namespace
 } // namespace mp
