@@ -540,7 +540,8 @@ void CanvasTools::release(Document& doc, Result& result) {
         if (!changed_by(g->edit)) return;
         std::string text = g->done_text;
         if (g->index < static_cast<int>(c.tangents.size()))
-            text += ": " + fmt_point(c.tangents[static_cast<std::size_t>(g->index)]);
+            text += ": " + fmt_point(g->side == TangentSide::out ? hermite_out_tangent(c, g->index)
+                                                                 : hermite_in_tangent(c, g->index));
         result.message = info_message(text);
         return;
     }

@@ -65,9 +65,37 @@ assert max(abs(tin[1][k] - inn[k]) for k in range(2)) < 1e-9, ("in comes from P0
 print("vector: out", t[1], "in", tin[1])
 PY
 
-# Undo takes the type back in one step.
+# A vector point's in tangent has its own handle at P1 - T_in / 3: drag it 40 px down and only
+# the in tangent changes (the point becomes free; its out tangent stays).
+read -r hx hy < <(python3 - "$scene" "$(e2e_field map)" <<'PY'
+import json, sys
+c = json.load(open(sys.argv[1]))["curve"]
+ox, oy, k = map(float, sys.argv[2].split(","))
+p, tin = c["points"][1], c["tangents_in"][1]
+x, y = p[0] - tin[0] / 3, p[1] - tin[1] / 3
+print(round(ox + k * x), round(oy - k * y))
+PY
+)
+e2e_drag "$hx" "$hy" "$hx" $((hy + 40))
+e2e_until "the in tangent set" sh -c "grep -q 'status=.*Set the in tangent of point 1' '$E2E_REPORT'"
+e2e_key ctrl+s
+e2e_wait dirty '==' 0
+python3 - "$scene" <<'PY' || e2e_fail "dragging the in handle did not set the in tangent alone"
+import json, sys
+c = json.load(open(sys.argv[1]))["curve"]
+p, t, tin = c["points"], c["tangents"], c["tangents_in"]
+assert c["handle_types"][1] == "free", c["handle_types"]
+out = [p[2][k] - p[1][k] for k in range(2)]
+inn = [p[1][k] - p[0][k] for k in range(2)]
+assert max(abs(t[1][k] - out[k]) for k in range(2)) < 1e-9, ("out unchanged", t[1], out)
+assert max(abs(tin[1][k] - inn[k]) for k in range(2)) > 1.0, ("in moved", tin[1], inn)
+print("in handle: in", tin[1], "out", t[1])
+PY
 e2e_key ctrl+z
 e2e_wait dirty '==' 1
+
+# Undo takes the type back in one step.
+e2e_key ctrl+z
 e2e_key ctrl+s
 e2e_wait dirty '==' 0
 python3 - "$scene" <<'PY' || e2e_fail "undo did not restore the auto type"
@@ -77,4 +105,4 @@ assert c["handle_types"] == ["auto", "auto", "auto"], c["handle_types"]
 PY
 
 e2e_quit_with ctrl+q
-echo "PASS: auto middle tangent, V menu -> vector, one undo step"
+echo "PASS: auto middle tangent, V menu -> vector, in handle dragged alone, one undo step"

@@ -51,7 +51,7 @@ protected:
         in.left_released = true;
         step(in);
     }
-    void drag(glm::dvec2 from, glm::dvec2 to, bool shift = false, bool alt = false) {
+    CanvasTools::Result drag(glm::dvec2 from, glm::dvec2 to, bool shift = false, bool alt = false) {
         CanvasInput in = at(from);
         in.shift = shift;
         in.alt = alt;
@@ -64,7 +64,7 @@ protected:
         }
         in.left_down = false;
         in.left_released = true;
-        step(in);
+        return step(in);
     }
     glm::dvec2 px(glm::dvec2 scene) const { return view.to_pixels(scene); }
     const std::vector<glm::dvec2>& points() const { return doc.scene().curve.points; }
@@ -485,8 +485,10 @@ TEST_F(Tools, TheInHandleOfAFreeHermitePointSetsOnlyItsInTangent) {
     EXPECT_EQ(hit.side, TangentSide::in);
     const glm::dvec2 to = handle + glm::dvec2(-30.0, 40.0);
     const glm::dvec2 in_before = hermite_in_tangent(c, 1);
-    drag(px(handle), px(to));
+    const CanvasTools::Result r = drag(px(handle), px(to));
     EXPECT_EQ(doc.undo_label(), "Set in tangent of point 1");
+    ASSERT_TRUE(r.message);
+    EXPECT_EQ(r.message->text.rfind("Set the in tangent of point 1: (", 0), 0u) << r.message->text;
     EXPECT_EQ(hermite_out_tangent(c, 1), out_before) << "free: the out tangent stays";
     expect_near(hermite_in_tangent(c, 1), 3.0 * (p1 - to), 1.5, "the in tangent points at P");
     ASSERT_TRUE(doc.undo());
