@@ -196,7 +196,10 @@ void key_controls(PanelContext& ctx) {
     const MotionSpec& m = ctx.scene.motion;
     const int ki = ctx.selected_key;
     if (ki < 0 || ki >= static_cast<int>(m.keys.size())) {
-        ImGui::TextDisabled("No key selected: click a key on the timeline; K adds one");
+        // Wrapped: the left panel is narrower than the sentence.
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextWrapped("No key selected: click a key on the timeline; K adds one");
+        ImGui::PopStyleColor();
         return;
     }
     const Key& k = m.keys[static_cast<std::size_t>(ki)];
