@@ -10,7 +10,8 @@ namespace mp {
 
 enum class HandleType {
     free,      // the two sides are independent (a corner when they disagree)
-    aligned,   // the two sides stay collinear and opposite, each keeps its own length (G1)
+    aligned,   // the two sides stay collinear and opposite (G1); Bezier: each keeps its own length,
+               // Hermite: a drag keeps the ratio of the two (set_hermite_tangent)
     mirrored,  // the two sides are mirror images: same direction and length (C1)
     automatic, // computed from the neighbours: smooth (C1), recomputed when a neighbour moves
     vector,    // each side points at its neighbour (a third of the way for Bezier handles)
