@@ -110,6 +110,11 @@ constexpr std::size_t near_limit = mp::max_scene_file_bytes - 4096;
 // 100 000 points (the most a scene may have), each on a line padded to ~670 bytes: a valid
 // scene of ~64 MiB that every pass reads to its end and whose tree is built.
 TEST(SceneReaderMemory, AValidSceneNearTheLimitIsReadInBoundedMemory) {
+#if defined(__SANITIZE_ADDRESS__)
+    // AddressSanitizer keeps freed blocks in quarantine and pads each with red zones, so the
+    // peak says nothing about the reader; the Release run measures it.
+    GTEST_SKIP() << "memory bounds are measured without AddressSanitizer";
+#endif
     TempDir dir;
     const fs::path file = dir.path() / "padded.json";
     {
