@@ -3,6 +3,7 @@
 // heading_at evaluation (a motion sample, an atan2 and the corner windows) at random t.
 //   build/release/bench/heading_bench --benchmark_min_time=1
 #include "core/heading.hpp"
+#include "random_walk_scene.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -13,18 +14,7 @@
 namespace {
 
 mp::Scene walk(mp::CurveKind kind, int points) {
-    // A random walk like a path clicked by hand (tests/core/curve_fixtures.hpp), fixed seed.
-    std::mt19937_64 rng(11);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    mp::Scene scene;
-    scene.curve.kind = kind;
-    glm::dvec2 p{200.0, 300.0};
-    double heading = 0.3;
-    for (int i = 0; i < points; ++i) {
-        scene.curve.points.push_back(p);
-        heading += 2.0 * (unit(rng) - 0.5);
-        p += (30.0 + 90.0 * unit(rng)) * glm::dvec2(std::cos(heading), std::sin(heading));
-    }
+    mp::Scene scene = mp::bench::random_walk_scene(kind, points, 11);
     scene.motion.set_duration(40.0);
     return scene;
 }

@@ -5,42 +5,25 @@
 // segments rebuilt; the arc length's block prefix sums add n / 64 additions, the plot series
 // 240 lookups of O(log n)).
 //   build/release/bench/model_bench --benchmark_min_time=0.5
+#include "random_walk_scene.hpp"
 #include "ui/editor_model.hpp"
 
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-#include <random>
 
 namespace {
 
-// A long hand-drawn-like path (seeded): a random walk of Catmull-Rom points.
+// The long hand-drawn-like path of these benchmarks (render_bench draws the same 1 000 points).
 mp::Scene long_scene(int points, mp::CurveKind kind) {
-    std::mt19937_64 rng(7);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    mp::Scene scene;
-    scene.curve.kind = kind;
-    glm::dvec2 p{200.0, 300.0};
-    double heading = 0.3;
-    for (int i = 0; i < points; ++i) {
-        scene.curve.points.push_back(p);
-        scene.curve.tangents.push_back(80.0 * glm::dvec2(std::cos(heading), std::sin(heading)));
-        heading += 2.0 * (unit(rng) - 0.5);
-        p += (30.0 + 90.0 * unit(rng)) * glm::dvec2(std::cos(heading), std::sin(heading));
-    }
-    if (kind != mp::CurveKind::hermite) scene.curve.tangents.clear();
-    return scene;
+    return mp::bench::random_walk_scene(kind, points, 7);
 }
 
-void drag_frame(benchmark::State& state, mp::CurveKind kind) {
-    const int points = static_cast<int>(state.range(0));
-    mp::EditorModel model;
-    model.document().reset(long_scene(points, kind), {});
-    model.rebuild();
-    model.playback().play(0.0);
-    const int index = points / 2;
+// Frames of a drag of control point `index` of the model's scene: one MovePoints edit per frame
+// through the gesture's EditScope (its snapshot at the press is not part of the per-frame cost),
+// the rebuild and the playback sample; the point circles 60 units beside where it was.
+void drag_point_frames(benchmark::State& state, mp::EditorModel& model, int index) {
     const glm::dvec2 start = model.scene().curve.points[static_cast<std::size_t>(index)];
-    // The gesture's scope: one snapshot at the press (not part of the per-frame cost).
     mp::Document::EditScope drag(model.document(), "Move point");
     double now = 0.0;
     int frame = 0;
@@ -53,9 +36,19 @@ void drag_frame(benchmark::State& state, mp::CurveKind kind) {
         model.rebuild();
         model.advance(now);
         benchmark::DoNotOptimize(applied);
+        benchmark::DoNotOptimize(model.derived().plot().max_deviation);
         benchmark::DoNotOptimize(model.sample().position);
     }
     drag.cancel();
+}
+
+void drag_frame(benchmark::State& state, mp::CurveKind kind) {
+    const int points = static_cast<int>(state.range(0));
+    mp::EditorModel model;
+    model.document().reset(long_scene(points, kind), {});
+    model.rebuild();
+    model.playback().play(0.0);
+    drag_point_frames(state, model, points / 2);
     state.counters["points"] = points;
 }
 
@@ -139,24 +132,7 @@ void BM_FrameBudget_ModelDrag(benchmark::State& state) {
         return;
     }
     model.playback().play(0.0);
-    const int index = 500;
-    const glm::dvec2 start = model.scene().curve.points[static_cast<std::size_t>(index)];
-    mp::Document::EditScope drag(model.document(), "Move point");
-    double now = 0.0;
-    int frame = 0;
-    for (auto _ : state) {
-        ++frame;
-        now += 1.0 / 60.0;
-        const double a = 0.05 * frame;
-        const glm::dvec2 at = start + 60.0 * glm::dvec2(std::cos(a) - 1.0, std::sin(a));
-        const mp::Status applied = drag.apply(mp::MovePoints{index, {at}});
-        model.rebuild();
-        model.advance(now);
-        benchmark::DoNotOptimize(applied);
-        benchmark::DoNotOptimize(model.derived().plot().max_deviation);
-        benchmark::DoNotOptimize(model.sample().position);
-    }
-    drag.cancel();
+    drag_point_frames(state, model, 500);
 }
 
 } // namespace
