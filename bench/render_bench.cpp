@@ -5,7 +5,8 @@
 //   cmake --build build/<dir> -j2 --target render_bench
 //   build/<dir>/bench/render_bench --benchmark_counters_tabular=true
 //
-// Reports, never asserts. Fixed scene, no randomness; one warm-up frame before timing.
+// Reports, never asserts. Fixed scenes (the random walk is seeded); one warm-up frame before
+// timing.
 #include <cli/cli.hpp>
 #include <cli/png_writer.hpp>
 #include <render/canvas_renderer.hpp>
@@ -14,11 +15,11 @@
 #include <core/motion.hpp>
 #include <io/scene_file.hpp>
 
+#include "random_walk_scene.hpp"
+
 #include <benchmark/benchmark.h>
 #include <glad/gl.h>
 
-#include <cmath>
-#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -108,32 +109,22 @@ void BM_DrawAndReadBack(benchmark::State& state) {
         benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The editor's case (issue 3): one canvas draw with N control points (a deterministic zigzag of
-// Catmull-Rom points filling the view) during playback, glFinish included so llvmpipe's work is
-// counted in the wall time (the CPU column is the process CPU time Google Benchmark measures).
-void BM_DrawCanvasPoints(benchmark::State& state) {
+// Canvas draws (1280x800) of `scene` fitted to the view during playback, its middle point
+// selected, glFinish included so llvmpipe's work is counted in the wall time; one warm-up draw.
+void draw_canvas_frames(benchmark::State& state, const mp::Scene& scene) {
     auto ctx = mp::OffscreenContext::create(1280, 800);
     if (!ctx) {
         state.SkipWithError(ctx.error().message.c_str());
         return;
     }
     auto renderer = mp::CanvasRenderer::create();
-    mp::Scene scene;
-    scene.curve.kind = mp::CurveKind::catmull_rom;
-    const int n = static_cast<int>(state.range(0));
-    const int columns = 100;
-    for (int i = 0; i < n; ++i) {
-        const int row = i / columns, col = i % columns;
-        const double x = (row % 2 == 0 ? col : columns - 1 - col) * 10.0;
-        scene.curve.points.push_back({x + 3.0 * (i % 3), row * 14.0 + 5.0 * (i % 2)});
-    }
     const mp::Motion motion(scene);
     const mp::SceneBounds b = mp::scene_bounds(scene, motion.curve());
     const mp::ViewTransform view = mp::ViewTransform::fit(b.lo, b.hi, {1280, 800});
     mp::CanvasFrame frame;
     frame.scene = &scene;
     frame.motion = &motion;
-    frame.selected_point = n / 2;
+    frame.selected_point = static_cast<int>(scene.curve.points.size()) / 2;
     renderer->draw(frame, view, {});
     glFinish();
     int i = 0;
@@ -144,6 +135,22 @@ void BM_DrawCanvasPoints(benchmark::State& state) {
     }
 }
 
+// The editor's case (issue 3): one canvas draw with N control points (a deterministic zigzag of
+// Catmull-Rom points filling the view) during playback (the CPU column is the process CPU time
+// Google Benchmark measures).
+void BM_DrawCanvasPoints(benchmark::State& state) {
+    mp::Scene scene;
+    scene.curve.kind = mp::CurveKind::catmull_rom;
+    const int n = static_cast<int>(state.range(0));
+    const int columns = 100;
+    for (int i = 0; i < n; ++i) {
+        const int row = i / columns, col = i % columns;
+        const double x = (row % 2 == 0 ? col : columns - 1 - col) * 10.0;
+        scene.curve.points.push_back({x + 3.0 * (i % 3), row * 14.0 + 5.0 * (i % 2)});
+    }
+    draw_canvas_frames(state, scene);
+}
+
 // Issue 10's frame budget, the canvas's share: one editor canvas draw (1280x800) of a 1 000-point
 // Catmull-Rom random walk (the path of model_bench's BM_FrameBudget_ModelDrag) with the ball and
 // the trace during a drag (a point selected), glFinish included. The CPU column of the plain run
@@ -151,42 +158,7 @@ void BM_DrawCanvasPoints(benchmark::State& state) {
 // The ProcessCPU run adds llvmpipe's rasterizer threads (the software GPU), reported apart.
 //   build/release/bench/render_bench --benchmark_filter=FrameBudget --benchmark_min_time=0.5
 void BM_FrameBudget_Canvas(benchmark::State& state) {
-    auto ctx = mp::OffscreenContext::create(1280, 800);
-    if (!ctx) {
-        state.SkipWithError(ctx.error().message.c_str());
-        return;
-    }
-    auto renderer = mp::CanvasRenderer::create();
-    mp::Scene scene;
-    scene.curve.kind = mp::CurveKind::catmull_rom;
-    // The same seeded walk as model_bench's long_scene (a hand-drawn-like path).
-    std::uint64_t seed = 7;
-    auto unit = [&seed] {
-        seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-        return static_cast<double>(seed >> 11) * 0x1p-53;
-    };
-    glm::dvec2 p{200.0, 300.0};
-    double heading = 0.3;
-    for (int i = 0; i < 1000; ++i) {
-        scene.curve.points.push_back(p);
-        heading += 2.0 * (unit() - 0.5);
-        p += (30.0 + 90.0 * unit()) * glm::dvec2(std::cos(heading), std::sin(heading));
-    }
-    const mp::Motion motion(scene);
-    const mp::SceneBounds b = mp::scene_bounds(scene, motion.curve());
-    const mp::ViewTransform view = mp::ViewTransform::fit(b.lo, b.hi, {1280, 800});
-    mp::CanvasFrame frame;
-    frame.scene = &scene;
-    frame.motion = &motion;
-    frame.selected_point = 500;
-    renderer->draw(frame, view, {});
-    glFinish();
-    int i = 0;
-    for (auto _ : state) {
-        frame.t = (i++ % 100) / 99.0;
-        renderer->draw(frame, view, {});
-        glFinish();
-    }
+    draw_canvas_frames(state, mp::bench::random_walk_scene(mp::CurveKind::catmull_rom, 1000, 7));
 }
 
 // PNG encoding of one 800x600 frame on one thread: the encoders' share of a frame.
