@@ -5,6 +5,8 @@
 // scene alone.
 #include "io/scene_file.hpp"
 
+#include "../temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,23 +47,7 @@ mp::Scene large_scene(unsigned seed) {
     return scene;
 }
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "motionpath-save-XXXXXX").string();
-        if (::mkdtemp(pattern.data())) m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        if (!m_path.empty()) fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return m_path; }
-
-private:
-    fs::path m_path;
-};
+using mp::test::TempDir;
 
 std::vector<std::string> other_files(const fs::path& dir, const fs::path& keep) {
     std::vector<std::string> out;

@@ -5,6 +5,8 @@
 #include "core/scene_json.hpp"
 #include "io/scene_file.hpp"
 
+#include "../temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -70,23 +72,7 @@ ChildRead read_in_child(const fs::path& path) {
     return r;
 }
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "motionpath-mem-XXXXXX").string();
-        if (::mkdtemp(pattern.data())) m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        if (!m_path.empty()) fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return m_path; }
-
-private:
-    fs::path m_path;
-};
+using mp::test::TempDir;
 
 // Written piece by piece, so this process never holds the text either.
 void write_padded(const fs::path& path, const std::string& head, std::size_t pad_bytes, char pad,

@@ -4,6 +4,8 @@
 #include "io/file_io.hpp"
 #include "io/scene_file.hpp"
 
+#include "../temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,23 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-class TempDir {
-public:
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "motionpath-io-XXXXXX").string();
-        if (::mkdtemp(pattern.data())) m_path = pattern;
-    }
-    ~TempDir() {
-        std::error_code ec;
-        if (!m_path.empty()) fs::remove_all(m_path, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return m_path; }
-
-private:
-    fs::path m_path;
-};
+using mp::test::TempDir;
 
 std::string contents(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
