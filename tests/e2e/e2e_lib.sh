@@ -240,6 +240,28 @@ e2e_count() {
         -fill white -opaque "$6" -colorspace gray -format '%[fx:round(mean*w*h)]' info:
 }
 
+# e2e_graph_handles PNG HEIGHT_PERCENT: the timing handles on the graphs as "x y" window-pixel
+# lines, left to right: blobs (>= 20 px) of the handle colour (#5ae6aa, velocity_plot.hpp) in the
+# right-hand panel (the graphs, from 55% of the width), top HEIGHT_PERCENT of the window.
+e2e_graph_handles() {
+    local x0=$((E2E_W * 55 / 100)) w=$((E2E_W * 45 / 100)) h=$((E2E_H * $2 / 100))
+    convert "$1" -crop "${w}x${h}+${x0}+0" +repage -alpha off -fuzz 4% \
+        -fill black +opaque '#5ae6aa' -fill white -opaque '#5ae6aa' \
+        -define connected-components:verbose=true -define connected-components:area-threshold=20 \
+        -connected-components 8 null: 2>/dev/null | python3 -c '
+import sys
+x0 = int(sys.argv[1])
+blobs = []
+for line in sys.stdin.read().splitlines()[1:]:
+    f = line.split()
+    if len(f) >= 5 and f[-1] == "srgb(255,255,255)":
+        x, y = map(float, f[2].split(","))
+        blobs.append((round(x) + x0, round(y)))
+for x, y in sorted(blobs):
+    print(x, y)
+' "$x0"
+}
+
 e2e_file_written() { [ -s "$1" ]; }
 
 # e2e_wait_file PATH: the file exists and is not empty.

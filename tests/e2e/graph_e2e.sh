@@ -28,29 +28,9 @@ e2e_start "$bin" "$scene" --window-size 1280x800
 if e2e_check playing '==' 1; then e2e_key space; fi
 e2e_wait playing '==' 0
 
-# handles PNG: the graph handles as "x y" lines, left to right: blobs of the handle colour in the
-# right-hand panel (the graphs), upper half (the velocity graph).
-handles() {
-    local x0=$((E2E_W * 55 / 100)) w=$((E2E_W * 45 / 100)) h=$((E2E_H * 55 / 100))
-    convert "$1" -crop "${w}x${h}+${x0}+0" +repage -alpha off -fuzz 4% \
-        -fill black +opaque '#5ae6aa' -fill white -opaque '#5ae6aa' \
-        -define connected-components:verbose=true -define connected-components:area-threshold=20 \
-        -connected-components 8 null: 2>/dev/null | python3 -c '
-import sys
-x0 = int(sys.argv[1])
-blobs = []
-for line in sys.stdin.read().splitlines()[1:]:
-    f = line.split()
-    if len(f) >= 5 and f[-1] == "srgb(255,255,255)":
-        x, y = map(float, f[2].split(","))
-        blobs.append((round(x) + x0, round(y)))
-for x, y in sorted(blobs):
-    print(x, y)
-' "$x0"
-}
-
 e2e_shot "$E2E_TMP/before.png"
-mapfile -t found < <(handles "$E2E_TMP/before.png")
+# The handles in the upper 55% of the window: the velocity graph.
+mapfile -t found < <(e2e_graph_handles "$E2E_TMP/before.png" 55)
 [ "${#found[@]}" -eq 3 ] || e2e_fail "expected 3 trapezoid handles (t1, v, t2), found ${#found[@]}: ${found[*]}"
 read -r ax ay < <(echo "${found[0]}")
 read -r bx by < <(echo "${found[2]}")
@@ -84,7 +64,7 @@ e2e_wait revision '==' "$rev0"
 
 # Past t2: the corner stops there and the status bar says why.
 e2e_shot "$E2E_TMP/undone.png"
-mapfile -t again < <(handles "$E2E_TMP/undone.png")
+mapfile -t again < <(e2e_graph_handles "$E2E_TMP/undone.png" 55)
 [ "${#again[@]}" -eq 3 ] || e2e_fail "after undo: expected 3 handles, found ${#again[@]}"
 read -r ux uy < <(echo "${again[0]}")
 [ "$ux" = "$ax" ] || e2e_fail "after undo the t1 corner is at x $ux, not back at $ax"

@@ -201,21 +201,7 @@ scene graphs "s['version'] = 2; m = s['motion']; [m.pop(k, None) for k in ('prof
 run "$work/graphs.json"
 e2e_click $((E2E_W * 944 / 1280)) $((E2E_H * 44 / 800)) # the Acceleration check box
 e2e_shot "$work/raw.png"
-mapfile -t handles < <(convert "$work/raw.png" -crop "$((E2E_W * 45 / 100))x$((E2E_H * 45 / 100))+$((E2E_W * 55 / 100))+0" +repage \
-    -alpha off -fuzz 4% -fill black +opaque '#5ae6aa' -fill white -opaque '#5ae6aa' \
-    -define connected-components:verbose=true -define connected-components:area-threshold=20 \
-    -connected-components 8 null: 2>/dev/null | python3 -c '
-import sys
-x0 = int(sys.argv[1])
-blobs = []
-for line in sys.stdin.read().splitlines()[1:]:
-    f = line.split()
-    if len(f) >= 5 and f[-1] == "srgb(255,255,255)":
-        x, y = map(float, f[2].split(","))
-        blobs.append((round(x) + x0, round(y)))
-for x, y in sorted(blobs):
-    print(x, y)
-' "$((E2E_W * 55 / 100))")
+mapfile -t handles < <(e2e_graph_handles "$work/raw.png" 45)
 [ "${#handles[@]}" -ge 5 ] || { echo "graph handles not found: ${handles[*]}" >&2; exit 1; }
 read -r hx hy < <(echo "${handles[2]}")
 e2e_move "$hx" "$hy"
