@@ -3,6 +3,8 @@
 #include "io/file_io.hpp"
 #include "io/file_lock.hpp"
 
+#include "../temp_dir.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,17 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const char* name) {
-    const fs::path d = fs::temp_directory_path() /
-                       ("motionpath-lock-" + std::string(name) + "-" + std::to_string(::getpid()));
-    fs::remove_all(d);
-    fs::create_directories(d);
-    return d;
-}
+using mp::test::TempDir;
 
 TEST(FileLock, SecondHolderIsRefusedUntilTheFirstLetsGo) {
-    const fs::path dir = fresh_dir("two");
-    const fs::path p = dir / "copy.lock";
+    const TempDir dir;
+    ASSERT_FALSE(dir.path().empty());
+    const fs::path p = dir.path() / "copy.lock";
     mp::Expected<mp::FileLock> acquired = mp::FileLock::acquire(p);
     ASSERT_TRUE(acquired) << acquired.error().describe();
     mp::FileLock first = std::move(acquired).value();
@@ -37,12 +34,12 @@ TEST(FileLock, SecondHolderIsRefusedUntilTheFirstLetsGo) {
     EXPECT_FALSE(fs::exists(p));
     EXPECT_FALSE(mp::FileLock::held_by_other(p));
     EXPECT_TRUE(mp::FileLock::acquire(p));
-    fs::remove_all(dir);
 }
 
 TEST(FileLock, KilledOwnerReleasesTheLock) {
-    const fs::path dir = fresh_dir("kill");
-    const fs::path p = dir / "copy.lock";
+    const TempDir dir;
+    ASSERT_FALSE(dir.path().empty());
+    const fs::path p = dir.path() / "copy.lock";
     int ready[2];
     ASSERT_EQ(::pipe(ready), 0);
     const pid_t child = ::fork();
@@ -68,7 +65,6 @@ TEST(FileLock, KilledOwnerReleasesTheLock) {
     EXPECT_TRUE(mp::FileLock::acquire(p));
     ::close(ready[0]);
     ::close(ready[1]);
-    fs::remove_all(dir);
 }
 
 TEST(AbsolutePath, DeletedWorkingDirectoryIsAnErrorNotAnException) {
@@ -76,9 +72,9 @@ TEST(AbsolutePath, DeletedWorkingDirectoryIsAnErrorNotAnException) {
     const pid_t child = ::fork();
     ASSERT_GE(child, 0);
     if (child == 0) {
-        const fs::path dir = fresh_dir("cwd");
-        if (::chdir(dir.c_str()) != 0) ::_exit(10);
-        if (::rmdir(dir.c_str()) != 0) ::_exit(11);
+        const TempDir dir; // removed here (rmdir), as _exit runs no destructor
+        if (::chdir(dir.path().c_str()) != 0) ::_exit(10);
+        if (::rmdir(dir.path().c_str()) != 0) ::_exit(11);
         try {
             const mp::Expected<fs::path> p = mp::absolute_path("scene.json");
             if (p) ::_exit(12);
