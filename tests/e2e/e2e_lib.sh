@@ -267,8 +267,6 @@ e2e_file_written() { [ -s "$1" ]; }
 # e2e_wait_file PATH: the file exists and is not empty.
 e2e_wait_file() { e2e_until "$1 written" e2e_file_written "$1"; }
 
-e2e_exited() { ! kill -0 "$E2E_PID" 2>/dev/null; }
-
 # e2e_quit_with KEYS...: sends keys that end the editor (Ctrl+Q on a saved scene) and waits for
 # its clean exit (it may quit before the keys' releases arrive, so those are not awaited).
 e2e_quit_with() {
