@@ -65,6 +65,18 @@ std::vector<NamedScene> keyed_export_scenes() {
     return out;
 }
 
+namespace {
+
+// A frame that falls on a key time and where the ball must be then, computed from the key's
+// place alone (a point key: that control point; a fraction: the arc-length lookup), not from
+// the timing.
+struct KeyFrame {
+    long frame;
+    glm::dvec2 pixel;
+};
+
+// The key frames of `scene` in the export framing at the scene's fps: the keys whose time is a
+// whole frame.
 std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height) {
     const Motion motion(scene);
     const double fps = scene.motion.fps;
@@ -82,6 +94,8 @@ std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height) {
     }
     return out;
 }
+
+} // namespace
 
 double check_key_frames(const std::string& what, const Scene& scene,
                         const exporting::Positions& played, double tolerance_px) {

@@ -28,19 +28,10 @@ std::vector<NamedScene> export_test_scenes();
 // keys), read through the scene reader; each is exported at its own fps.
 std::vector<NamedScene> keyed_export_scenes();
 
-// A frame that falls on a key time and where the ball must be then, computed from the key's
-// place alone (a point key: that control point; a fraction: the arc-length lookup), not from
-// the timing.
-struct KeyFrame {
-    long frame;
-    glm::dvec2 pixel;
-};
-// The key frames of `scene` in the export framing (800x600 at the scene's fps): the keys whose
-// time is a whole frame.
-std::vector<KeyFrame> key_frames_of(const Scene& scene, int width, int height);
-// Checks the positions a consumer played against the key frames (within tolerance_px) and that
-// every hold (a span between two keys at the same place) stays within 0.05 px. Returns the
-// worst key-frame error.
+// Checks the positions a consumer played against the key frames (the frames that fall on a key
+// time, in the export framing: 800x600 at the scene's fps; the ball's place there comes from the
+// key's place alone, not from the timing) within tolerance_px, and that every hold (a span
+// between two keys at the same place) stays within 0.05 px. Returns the worst key-frame error.
 double check_key_frames(const std::string& what, const Scene& scene,
                         const exporting::Positions& played, double tolerance_px);
 
