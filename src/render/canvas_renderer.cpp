@@ -145,11 +145,6 @@ glm::vec4 with_alpha(glm::vec4 c, float a) {
     return {c.r, c.g, c.b, c.a * a};
 }
 
-bool on_canvas(glm::dvec2 p, const ViewTransform& view, double pad) {
-    return p.x >= -pad && p.y >= -pad && p.x <= view.canvas_size.x + pad &&
-           p.y <= view.canvas_size.y + pad;
-}
-
 } // namespace
 
 // ---- CanvasRenderer -----------------------------------------------------------------------------
@@ -262,8 +257,8 @@ void draw_tangents(Painter& painter, std::vector<glm::vec2>& scratch, const Canv
         const glm::dvec2 p = view.to_pixels(spec.points[i]);
         const glm::dvec2 q =
             view.to_pixels(spec.points[i] + spec.tangents[i] * double(style.tangent_scale));
-        if (!on_canvas(p, view, pad) && !on_canvas(q, view, pad) &&
-            !on_canvas(0.5 * (p + q), view, pad))
+        if (!view.on_canvas(p, pad) && !view.on_canvas(q, pad) &&
+            !view.on_canvas(0.5 * (p + q), pad))
             continue;
         handles.emplace_back(q, static_cast<int>(i));
         const double length = glm::distance(p, q);
@@ -290,7 +285,7 @@ void draw_tangents(Painter& painter, std::vector<glm::vec2>& scratch, const Canv
         if (t_in == glm::dvec2(0.0)) continue;
         const glm::dvec2 p = view.to_pixels(spec.points[i]);
         const glm::dvec2 q = view.to_pixels(spec.points[i] - t_in * double(style.tangent_scale));
-        if (!on_canvas(p, view, pad) && !on_canvas(q, view, pad)) continue;
+        if (!view.on_canvas(p, pad) && !view.on_canvas(q, pad)) continue;
         in_handles.emplace_back(q, index);
         const double length = glm::distance(p, q);
         if (length <= handle_radius + 1.0) continue;
@@ -329,7 +324,7 @@ void draw_points(Painter& painter, const CanvasFrame& frame, const ViewTransform
     for (std::size_t k = 0; k < spec.points.size(); ++k) {
         const int i = static_cast<int>(k);
         const glm::dvec2 p = view.to_pixels(spec.points[k]);
-        if (!on_canvas(p, view, r + 6.0)) continue;
+        if (!view.on_canvas(p, r + 6.0)) continue;
         const glm::vec2 c(p);
         const bool selected = i == frame.selected_point;
         if (i == frame.hovered_point)
@@ -418,7 +413,7 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
             const double tk = static_cast<double>(k) / style.trace_tick_count;
             if (tk > frame.t) break;
             const glm::dvec2 p = view.to_pixels(frame.motion->at(tk).position);
-            if (on_canvas(p, view, 4.0))
+            if (view.on_canvas(p, 4.0))
                 painter.disc(
                     {glm::vec2(p), style.trace_tick_radius_px, 0.0f, 0.0f, style.trace_tick, {}});
         }
@@ -435,7 +430,7 @@ void CanvasRenderer::draw(const CanvasFrame& frame, const ViewTransform& view,
     const bool sprite = shape == ObjectShape::sprite && !frame.object->sprite.empty();
     const glm::dvec2 ball_px = ball ? view.to_pixels(ball->position) : glm::dvec2(0.0);
     if (ball && frame.show_ball && shape == ObjectShape::ball) {
-        if (on_canvas(ball_px, view, style.ball_radius_px + 2.0))
+        if (view.on_canvas(ball_px, style.ball_radius_px + 2.0))
             painter.disc({glm::vec2(ball_px), style.ball_radius_px, 0.0f, 1.5f, style.ball,
                           with_alpha(style.background, 0.9f)});
     } else if (ball && frame.show_ball && !sprite) { // an arrow, or a sprite that did not load

@@ -30,9 +30,7 @@ void draw_onion_skin(Painter& painter, const OnionSkin& skin, const ViewTransfor
         for (const OnionGhost& g : skin.ghosts) {
             if (std::abs(g.distance) != d) continue;
             const glm::dvec2 p = view.to_pixels(g.position);
-            if (p.x < -pad || p.y < -pad || p.x > view.canvas_size.x + pad ||
-                p.y > view.canvas_size.y + pad)
-                continue;
+            if (!view.on_canvas(p, pad)) continue;
             glm::vec4 c = g.distance < 0 ? skin.before : skin.after;
             c.a *= ghost_alpha(skin, g.distance);
             painter.disc({glm::vec2(p), skin.radius_px, 0.0f, 0.0f, c, {}});

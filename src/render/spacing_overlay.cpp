@@ -35,21 +35,17 @@ glm::vec4 tick_colour(const SpacingOverlay& overlay, const SpacingTick& tick) {
 void draw_spacing_overlay(Painter& painter, const SpacingOverlay& overlay,
                           const ViewTransform& view) {
     const double pad = overlay.key_ring_radius_px + 40.0; // a label may stick out of the canvas
-    auto visible = [&](glm::dvec2 p) {
-        return p.x >= -pad && p.y >= -pad && p.x <= view.canvas_size.x + pad &&
-               p.y <= view.canvas_size.y + pad;
-    };
     // Rings first, so a key frame's dot sits inside its ring.
     for (const SpacingTick& t : overlay.ticks) {
         if (!t.key) continue;
         const glm::dvec2 p = view.to_pixels(t.position);
-        if (visible(p))
+        if (view.on_canvas(p, pad))
             painter.disc(
                 {glm::vec2(p), overlay.key_ring_radius_px, 2.0f, 0.0f, overlay.key_ring, {}});
     }
     for (const SpacingTick& t : overlay.ticks) {
         const glm::dvec2 p = view.to_pixels(t.position);
-        if (!visible(p)) continue;
+        if (!view.on_canvas(p, pad)) continue;
         painter.disc(
             {glm::vec2(p), overlay.dot_radius_px, 0.0f, 0.0f, tick_colour(overlay, t), {}});
     }
@@ -59,7 +55,7 @@ void draw_spacing_overlay(Painter& painter, const SpacingOverlay& overlay,
     for (const SpacingTick& t : overlay.ticks) {
         if (!t.label) continue;
         const glm::dvec2 p = view.to_pixels(t.position);
-        if (!visible(p)) continue;
+        if (!view.on_canvas(p, pad)) continue;
         draw_text(painter, glm::vec2(p) + glm::vec2(off, -off - float(glyph_height * scale)),
                   std::to_string(t.frame), scale, overlay.label_colour);
     }

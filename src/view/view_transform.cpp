@@ -27,6 +27,11 @@ glm::dvec2 ViewTransform::to_scene(glm::dvec2 pixels) const {
     return center + (pixels - canvas_size * 0.5) * flip_y / pixels_per_unit;
 }
 
+bool ViewTransform::on_canvas(glm::dvec2 pixels, double pad) const {
+    return pixels.x >= -pad && pixels.y >= -pad && pixels.x <= canvas_size.x + pad &&
+           pixels.y <= canvas_size.y + pad;
+}
+
 ViewTransform ViewTransform::zoomed_at(glm::dvec2 pixels, double factor) const {
     const glm::dvec2 anchor = to_scene(pixels);
     ViewTransform v = *this;

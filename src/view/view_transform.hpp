@@ -19,6 +19,9 @@ struct ViewTransform {
 
     glm::dvec2 to_pixels(glm::dvec2 scene) const;
     glm::dvec2 to_scene(glm::dvec2 pixels) const;
+    // True when the canvas pixel lies on the canvas grown by `pad` pixels on every side: the
+    // renderer's test for whether something drawn around it (radius, label) can be seen.
+    bool on_canvas(glm::dvec2 pixels, double pad) const;
 
     // Zooms by `factor` keeping the scene point under `pixels` fixed (zoom at the cursor).
     ViewTransform zoomed_at(glm::dvec2 pixels, double factor) const;
