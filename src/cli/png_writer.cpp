@@ -6,16 +6,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cassert>
-#include <cerrno>
-#include <cstdio>
 #include <cstring>
 #include <string>
-#include <system_error>
-
-#include <fcntl.h>
-#include <unistd.h>
 
 namespace mp::cli {
 
@@ -203,17 +196,12 @@ std::vector<std::uint8_t> encode_png(RgbaView image) {
     return png;
 }
 
-Status write_bytes_atomically(const std::filesystem::path& path,
-                              std::span<const std::uint8_t> bytes) {
-    // The one atomic writer (src/io): special files, links and owners are left alone there.
-    return write_file_atomically(
-        path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
-}
-
 Status write_png_atomically(const std::filesystem::path& path, RgbaView image) {
     const std::vector<std::uint8_t> png = encode_png(image);
     if (png.empty()) return Error{path.string(), "", "PNG encoding failed (out of memory)"};
-    return write_bytes_atomically(path, png);
+    // The one atomic writer (src/io): special files, links and owners are left alone there.
+    return write_file_atomically(
+        path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 } // namespace mp::cli

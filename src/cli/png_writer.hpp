@@ -29,8 +29,4 @@ std::vector<std::uint8_t> encode_png(RgbaView image);
 // system's reason. No fsync: frames are cheap to redo and many, durability is not worth the cost.
 Status write_png_atomically(const std::filesystem::path& path, RgbaView image);
 
-// Writes `bytes` atomically as above (the frame writer encodes on its own threads).
-Status write_bytes_atomically(const std::filesystem::path& path,
-                              std::span<const std::uint8_t> bytes);
-
 } // namespace mp::cli
