@@ -1,5 +1,6 @@
 #include "image_quad.hpp"
 
+#include "gl_state.hpp"
 #include "shader_program.hpp"
 
 #include <glad/gl.h>
@@ -43,23 +44,15 @@ void ImageQuad::draw(const ImagePixels& pixels, const std::array<glm::vec2, 4>& 
                      float opacity, glm::ivec2 viewport_origin, glm::ivec2 size) {
     if (pixels.empty() || size.x <= 0 || size.y <= 0) return;
     Gl& gl = *m_gl;
-    // Saved and restored: what ImGui's renderer (after us in the frame) relies on.
-    GLint program = 0, vao = 0, active_texture = 0, texture = 0, unpack_alignment = 4;
-    GLint viewport[4] = {}, scissor_box[4] = {};
-    GLint blend_src_rgb = 0, blend_dst_rgb = 0, blend_src_alpha = 0, blend_dst_alpha = 0;
-    glGetIntegerv(GL_CURRENT_PROGRAM, &program);
-    glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &vao);
+    // Saved and restored: what ImGui's renderer (after us in the frame) relies on; the texture
+    // unit, its binding and the unpack alignment besides the canvas draws' state.
+    SavedGlState saved;
+    saved.save();
+    GLint active_texture = 0, texture = 0, unpack_alignment = 4;
     glGetIntegerv(GL_ACTIVE_TEXTURE, &active_texture);
     glActiveTexture(GL_TEXTURE0);
     glGetIntegerv(GL_TEXTURE_BINDING_2D, &texture);
     glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack_alignment);
-    glGetIntegerv(GL_VIEWPORT, viewport);
-    glGetIntegerv(GL_SCISSOR_BOX, scissor_box);
-    glGetIntegerv(GL_BLEND_SRC_RGB, &blend_src_rgb);
-    glGetIntegerv(GL_BLEND_DST_RGB, &blend_dst_rgb);
-    glGetIntegerv(GL_BLEND_SRC_ALPHA, &blend_src_alpha);
-    glGetIntegerv(GL_BLEND_DST_ALPHA, &blend_dst_alpha);
-    const GLboolean blend = glIsEnabled(GL_BLEND), scissor = glIsEnabled(GL_SCISSOR_TEST);
 
     glBindTexture(GL_TEXTURE_2D, gl.texture);
     if (gl.uploaded != pixels.rgba || gl.width != pixels.width || gl.height != pixels.height ||
@@ -77,12 +70,7 @@ void ImageQuad::draw(const ImagePixels& pixels, const std::array<glm::vec2, 4>& 
         gl.revision = pixels.revision;
     }
 
-    glViewport(viewport_origin.x, viewport_origin.y, size.x, size.y);
-    glScissor(viewport_origin.x, viewport_origin.y, size.x, size.y);
-    glEnable(GL_SCISSOR_TEST);
-    glEnable(GL_BLEND);
-    // The painter's blend (painter.cpp): straight alpha over, alpha accumulating coverage.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    set_canvas_draw_state(viewport_origin, size); // the painter's blend and clipping
     glUseProgram(gl.program.id());
     glUniform2f(gl.canvas_size, static_cast<float>(size.x), static_cast<float>(size.y));
     glUniform2fv(gl.corners, 4, &corners[0].x);
@@ -91,17 +79,10 @@ void ImageQuad::draw(const ImagePixels& pixels, const std::array<glm::vec2, 4>& 
     glBindVertexArray(gl.vao);
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
 
-    glUseProgram(static_cast<GLuint>(program));
-    glBindVertexArray(static_cast<GLuint>(vao));
     glBindTexture(GL_TEXTURE_2D, static_cast<GLuint>(texture));
     glActiveTexture(static_cast<GLenum>(active_texture));
     glPixelStorei(GL_UNPACK_ALIGNMENT, unpack_alignment);
-    glViewport(viewport[0], viewport[1], viewport[2], viewport[3]);
-    glScissor(scissor_box[0], scissor_box[1], scissor_box[2], scissor_box[3]);
-    if (!blend) glDisable(GL_BLEND);
-    if (!scissor) glDisable(GL_SCISSOR_TEST);
-    glBlendFuncSeparate(static_cast<GLenum>(blend_src_rgb), static_cast<GLenum>(blend_dst_rgb),
-                        static_cast<GLenum>(blend_src_alpha), static_cast<GLenum>(blend_dst_alpha));
+    saved.restore();
 }
 
 } // namespace mp

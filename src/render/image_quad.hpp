@@ -1,8 +1,8 @@
 // Draws RGBA pixels as one textured quad with an opacity: the reference image under the path and
 // the sprite of the moving object (shaders/image.*). Keeps one texture, uploaded again only when
 // the pixels given change (another buffer, size or revision).
-// GL state it changes (program, VAO, texture unit 0 binding, active texture, blend, viewport,
-// scissor) is restored afterwards.
+// GL state it changes (the canvas draws' of gl_state.hpp, as the painter's, and the active
+// texture, unit 0's binding, the unpack alignment) is restored afterwards.
 #pragma once
 
 #include <glm/vec2.hpp>
