@@ -201,7 +201,8 @@ Status write_png_atomically(const std::filesystem::path& path, RgbaView image) {
     if (png.empty()) return Error{path.string(), "", "PNG encoding failed (out of memory)"};
     // The one atomic writer (src/io): special files, links and owners are left alone there.
     return write_file_atomically(
-        path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+        path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()),
+        WriteSync::unflushed);
 }
 
 } // namespace mp::cli

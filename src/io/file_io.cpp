@@ -161,7 +161,7 @@ Expected<fs::path> absolute_path(const fs::path& path) {
     return cwd / path;
 }
 
-Status write_file_atomically(const fs::path& requested, std::string_view contents) {
+Status write_file_atomically(const fs::path& requested, std::string_view contents, WriteSync sync) {
     const fs::path path = write_target(requested);
     struct stat existing {};
     const bool exists = ::lstat(path.c_str(), &existing) == 0;
@@ -216,7 +216,8 @@ Status write_file_atomically(const fs::path& requested, std::string_view content
         data += written;
         left -= static_cast<std::size_t>(written);
     }
-    if (::fsync(fd.get()) != 0) return fail("cannot flush " + temp.string());
+    const bool durable = sync == WriteSync::durable;
+    if (durable && ::fsync(fd.get()) != 0) return fail("cannot flush " + temp.string());
     if (::close(fd.release()) != 0) {
         const int saved = errno;
         ::unlink(temp.c_str());
@@ -227,6 +228,7 @@ Status write_file_atomically(const fs::path& requested, std::string_view content
         ::unlink(temp.c_str());
         return io_error(requested, "cannot replace the file", saved);
     }
+    if (!durable) return Status::ok();
     // The rename itself is durable only once the directory is flushed.
     Fd dir_fd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
     if (dir_fd.get() >= 0) {

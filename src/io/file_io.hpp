@@ -57,7 +57,14 @@ private:
 //   - the replaced file keeps its permissions, and its owner and group where the process may set
 //     them (root, or a group the user belongs to).
 // Errors name `path` (as given) and the problem.
-Status write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+// WriteSync::unflushed skips both fsyncs and the sweep of temporaries, for many cheap files
+// written in a row (rendered frames: a crash costs a re-render, while 841 frames spent 0.84 s in
+// their 1682 fsyncs and 1706 directory reads, about what rendering them took; strace -c of
+// `motionpath render ... --fps 240 --size 320x240`). Still atomic, and as careful about what it
+// replaces.
+enum class WriteSync { durable, unflushed };
+Status write_file_atomically(const std::filesystem::path& path, std::string_view contents,
+                             WriteSync sync = WriteSync::durable);
 
 // True when `path` exists and write_file_atomically would refuse it as read-only (no write bit).
 bool is_read_only_file(const std::filesystem::path& path);
