@@ -44,6 +44,16 @@ std::size_t typo_distance(std::string_view a, std::string_view b) {
     return d[a.size()][b.size()];
 }
 
+// "sample, info, render, export or import": the table's names, for the messages.
+std::string command_names() {
+    std::string names;
+    for (std::size_t i = 0; i < commands.size(); ++i) {
+        if (i > 0) names += i + 1 == commands.size() ? " or " : ", ";
+        names += commands[i].name;
+    }
+    return names;
+}
+
 } // namespace
 
 bool is_command(std::string_view name) {
@@ -75,9 +85,13 @@ std::optional<std::string> unknown_command_message(std::string_view word) {
     } else {
         message += quoted_text(word);
     }
-    message += nearest.empty() ? " (the commands are sample, info and render; a scene file "
-                                 "name has an extension, e.g. scene.json)"
-                               : " (did you mean " + std::string(nearest) + "?)";
+    if (nearest.empty()) {
+        message += " (the commands are ";
+        message += command_names();
+        message += "; a scene file name has an extension, e.g. scene.json)";
+    } else {
+        message += " (did you mean " + std::string(nearest) + "?)";
+    }
     return message;
 }
 
@@ -97,8 +111,8 @@ int run(std::span<const std::string_view> args, std::ostream& out, std::ostream&
             return exit_internal_error;
         }
     }
-    err << "motionpath: unknown command " << quoted_text(args[0])
-        << " (expected sample, info, render, export or import)\n";
+    err << "motionpath: unknown command " << quoted_text(args[0]) << " (expected "
+        << command_names() << ")\n";
     return exit_bad_input;
 }
 
