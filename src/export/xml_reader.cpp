@@ -119,17 +119,24 @@ private:
         return {};
     }
 
-    // Skips a markup declaration (<!ELEMENT, <!ATTLIST, <!NOTATION) to its '>', quotes included.
-    std::optional<Error> skip_declaration() {
-        const XmlPosition start = m_pos;
-        while (!at_end() && peek() != '>') {
+    // Advances to the first character of `stops` outside quotes (or the end): quoted literals,
+    // called `what` in errors, are skipped whole, so a '>' inside one does not stop it.
+    std::optional<Error> skip_to_unquoted(std::string_view stops, std::string_view what) {
+        while (!at_end() && stops.find(peek()) == std::string_view::npos) {
             if (peek() == '"' || peek() == '\'') {
                 std::string_view ignored;
-                if (auto e = literal("literal", ignored)) return e;
+                if (auto e = literal(what, ignored)) return e;
             } else {
                 advance();
             }
         }
+        return {};
+    }
+
+    // Skips a markup declaration (<!ELEMENT, <!ATTLIST, <!NOTATION) to its '>', quotes included.
+    std::optional<Error> skip_declaration() {
+        const XmlPosition start = m_pos;
+        if (auto e = skip_to_unquoted(">", "literal")) return e;
         if (at_end()) return fail_at(start, "a declaration '<!' is not closed by '>'");
         advance();
         return {};
@@ -171,14 +178,7 @@ private:
     std::optional<Error> doctype() {
         const XmlPosition start = m_pos;
         advance(9); // "<!DOCTYPE"
-        while (!at_end() && peek() != '[' && peek() != '>') {
-            if (peek() == '"' || peek() == '\'') {
-                std::string_view ignored;
-                if (auto e = literal("DOCTYPE identifier", ignored)) return e;
-            } else {
-                advance();
-            }
-        }
+        if (auto e = skip_to_unquoted("[>", "DOCTYPE identifier")) return e;
         if (at_end()) return fail_at(start, "<!DOCTYPE is not closed by '>'");
         if (peek() == '[') {
             advance();
