@@ -266,7 +266,9 @@ private:
         return {image->rgba.data(), image->width, image->height, 0};
     }
     void load_images(const fs::path& scene_file, std::ostream& warn) {
-        m_heading = make_heading_track(*m_motion, heading_options(m_scene->object));
+        // The ball has no heading (object_drawing reads the track only for an arrow or a sprite).
+        if (m_scene->object.shape != ObjectShape::ball)
+            m_heading = make_heading_track(*m_motion, heading_options(m_scene->object));
         if (m_scene->object.shape == ObjectShape::sprite) {
             Expected<RgbaImage> sprite =
                 read_image_file(resolve_scene_relative(scene_file, m_scene->object.sprite));
