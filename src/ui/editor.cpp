@@ -513,7 +513,7 @@ void Editor::frame(double now) {
     draw_right_panel();
     draw_look_windows();
     // Images read (or their failure said) before the status bar is drawn this frame.
-    m_look.sync(m_doc.scene(), m_doc.path(), motion(), m_model.status(), m_now);
+    m_look.sync(m_doc.scene(), m_doc.path(), motion(), m_doc.revision(), m_model.status(), m_now);
 
     m_model.status().set_advice(next_step_advice(m_doc.scene().curve));
     m_model.status().draw(0.0f, static_cast<float>(io.DisplaySize.y) - m_status_height,
@@ -971,7 +971,7 @@ void Editor::draw_canvas(CanvasRenderer& renderer, glm::ivec2 framebuffer_size) 
     frame.selected_tangent = m_tools.active_tangent();
     frame.selected_tangent_in = m_tools.active_tangent_side() == TangentSide::in;
     // The reference image and the object's shape and heading (ui/scene_look.hpp).
-    m_look.sync(m_doc.scene(), m_doc.path(), frame.motion, m_model.status(), m_now);
+    m_look.sync(m_doc.scene(), m_doc.path(), m, m_doc.revision(), m_model.status(), m_now);
     frame.reference = m_look.reference();
     ObjectDrawing object;
     if (frame.motion) object = m_look.object(m_doc.scene(), *frame.motion, m_model.sample());

@@ -29,7 +29,16 @@ void SceneLook::load(const std::filesystem::path& scene_file, const std::string&
 }
 
 void SceneLook::sync(const Scene& scene, const std::filesystem::path& scene_file,
-                     const Motion* motion, StatusBar& status, double now) {
+                     const Motion* motion, std::uint64_t revision, StatusBar& status, double now) {
+    // Called twice a frame (before the status bar and before the canvas): the scene, and so
+    // everything below, changes only with the revision, the file or the motion.
+    if (m_synced && revision == m_synced_revision && motion == m_synced_motion &&
+        scene_file == m_synced_file)
+        return;
+    m_synced = true;
+    m_synced_revision = revision;
+    m_synced_motion = motion;
+    m_synced_file = scene_file;
     const bool sprite = scene.object.shape == ObjectShape::sprite;
     load(scene_file, sprite ? scene.object.sprite : std::string(), "/object/sprite", m_sprite_path,
          m_sprite, m_sprite_error, status, now);

@@ -12,6 +12,7 @@
 #include <render/object_drawing.hpp>
 #include <render/reference_layer.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -20,11 +21,13 @@ namespace mp {
 
 class SceneLook {
 public:
-    // Once a frame, before drawing. `motion` may be null (an invalid or incomplete scene). Cost:
-    // O(points) comparisons when nothing changed; a file read when a path changed; a heading
-    // track (make_heading_track) when the motion or object changed and the shape is not the ball.
+    // Once a frame, before drawing. `motion` may be null (an invalid or incomplete scene).
+    // `revision` is the document's revision of `scene` (equal revisions mean equal scenes,
+    // document.hpp). Cost: nothing when the revision, the file and the motion are those of the
+    // last call; else O(points) comparisons, a file read when a path changed, and a heading track
+    // (make_heading_track) when the motion or object changed and the shape is not the ball.
     void sync(const Scene& scene, const std::filesystem::path& scene_file, const Motion* motion,
-              StatusBar& status, double now);
+              std::uint64_t revision, StatusBar& status, double now);
 
     // The reference layer, or null when the scene has none or it could not be read.
     const ReferenceLayer* reference() const { return m_reference ? &m_layer : nullptr; }
@@ -45,8 +48,14 @@ private:
     std::string m_reference_path, m_sprite_path; // resolved paths of what is loaded (or failed)
     std::optional<RgbaImage> m_reference, m_sprite;
     std::string m_reference_error, m_sprite_error;
-    std::uint64_t m_revision = 0;
+    std::uint64_t m_revision = 0; // of the loaded pixels (ImagePixels::revision)
     ReferenceLayer m_layer;
+
+    // What the last sync() saw.
+    bool m_synced = false;
+    std::uint64_t m_synced_revision = 0;
+    std::filesystem::path m_synced_file;
+    const Motion* m_synced_motion = nullptr;
 
     const Motion* m_track_motion = nullptr;
     CurveSpec m_track_curve;

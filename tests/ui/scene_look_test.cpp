@@ -29,16 +29,17 @@ TEST(SceneLook, MissingReferenceImageIsOneWarningAndNoLayer) {
     const Motion motion(scene);
     StatusBar status;
     SceneLook look;
-    look.sync(scene, dir / "scene.json", &motion, status, 1.0);
+    look.sync(scene, dir / "scene.json", &motion, 1, status, 1.0);
     EXPECT_EQ(look.reference(), nullptr);
     EXPECT_EQ(status.message().severity, Severity::warning);
     EXPECT_NE(status.message().text.find("/reference_image/path"), std::string::npos)
         << status.message().text;
     EXPECT_NE(status.message().text.find((dir / "layout/missing.png").string()), std::string::npos)
         << status.message().text;
-    // Said once: the next frames do not repeat it over newer messages.
+    // Said once: the next frames do not repeat it over newer messages, not even after an edit
+    // elsewhere (a new revision) that left the image's path as it was.
     status.set(info_message("Added point 3"), 2.0);
-    look.sync(scene, dir / "scene.json", &motion, status, 2.1);
+    look.sync(scene, dir / "scene.json", &motion, 2, status, 2.1);
     EXPECT_EQ(status.message().text, "Added point 3");
 }
 
@@ -53,7 +54,7 @@ TEST(SceneLook, UnreadableImageNamesTheFileAndTheProblem) {
     const Scene scene = line_with_reference("bad.png");
     StatusBar status;
     SceneLook look;
-    look.sync(scene, dir / "scene.json", nullptr, status, 1.0);
+    look.sync(scene, dir / "scene.json", nullptr, 1, status, 1.0);
     EXPECT_EQ(look.reference(), nullptr);
     EXPECT_NE(status.message().text.find("not a PNG or JPEG"), std::string::npos);
 }
@@ -67,7 +68,7 @@ TEST(SceneLook, ReadsTheSpriteAndThePlacementRelativeToTheSceneFile) {
     SceneLook look;
     const std::filesystem::path scene_file =
         std::filesystem::path(MOTIONPATH_SOURCE_DIR) / "assets" / "demo.json";
-    look.sync(scene, scene_file, &motion, status, 1.0);
+    look.sync(scene, scene_file, &motion, 1, status, 1.0);
     EXPECT_TRUE(look.sprite_error().empty()) << look.sprite_error();
     ASSERT_NE(look.reference(), nullptr) << look.reference_error();
     // 48 x 32 pixels, 120 units wide from (5, 6): 80 units high.
