@@ -139,6 +139,19 @@ glm::dvec2 series_range(const std::vector<glm::dvec2>& s) {
     return r;
 }
 
+// The profile line of `q` over [t0, t1]: the one sampled before when it covers that window with
+// that many samples (draw_motion_plots drops them all when the timing changes), else sampled now.
+const std::vector<glm::dvec2>& sampled(SampledLine& line, const KeyedTiming& timing, PlotQuantity q,
+                                       double t0, double t1, int samples) {
+    if (line.samples != samples || line.t0 != t0 || line.t1 != t1) {
+        line.points = profile_series(timing, q, t0, t1, samples);
+        line.t0 = t0;
+        line.t1 = t1;
+        line.samples = samples;
+    }
+    return line.points;
+}
+
 void hover_readout(const Axes& ax, const KeyedTiming& timing, const PlotSeries& data,
                    double duration, PlotQuantity q) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
@@ -347,6 +360,18 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     const KeyedTiming& timing = data.timing;
     const int samples = std::clamp(static_cast<int>(width * 1.5f), 64, 2000);
     const GraphView& view = panel.view;
+    if (!(panel.lines_timing == timing)) {
+        panel.lines_timing = timing;
+        for (SampledLine& line : panel.lines)
+            line.samples = 0;
+    }
+    auto line = [&](std::size_t i, PlotQuantity q, double t0, double t1) -> const auto& {
+        return sampled(panel.lines[i], timing, q, t0, t1, samples);
+    };
+    constexpr auto v_line = static_cast<std::size_t>(GraphKind::velocity);
+    constexpr auto s_line = static_cast<std::size_t>(GraphKind::distance);
+    constexpr auto a_line = static_cast<std::size_t>(GraphKind::acceleration);
+    constexpr std::size_t a_whole = 3;
 
     GraphScene scene;
     scene.spec = ctx.doc != nullptr ? &ctx.doc->scene().motion : nullptr;
@@ -369,8 +394,7 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
     const glm::dvec2 vy = y_range(panel, GraphKind::velocity, {v_bottom, v_top});
     Axes va = draw_frame(dl, origin, ImVec2(width, v_h), vy.x, vy.y, view, "Velocity-time",
                          "v = ds/dt", duration);
-    const auto v_profile =
-        profile_series(timing, PlotQuantity::velocity, view.t0(), view.t1(), samples);
+    const auto& v_profile = line(v_line, PlotQuantity::velocity, view.t0(), view.t1());
     std::optional<GraphHandle> v_lit;
     committed =
         graph_input("##velocity_graph", va, GraphKind::velocity, scene, panel, ctx, v_lit) ||
@@ -409,7 +433,7 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
         graph_input("##distance_graph", sa, GraphKind::distance, scene, panel, ctx, s_lit) ||
         committed;
     dl->PushClipRect(sa.lo, sa.hi, true);
-    polyline(dl, sa, profile_series(timing, PlotQuantity::distance, view.t0(), view.t1(), samples),
+    polyline(dl, sa, line(s_line, PlotQuantity::distance, view.t0(), view.t1()),
              theme::profile_line, 3.0f);
     key_marks(dl, sa, timing, false);
     if (cursor.valid) {
@@ -427,8 +451,7 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
 
     // Acceleration (read-only): the profiles' closed-form a(t), scaled to the whole motion.
     if (panel.show_acceleration) {
-        const auto a_all = profile_series(timing, PlotQuantity::acceleration, 0.0, 1.0, samples);
-        glm::dvec2 ar = series_range(a_all);
+        glm::dvec2 ar = series_range(line(a_whole, PlotQuantity::acceleration, 0.0, 1.0));
         const double span = std::max(ar.y - ar.x, 1e-6);
         ar = {ar.x - 0.1 * span, ar.y + 0.1 * span};
         const ImVec2 a_origin(origin.x, origin.y + v_h + s_h);
@@ -439,8 +462,7 @@ bool draw_motion_plots(const PlotSeries& data, const PlotCursor& cursor,
                                 ctx, a_lit) ||
                     committed;
         dl->PushClipRect(aa.lo, aa.hi, true);
-        polyline(dl, aa,
-                 profile_series(timing, PlotQuantity::acceleration, view.t0(), view.t1(), samples),
+        polyline(dl, aa, line(a_line, PlotQuantity::acceleration, view.t0(), view.t1()),
                  theme::profile_line, 2.5f);
         key_marks(dl, aa, timing, false);
         if (cursor.valid) cursor_line(dl, aa.at(cursor.t, 0.0).x, aa);

@@ -4,7 +4,8 @@
 // table's error is visible), a cursor at the current time, s(t) below, a(t) under that.
 // The series are core's PlotSeries (the same the headless renderer draws), built by the model
 // (editor_model.hpp) when the motion changes; the profile lines are sampled from its keyed
-// timing over the visible time window (graph_view.hpp) each frame, so a zoomed graph is sharp.
+// timing over the visible time window (graph_view.hpp), so a zoomed graph is sharp, again
+// whenever the timing or the window changes (GraphPanel::lines).
 //
 // The graphs are editable (graph_edit.hpp holds the gestures): the handles of the spans'
 // parameters and the keys are drawn on them, a left drag on one edits it (one undo step, the value
@@ -17,6 +18,7 @@
 #include "graph_view.hpp"
 #include "status_bar.hpp"
 
+#include "core/keyed_timing.hpp"
 #include "core/motion.hpp"
 #include "core/motion_plot.hpp"
 
@@ -47,6 +49,14 @@ struct GraphRect {
     }
 };
 
+// A profile line as last sampled (profile_series) and the window it covers: it is sampled again
+// only when the timing, the window or the sample count changes, not every frame.
+struct SampledLine {
+    double t0 = 0.0, t1 = 0.0;
+    int samples = 0; // 0: not sampled yet
+    std::vector<glm::dvec2> points;
+};
+
 // The graphs' own state, kept by the editor between frames.
 struct GraphPanel {
     GraphView view;
@@ -60,6 +70,10 @@ struct GraphPanel {
     std::optional<glm::dvec2> frozen_y;
     // Indexed by GraphKind (velocity, distance, acceleration).
     std::array<GraphRect, 3> rects{};
+    // The profile lines over the window, indexed by GraphKind, then the acceleration over the
+    // whole motion (its graph's scale); and the timing they were sampled from.
+    std::array<SampledLine, 4> lines{};
+    KeyedTiming lines_timing;
 };
 
 // Where the graphs may edit: the document and the status bar. `doc` null: read-only.
