@@ -241,13 +241,18 @@ bool has_handle_types(const CurveSpec& spec) {
            !spec.points.empty();
 }
 
-StatusMessage set_point_handle_type(Document& doc, int index, HandleType type) {
-    const CurveSpec& c = doc.scene().curve;
-    if (!has_handle_types(c))
+std::optional<StatusMessage> handle_type_refusal(const CurveSpec& spec, int index) {
+    if (!has_handle_types(spec))
         return warning_message("Handle types are for Bezier anchors and Hermite points",
                                "Switch the curve to Bezier (3) or Hermite (4)");
-    if (index < 0 || index >= static_cast<int>(c.points.size()))
+    if (index < 0 || index >= static_cast<int>(spec.points.size()))
         return warning_message("No point selected", "Click a point, then press V");
+    return std::nullopt;
+}
+
+StatusMessage set_point_handle_type(Document& doc, int index, HandleType type) {
+    const CurveSpec& c = doc.scene().curve;
+    if (auto refused = handle_type_refusal(c, index)) return std::move(*refused);
     const int owner = handle_type_owner(c, index);
     if (owner < 0 || owner >= static_cast<int>(c.points.size()))
         return warning_message("This handle has no anchor yet",

@@ -88,6 +88,10 @@ StatusMessage delete_point(Document& doc, int index);
 // True when the curve's points have handle types to set (Bezier or Hermite, with points).
 bool has_handle_types(const CurveSpec& spec);
 
+// Why point `index` has no handle type to choose (not a Bezier or Hermite curve, no such point),
+// as a warning for the status bar; nothing when it has one (its anchor may still be missing).
+std::optional<StatusMessage> handle_type_refusal(const CurveSpec& spec, int index);
+
 // Sets the handle type of the point governing point `index` (Bezier: its anchor) as one undo step
 // (SetHandleTypes). Returns what happened, or a warning naming why nothing did.
 StatusMessage set_point_handle_type(Document& doc, int index, HandleType type);

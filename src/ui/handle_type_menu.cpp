@@ -10,6 +10,8 @@ namespace mp {
 
 namespace {
 
+constexpr const char* menu_id = "Handle type##canvas";
+
 const char* type_tooltip(HandleType type) {
     switch (type) {
     case HandleType::free:
@@ -31,26 +33,14 @@ const char* type_tooltip(HandleType type) {
 
 } // namespace
 
-namespace {
-constexpr const char* menu_id = "Handle type##canvas";
-} // namespace
-
 HandleTypeMenuFrame draw_handle_type_menu(Document& doc, CanvasTools& tools, bool keys_free) {
     HandleTypeMenuFrame frame;
     const bool open = ImGui::IsPopupOpen(menu_id);
     const ImGuiIO& io = ImGui::GetIO();
     if (!open && keys_free && !tools.dragging() && !io.KeyCtrl && !io.KeyAlt &&
         ImGui::IsKeyPressed('V', false)) {
-        const CurveSpec& c = doc.scene().curve;
-        const int sel = tools.selected_point();
-        if (!has_handle_types(c))
-            frame.message =
-                warning_message("Handle types are for Bezier anchors and Hermite points",
-                                "Switch the curve to Bezier (3) or Hermite (4)");
-        else if (sel < 0 || sel >= static_cast<int>(c.points.size()))
-            frame.message = warning_message("No point selected", "Click a point, then press V");
-        else
-            ImGui::OpenPopup(menu_id);
+        frame.message = handle_type_refusal(doc.scene().curve, tools.selected_point());
+        if (!frame.message) ImGui::OpenPopup(menu_id);
         frame.open = ImGui::IsPopupOpen(menu_id);
         return frame;
     }
