@@ -24,7 +24,7 @@ bool input_path(const char* label, std::string& value) {
 
 } // namespace
 
-void draw_object_window(PanelContext& ctx, const SceneLook& look, double t, bool* open) {
+void draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open) {
     ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
     if (!ImGui::Begin("Moving object", open, ImGuiWindowFlags_NoCollapse)) {
         ImGui::End();
@@ -68,14 +68,11 @@ void draw_object_window(PanelContext& ctx, const SceneLook& look, double t, bool
     if (ctx.motion && object.shape != ObjectShape::ball) {
         // The heading's angular speed over the motion, from the same track the canvas draws.
         constexpr int samples = 240;
-        std::vector<float> omega(samples);
+        const std::vector<float>& omega = look.angular_speeds(*ctx.motion, samples);
         float lo = 0.0f, hi = 0.0f;
-        for (int i = 0; i < samples; ++i) {
-            const double ti = static_cast<double>(i) / (samples - 1);
-            omega[static_cast<std::size_t>(i)] =
-                static_cast<float>(heading_at(look.heading(), *ctx.motion, ti).angular_speed);
-            lo = std::min(lo, omega[static_cast<std::size_t>(i)]);
-            hi = std::max(hi, omega[static_cast<std::size_t>(i)]);
+        for (const float w : omega) {
+            lo = std::min(lo, w);
+            hi = std::max(hi, w);
         }
         const double now = heading_at(look.heading(), *ctx.motion, t).angular_speed;
         char overlay[64];

@@ -11,8 +11,9 @@
 namespace mp {
 
 // The object's shape, sprite path, angle offset and corner frames, and a plot of the heading's
-// angular speed over the motion (rad/s) with the current time marked. `open` false closes it.
-void draw_object_window(PanelContext& ctx, const SceneLook& look, double t, bool* open);
+// angular speed over the motion (rad/s, SceneLook::angular_speeds) with the current time marked.
+// `open` false closes it.
+void draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open);
 
 // The reference image's file (relative to the scene file when it has one), opacity, lower-left
 // corner and width in scene units; Remove drops it. Read errors are shown beside the path.

@@ -54,10 +54,24 @@ void SceneLook::sync(const Scene& scene, const std::filesystem::path& scene_file
         scene.motion == m_track_timing && scene.object == m_track_object)
         return;
     m_track = make_heading_track(*motion, heading_options(scene.object));
+    ++m_track_builds;
     m_track_motion = motion;
     m_track_curve = scene.curve;
     m_track_timing = scene.motion;
     m_track_object = scene.object;
+}
+
+const std::vector<float>& SceneLook::angular_speeds(const Motion& motion, int samples) {
+    if (m_omega_build == m_track_builds && m_omega.size() == static_cast<std::size_t>(samples))
+        return m_omega;
+    m_omega.resize(static_cast<std::size_t>(samples));
+    for (int i = 0; i < samples; ++i) {
+        const double t = static_cast<double>(i) / (samples - 1);
+        m_omega[static_cast<std::size_t>(i)] =
+            static_cast<float>(heading_at(m_track, motion, t).angular_speed);
+    }
+    m_omega_build = m_track_builds;
+    return m_omega;
 }
 
 ObjectDrawing SceneLook::object(const Scene& scene, const Motion& motion,

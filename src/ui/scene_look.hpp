@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace mp {
 
@@ -35,6 +36,10 @@ public:
     ObjectDrawing object(const Scene& scene, const Motion& motion,
                          const MotionSample& sample) const;
     const HeadingTrack& heading() const { return m_track; }
+    // The heading's angular speed (rad/s) at `samples` evenly spaced t = i / (samples - 1) over
+    // `motion`, for the object window's plot (precondition as object(), samples >= 2). Computed
+    // again only when the heading track was rebuilt or `samples` changed.
+    const std::vector<float>& angular_speeds(const Motion& motion, int samples);
     // The last read errors (empty when fine): shown in the windows beside the path fields.
     const std::string& reference_error() const { return m_reference_error; }
     const std::string& sprite_error() const { return m_sprite_error; }
@@ -62,6 +67,10 @@ private:
     MotionSpec m_track_timing;
     MovingObject m_track_object;
     HeadingTrack m_track;
+    std::uint64_t m_track_builds = 0; // how many times m_track was built
+
+    std::vector<float> m_omega; // angular_speeds(), from build m_omega_build of the track
+    std::uint64_t m_omega_build = 0;
 };
 
 } // namespace mp

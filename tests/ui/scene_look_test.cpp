@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -119,6 +120,41 @@ TEST(SceneLook, ObjectAndReferenceEditsAreUndoableAndChecked) {
     ASSERT_FALSE(refused);
     EXPECT_EQ(refused.error().field, "/object/angle_offset_deg");
     EXPECT_EQ(doc.scene().object, MovingObject{});
+}
+
+TEST(SceneLook, AngularSpeedsAreThoseOfTheTrackAsItIsNow) {
+    // An L: straight legs (no turning) and one corner, turned over corner_turn_frames.
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points = {{0, 0}, {100, 0}, {100, 100}};
+    scene.object.shape = ObjectShape::arrow;
+    scene.object.corner_turn_frames = 12;
+    const Motion motion(scene);
+    StatusBar status;
+    SceneLook look;
+    constexpr int samples = 41;
+    auto expect_track_of = [&](const MovingObject& object) -> std::vector<float> {
+        const HeadingTrack track = make_heading_track(motion, heading_options(object));
+        const std::vector<float> omega = look.angular_speeds(motion, samples);
+        EXPECT_EQ(omega.size(), static_cast<std::size_t>(samples));
+        for (std::size_t i = 0; i < omega.size(); ++i)
+            EXPECT_EQ(
+                omega[i],
+                static_cast<float>(heading_at(track, motion, static_cast<double>(i) / (samples - 1))
+                                       .angular_speed))
+                << i;
+        return omega;
+    };
+    look.sync(scene, {}, &motion, 1, status, 1.0);
+    const std::vector<float> eased = expect_track_of(scene.object);
+    EXPECT_GT(*std::max_element(eased.begin(), eased.end(),
+                                [](float a, float b) { return std::fabs(a) < std::fabs(b); }),
+              0.0f);
+    // The corner snaps now: the plot follows the new track, not the one it was first drawn from.
+    scene.object.corner_turn_frames = 0;
+    look.sync(scene, {}, &motion, 2, status, 2.0);
+    const std::vector<float> snapped = expect_track_of(scene.object);
+    EXPECT_NE(snapped, eased);
 }
 
 } // namespace
