@@ -98,6 +98,7 @@ void EditorModel::rebuild() {
 void EditorModel::restart_measurement() {
     m_live_v.clear();
     m_prev_valid = false;
+    m_prev_distance.reset();
 }
 
 double EditorModel::shown_time() const {
@@ -128,12 +129,15 @@ void EditorModel::advance(double now) {
     // Pairs across a loop wrap or a ping-pong turn are skipped: there the ball did not travel
     // the path between them.
     const double duration = m->duration();
+    std::optional<double> distance;
     if (m_prev_valid && m->length() > 0.0 && duration > 0.0) {
         const double dt = std::abs(m_sample.t - m_prev_sample.t);
         const double expected = std::abs(m_clock_time - m_prev_time) / duration;
         if (dt > 1e-9 && std::abs(dt - expected) <= 1e-9 + 1e-6 * expected) {
-            const double travelled = std::abs(m->exact_distance_at(m_sample.param) -
-                                              m->exact_distance_at(m_prev_sample.param));
+            distance = m->exact_distance_at(m_sample.param);
+            const double before =
+                m_prev_distance ? *m_prev_distance : m->exact_distance_at(m_prev_sample.param);
+            const double travelled = std::abs(*distance - before);
             const double v = travelled / (m->exact_length() * dt);
             if (std::isfinite(v)) {
                 if (m_live_v.size() >= max_live_samples) m_live_v.erase(m_live_v.begin());
@@ -142,6 +146,7 @@ void EditorModel::advance(double now) {
         }
     }
     m_prev_sample = m_sample;
+    m_prev_distance = distance;
     m_prev_time = m_clock_time;
     m_prev_valid = true;
 }

@@ -118,6 +118,9 @@ private:
     bool m_prev_valid = false;
     double m_prev_time = 0.0;
     MotionSample m_prev_sample;
+    // The exact distance at m_prev_sample.param when the last frame measured it (each frame's
+    // distance is the next frame's start, so a playing frame measures one, not two).
+    std::optional<double> m_prev_distance;
 
     StatusBar m_status;
 };
