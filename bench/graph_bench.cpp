@@ -1,5 +1,6 @@
-// What the editable graphs cost per frame in core: the profile lines are sampled over the visible
-// time window every frame (motion_plot.hpp profile_series), velocity, distance and, when shown,
+// What the editable graphs cost in core on a frame that resamples them (the timing or the visible
+// time window changed; ui GraphPanel::lines keeps them otherwise): the profile lines over the
+// window (motion_plot.hpp profile_series), velocity, distance and, when shown,
 // acceleration, at 1.5 samples per pixel of a 600 px graph (900 intervals). 100 keys with the
 // paper's profiles and cubic-bezier spans in turn (issue 10 asks for a frame of model and views
 // <= 4 ms with 100 keys).
