@@ -29,7 +29,16 @@ void SceneLook::load(const std::filesystem::path& scene_file, const std::string&
 }
 
 void SceneLook::sync(const Scene& scene, const std::filesystem::path& scene_file,
-                     const Motion* motion, StatusBar& status, double now) {
+                     const Motion* motion, std::uint64_t revision, StatusBar& status, double now) {
+    // Called twice a frame (before the status bar and before the canvas): the scene, and so
+    // everything below, changes only with the revision, the file or the motion.
+    if (m_synced && revision == m_synced_revision && motion == m_synced_motion &&
+        scene_file == m_synced_file)
+        return;
+    m_synced = true;
+    m_synced_revision = revision;
+    m_synced_motion = motion;
+    m_synced_file = scene_file;
     const bool sprite = scene.object.shape == ObjectShape::sprite;
     load(scene_file, sprite ? scene.object.sprite : std::string(), "/object/sprite", m_sprite_path,
          m_sprite, m_sprite_error, status, now);
@@ -45,10 +54,24 @@ void SceneLook::sync(const Scene& scene, const std::filesystem::path& scene_file
         scene.motion == m_track_timing && scene.object == m_track_object)
         return;
     m_track = make_heading_track(*motion, heading_options(scene.object));
+    ++m_track_builds;
     m_track_motion = motion;
     m_track_curve = scene.curve;
     m_track_timing = scene.motion;
     m_track_object = scene.object;
+}
+
+const std::vector<float>& SceneLook::angular_speeds(const Motion& motion, int samples) {
+    if (m_omega_build == m_track_builds && m_omega.size() == static_cast<std::size_t>(samples))
+        return m_omega;
+    m_omega.resize(static_cast<std::size_t>(samples));
+    for (int i = 0; i < samples; ++i) {
+        const double t = static_cast<double>(i) / (samples - 1);
+        m_omega[static_cast<std::size_t>(i)] =
+            static_cast<float>(heading_at(m_track, motion, t).angular_speed);
+    }
+    m_omega_build = m_track_builds;
+    return m_omega;
 }
 
 ObjectDrawing SceneLook::object(const Scene& scene, const Motion& motion,

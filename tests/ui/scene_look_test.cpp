@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -29,16 +30,17 @@ TEST(SceneLook, MissingReferenceImageIsOneWarningAndNoLayer) {
     const Motion motion(scene);
     StatusBar status;
     SceneLook look;
-    look.sync(scene, dir / "scene.json", &motion, status, 1.0);
+    look.sync(scene, dir / "scene.json", &motion, 1, status, 1.0);
     EXPECT_EQ(look.reference(), nullptr);
     EXPECT_EQ(status.message().severity, Severity::warning);
     EXPECT_NE(status.message().text.find("/reference_image/path"), std::string::npos)
         << status.message().text;
     EXPECT_NE(status.message().text.find((dir / "layout/missing.png").string()), std::string::npos)
         << status.message().text;
-    // Said once: the next frames do not repeat it over newer messages.
+    // Said once: the next frames do not repeat it over newer messages, not even after an edit
+    // elsewhere (a new revision) that left the image's path as it was.
     status.set(info_message("Added point 3"), 2.0);
-    look.sync(scene, dir / "scene.json", &motion, status, 2.1);
+    look.sync(scene, dir / "scene.json", &motion, 2, status, 2.1);
     EXPECT_EQ(status.message().text, "Added point 3");
 }
 
@@ -53,7 +55,7 @@ TEST(SceneLook, UnreadableImageNamesTheFileAndTheProblem) {
     const Scene scene = line_with_reference("bad.png");
     StatusBar status;
     SceneLook look;
-    look.sync(scene, dir / "scene.json", nullptr, status, 1.0);
+    look.sync(scene, dir / "scene.json", nullptr, 1, status, 1.0);
     EXPECT_EQ(look.reference(), nullptr);
     EXPECT_NE(status.message().text.find("not a PNG or JPEG"), std::string::npos);
 }
@@ -67,7 +69,7 @@ TEST(SceneLook, ReadsTheSpriteAndThePlacementRelativeToTheSceneFile) {
     SceneLook look;
     const std::filesystem::path scene_file =
         std::filesystem::path(MOTIONPATH_SOURCE_DIR) / "assets" / "demo.json";
-    look.sync(scene, scene_file, &motion, status, 1.0);
+    look.sync(scene, scene_file, &motion, 1, status, 1.0);
     EXPECT_TRUE(look.sprite_error().empty()) << look.sprite_error();
     ASSERT_NE(look.reference(), nullptr) << look.reference_error();
     // 48 x 32 pixels, 120 units wide from (5, 6): 80 units high.
@@ -118,6 +120,41 @@ TEST(SceneLook, ObjectAndReferenceEditsAreUndoableAndChecked) {
     ASSERT_FALSE(refused);
     EXPECT_EQ(refused.error().field, "/object/angle_offset_deg");
     EXPECT_EQ(doc.scene().object, MovingObject{});
+}
+
+TEST(SceneLook, AngularSpeedsAreThoseOfTheTrackAsItIsNow) {
+    // An L: straight legs (no turning) and one corner, turned over corner_turn_frames.
+    Scene scene;
+    scene.curve.kind = CurveKind::linear;
+    scene.curve.points = {{0, 0}, {100, 0}, {100, 100}};
+    scene.object.shape = ObjectShape::arrow;
+    scene.object.corner_turn_frames = 12;
+    const Motion motion(scene);
+    StatusBar status;
+    SceneLook look;
+    constexpr int samples = 41;
+    auto expect_track_of = [&](const MovingObject& object) -> std::vector<float> {
+        const HeadingTrack track = make_heading_track(motion, heading_options(object));
+        const std::vector<float> omega = look.angular_speeds(motion, samples);
+        EXPECT_EQ(omega.size(), static_cast<std::size_t>(samples));
+        for (std::size_t i = 0; i < omega.size(); ++i)
+            EXPECT_EQ(
+                omega[i],
+                static_cast<float>(heading_at(track, motion, static_cast<double>(i) / (samples - 1))
+                                       .angular_speed))
+                << i;
+        return omega;
+    };
+    look.sync(scene, {}, &motion, 1, status, 1.0);
+    const std::vector<float> eased = expect_track_of(scene.object);
+    EXPECT_GT(*std::max_element(eased.begin(), eased.end(),
+                                [](float a, float b) { return std::fabs(a) < std::fabs(b); }),
+              0.0f);
+    // The corner snaps now: the plot follows the new track, not the one it was first drawn from.
+    scene.object.corner_turn_frames = 0;
+    look.sync(scene, {}, &motion, 2, status, 2.0);
+    const std::vector<float> snapped = expect_track_of(scene.object);
+    EXPECT_NE(snapped, eased);
 }
 
 } // namespace
