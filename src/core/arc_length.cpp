@@ -308,12 +308,6 @@ double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
     return knots.back().s;
 }
 
-// The number of table intervals per segment: 1 / resolution rounded up; the guard absorbs
-// 1 / 0.05 = 20.000000000000004 style noise.
-int table_steps(double resolution) {
-    return std::max(1, static_cast<int>(std::ceil(1.0 / resolution - 1e-9)));
-}
-
 // The paper's table (section 1.3): samples at u = j * resolution (the last one at u = 1), the
 // distance at each by summed chords. Returns the segment's (chord) length.
 double append_table_samples(const CubicSegment& seg, double resolution, int steps,
@@ -386,7 +380,7 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, ArcLengthOptions options) : m
     m_segment_length.assign(n, 0.0);
     m_runs.assign(n, {});
     if (options.method == ArcLengthMethod::table) {
-        m_table_steps = table_steps(options.resolution);
+        m_table_steps = arc_length_table_steps(options.resolution);
         const auto per_segment = static_cast<std::size_t>(m_table_steps) + 1;
         m_samples.reserve(n * per_segment);
         for (std::size_t i = 0; i < n; ++i) {
@@ -694,6 +688,11 @@ double ArcLengthTable::distance_at_param(CurveParam p) const {
                     1;
     const Derivative& d = m_derivatives[si];
     return block + (local + (k->s + integrate(Speed(d), gl8, k->u, p.u)) * d.unscale);
+}
+
+// The guard absorbs 1 / 0.05 = 20.000000000000004 style noise.
+int arc_length_table_steps(double resolution) {
+    return std::max(1, static_cast<int>(std::ceil(1.0 / resolution - 1e-9)));
 }
 
 } // namespace mp

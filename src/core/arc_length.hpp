@@ -29,6 +29,10 @@ struct ArcLengthOptions {
     bool operator==(const ArcLengthOptions&) const = default;
 };
 
+// The table method's intervals per segment: 1 / resolution rounded up (at least 1). A table holds
+// arc_length_table_steps(resolution) + 1 samples per segment (validate(Scene) bounds the total).
+int arc_length_table_steps(double resolution);
+
 namespace detail {
 
 // P'(u) = (da u + db) u + dc of one segment (da = 3a, db = 2b, dc = c), times `scale`: a power

@@ -5,7 +5,6 @@
 #include "format_number.hpp"
 #include "keyed_timing.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -106,8 +105,8 @@ Status validate(const Scene& scene) {
                      "must be between " + num(min_resolution) + " and " + num(max_resolution) +
                          ", got " + num(resolution)};
     if (motion.arc_length.method == ArcLengthMethod::table) {
-        // The arc-length table's size (arc_length.cpp: ceil(1 / resolution) intervals a segment).
-        const double steps = std::max(1.0, std::ceil(1.0 / resolution - 1e-9));
+        // The arc-length table's size: arc_length_table_steps + 1 samples a segment.
+        const double steps = arc_length_table_steps(resolution);
         const double samples = static_cast<double>(segment_count(curve)) * (steps + 1.0);
         if (samples > max_table_samples)
             return Error{"", "/motion/arc_length/resolution",
