@@ -281,6 +281,27 @@ Expected<std::string> read_string(const Json& j, const std::string& path) {
     return j.get<std::string>();
 }
 
+// An optional member `key` of the object at `path`: read into `out` when present (its field is
+// path/key), left as it is when absent.
+Status read_optional_number(const Json& object, const std::string& path, const char* key,
+                            double& out) {
+    if (const Json* m = member(object, key)) {
+        Expected<double> x = read_number(*m, path + "/" + key);
+        if (!x) return x.error();
+        out = *x;
+    }
+    return Status::ok();
+}
+Status read_optional_string(const Json& object, const std::string& path, const char* key,
+                            std::string& out) {
+    if (const Json* m = member(object, key)) {
+        Expected<std::string> x = read_string(*m, path + "/" + key);
+        if (!x) return x.error();
+        out = std::move(x).value();
+    }
+    return Status::ok();
+}
+
 Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string& path,
                                                const char* what) {
     if (!j.is_array())
@@ -375,12 +396,7 @@ Status read_curve(const Json& j, CurveSpec& curve) {
         if (handle_types_are_inferred(curve)) curve.handle_types.clear();
     }
 
-    if (const Json* alpha = member(j, "alpha")) {
-        Expected<double> a = read_number(*alpha, "/curve/alpha");
-        if (!a) return a.error();
-        curve.alpha = *a;
-    }
-    return Status::ok();
+    return read_optional_number(j, "/curve", "alpha", curve.alpha);
 }
 
 // The profile of one span (version 2: /motion/spans/i/) or of the whole motion (version 1:
@@ -520,12 +536,8 @@ Status read_arc_length(const Json& j, MotionSpec& motion) {
                       "unknown method \"" + *name + "\" (expected exact or table)");
         motion.arc_length.method = *method;
     }
-    if (const Json* r = member(*arc, "resolution")) {
-        Expected<double> x = read_number(*r, "/motion/arc_length/resolution");
-        if (!x) return x.error();
-        motion.arc_length.resolution = *x;
-    }
-    return Status::ok();
+    return read_optional_number(*arc, "/motion/arc_length", "resolution",
+                                motion.arc_length.resolution);
 }
 
 // Version 1: one profile over the whole path, read as one span from place 0 at time 0 to place 1
@@ -547,11 +559,7 @@ Status read_motion_v1(const Json& j, MotionSpec& motion) {
         return e;
     }
     double duration = MotionSpec{}.duration();
-    if (const Json* d = member(j, "duration")) {
-        Expected<double> x = read_number(*d, "/motion/duration");
-        if (!x) return x.error();
-        duration = *x;
-    }
+    if (Status s = read_optional_number(j, "/motion", "duration", duration); !s) return s;
     if (!(duration >= min_duration) || duration > max_duration)
         return at("/motion/duration", "must be at least " + num(min_duration) + " and at most " +
                                           num(max_duration) + " seconds, got " + num(duration));
@@ -617,11 +625,7 @@ Status read_motion_v2(const Json& j, MotionSpec& motion) {
     if (Status s = check_object(j, "/motion", {"fps", "keys", "spans", "duration", "arc_length"});
         !s)
         return s;
-    if (const Json* fps = member(j, "fps")) {
-        Expected<double> x = read_number(*fps, "/motion/fps");
-        if (!x) return x.error();
-        motion.fps = *x;
-    }
+    if (Status s = read_optional_number(j, "/motion", "fps", motion.fps); !s) return s;
     Expected<const Json*> keys_member =
         motion_array(j, "keys", "missing (an array of at least 2 keys {\"time\", \"at\"})");
     if (!keys_member) return keys_member.error();
@@ -670,16 +674,10 @@ Status read_object(const Json& j, MovingObject& object) {
                       "unknown shape \"" + *name + "\" (expected ball, arrow or sprite)");
         object.shape = *parsed;
     }
-    if (const Json* sprite = member(j, "sprite")) {
-        Expected<std::string> path = read_string(*sprite, "/object/sprite");
-        if (!path) return path.error();
-        object.sprite = *path;
-    }
-    if (const Json* a = member(j, "angle_offset_deg")) {
-        Expected<double> x = read_number(*a, "/object/angle_offset_deg");
-        if (!x) return x.error();
-        object.angle_offset_deg = *x;
-    }
+    if (Status s = read_optional_string(j, "/object", "sprite", object.sprite); !s) return s;
+    if (Status s = read_optional_number(j, "/object", "angle_offset_deg", object.angle_offset_deg);
+        !s)
+        return s;
     if (const Json* f = member(j, "corner_turn_frames")) {
         Expected<double> x = read_number(*f, "/object/corner_turn_frames");
         if (!x) return x.error();
@@ -702,11 +700,8 @@ Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& ou
     Expected<std::string> text = read_string(*path, "/reference_image/path");
     if (!text) return text.error();
     image.path = *text;
-    if (const Json* o = member(j, "opacity")) {
-        Expected<double> x = read_number(*o, "/reference_image/opacity");
-        if (!x) return x.error();
-        image.opacity = *x;
-    }
+    if (Status s = read_optional_number(j, "/reference_image", "opacity", image.opacity); !s)
+        return s;
     if (const Json* o = member(j, "origin")) {
         if (!o->is_array() || o->size() != 2)
             return at("/reference_image/origin",
@@ -718,11 +713,7 @@ Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& ou
             image.origin[axis] = *x;
         }
     }
-    if (const Json* w = member(j, "width")) {
-        Expected<double> x = read_number(*w, "/reference_image/width");
-        if (!x) return x.error();
-        image.width = *x;
-    }
+    if (Status s = read_optional_number(j, "/reference_image", "width", image.width); !s) return s;
     out = image;
     return Status::ok();
 }
