@@ -5,14 +5,30 @@
 
 namespace mp {
 
+namespace {
+
+// The step for a run of `frames` frames shown as frames / s + `extra` marks on steps of s: `step`
+// (at least 1), raised to a multiple of it when the marks would not fit max_frame_marks.
+long step_to_fit(long frames, int step, long extra) {
+    long s = std::max(1, step);
+    if (frames / s + extra > max_frame_marks) s *= (frames / s) / max_frame_marks + 1;
+    return s;
+}
+
+// The step as reported (an int; a step that large shows one mark anyway).
+int reported_step(long s) {
+    return static_cast<int>(std::min<long>(s, 1L << 30));
+}
+
+} // namespace
+
 FrameSpacing frame_spacing(const Motion& motion, double fps, int step) {
     FrameSpacing out;
     const double duration = motion.duration();
     const long last = last_frame_of(duration, fps);
-    long s = std::max(1, step);
-    // Raise the step to a multiple of the one asked for so that the marks fit.
-    if (last / s + 1 > max_frame_marks) s *= (last / s) / max_frame_marks + 1;
-    out.step = static_cast<int>(std::min<long>(s, 1L << 30));
+    // Frames 0, s, 2 s, ... last: last / s + 1 marks.
+    const long s = step_to_fit(last, step, 1);
+    out.step = reported_step(s);
     out.marks.reserve(static_cast<std::size_t>(last / s + 1));
     // Path units per second per unit of normalized speed.
     const double scale = duration > 0.0 ? motion.length() / duration : 0.0;
@@ -49,10 +65,10 @@ SpanChart span_chart(const Motion& motion, int span, double fps, int step) {
     out.p1 = k1.place;
     const double rise = k1.place - k0.place;
     const double d = motion.duration();
-    long s = std::max(1, step);
+    // The in-betweens strictly between the keys' frames: at most frames / s ticks.
     const long frames = last_frame_of(k1.time, fps) - last_frame_of(k0.time, fps);
-    if (frames / s > max_frame_marks) s *= (frames / s) / max_frame_marks + 1;
-    out.step = static_cast<int>(std::min<long>(s, 1L << 30));
+    const long s = step_to_fit(frames, step, 0);
+    out.step = reported_step(s);
     // The first frame on a step after key i's time; frames up to (not at) key i+1's time.
     long n = last_frame_of(k0.time, fps) + 1;
     n = ((n + s - 1) / s) * s;
