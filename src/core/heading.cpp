@@ -25,6 +25,11 @@ double wrapped_difference(double x, double y) {
     return d;
 }
 
+// |c| + |b| + |a|: the scale of a segment's derivative, 0 exactly when the segment is a point.
+double derivative_scale(const CubicSegment& s) {
+    return glm::length(s.c) + glm::length(s.b) + glm::length(s.a);
+}
+
 double raw_angle(const CubicSegment& s, double u) {
     const glm::dvec2 d = tangent_direction(s, u);
     return std::atan2(d.y, d.x);
@@ -60,7 +65,7 @@ double time_at_place(const KeyedTiming& timing, double s_target, double lo) {
 
 glm::dvec2 tangent_direction(const CubicSegment& segment, double u) {
     const glm::dvec2 d = segment.derivative(u);
-    const double scale = glm::length(segment.c) + glm::length(segment.b) + glm::length(segment.a);
+    const double scale = derivative_scale(segment);
     if (scale == 0.0) return {1.0, 0.0};
     if (glm::length(d) > 1e-9 * scale) return glm::normalize(d);
     // A vanishing derivative (a handle on its anchor): the chord around u has the limit direction.
@@ -99,7 +104,7 @@ HeadingTrack make_heading_track(const Motion& motion, HeadingOptions options) {
         // turn in (-pi, pi]).
         double value =
             have_previous ? previous_end + wrapped_difference(raw[0], previous_end) : raw[0];
-        const bool zero_length = glm::length(s.a) + glm::length(s.b) + glm::length(s.c) == 0.0;
+        const bool zero_length = derivative_scale(s) == 0.0;
         if (zero_length && have_previous) value = previous_end; // a repeated point keeps heading
         if (have_previous && !zero_length) {
             const double turn = value - previous_end;
@@ -146,7 +151,7 @@ double path_heading(const HeadingTrack& track, const Curve& curve, CurveParam p)
     const double guess = a0 + (a1 - a0) * (x - j);
     // A zero-length segment keeps the heading it was given (its own tangent is meaningless).
     const CubicSegment& s = curve.segment(i);
-    if (glm::length(s.a) + glm::length(s.b) + glm::length(s.c) == 0.0) return a0;
+    if (derivative_scale(s) == 0.0) return a0;
     return guess + wrapped_difference(raw_angle(s, u), guess);
 }
 
