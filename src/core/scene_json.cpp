@@ -141,80 +141,6 @@ private:
 };
 
 // ---------------------------------------------------------------------------------------------
-// Finding where a number overflowed. nlohmann refuses 1e999 (it would be infinite) with an
-// exception that carries no position, so on that error the text is parsed a second time with this
-// SAX handler, which only tracks the JSON pointer of the value being read.
-
-class PathTracker : public nlohmann::json_sax<Json> {
-public:
-    std::string error_path;
-    std::string error_token;
-
-    bool null() override { return value(); }
-    bool boolean(bool) override { return value(); }
-    bool number_integer(number_integer_t) override { return value(); }
-    bool number_unsigned(number_unsigned_t) override { return value(); }
-    bool number_float(number_float_t, const string_t&) override { return value(); }
-    bool string(string_t&) override { return value(); }
-    bool binary(binary_t&) override { return value(); }
-    bool start_object(std::size_t) override {
-        m_stack.push_back({false, 0, {}});
-        return true;
-    }
-    bool key(string_t& k) override {
-        m_stack.back().key = k;
-        return true;
-    }
-    bool end_object() override {
-        m_stack.pop_back();
-        return value();
-    }
-    bool start_array(std::size_t) override {
-        m_stack.push_back({true, 0, {}});
-        return true;
-    }
-    bool end_array() override {
-        m_stack.pop_back();
-        return value();
-    }
-    bool parse_error(std::size_t, const std::string& last_token,
-                     const nlohmann::detail::exception&) override {
-        error_token = last_token;
-        for (const Frame& f : m_stack) {
-            error_path += '/';
-            error_path += f.array ? std::to_string(f.index) : escape(f.key);
-        }
-        return false;
-    }
-
-private:
-    struct Frame {
-        bool array;
-        std::size_t index;
-        std::string key;
-    };
-    std::vector<Frame> m_stack;
-
-    // A value in an array moves the index on to the next element.
-    bool value() {
-        if (!m_stack.empty() && m_stack.back().array) ++m_stack.back().index;
-        return true;
-    }
-    static std::string escape(const std::string& key) { // JSON pointer: ~ -> ~0, / -> ~1
-        std::string out;
-        for (char c : key) {
-            if (c == '~')
-                out += "~0";
-            else if (c == '/')
-                out += "~1";
-            else
-                out += c;
-        }
-        return out;
-    }
-};
-
-// ---------------------------------------------------------------------------------------------
 // Reading
 
 std::string num(double x) {
@@ -767,15 +693,26 @@ std::string strip_exception_id(const char* what) {
     return printable_text(text);
 }
 
-Error overflow_error(ChunkReader& text) {
-    PathTracker tracker;
-    auto [first, last] = pass(text);
-    Json::sax_parse(first, last, &tracker);
-    const std::string& token = tracker.error_token;
-    return at(tracker.error_path,
-              "the number " + (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
-                  " is too large for a double (it would be infinite; JSON "
-                  "has no infinity or NaN)");
+// A number too large for a double (1e999 would be infinite), at the JSON pointer `path`.
+Error overflow_error(std::string path, const std::string& token) {
+    return at(std::move(path), "the number " +
+                                   (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
+                                   " is too large for a double (it would be infinite; JSON "
+                                   "has no infinity or NaN)");
+}
+
+// A key as a JSON pointer token: ~ -> ~0, / -> ~1.
+std::string pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
+    }
+    return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -900,6 +837,8 @@ Status check_raw_text(ChunkReader& text, bool& blank) {
 }
 
 // A syntax error ends the pass silently: the parse that follows reports it with its position.
+// A number overflow is reported here: nlohmann's exception for it carries no position, and this
+// pass stands at the value with its path in hand.
 class StructureCheck : public nlohmann::json_sax<Json> {
 public:
     std::optional<Error> error;
@@ -926,7 +865,9 @@ public:
     }
     bool end_object() override { return close(); }
     bool end_array() override { return close(); }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    bool parse_error(std::size_t, const std::string& last_token,
+                     const nlohmann::detail::exception& e) override {
+        if (e.id == 406) error = overflow_error(path(all_frames, true), last_token);
         return false;
     }
 
@@ -940,13 +881,15 @@ private:
     std::vector<Frame> m_stack;
     std::size_t m_values = 0;
 
-    // The JSON pointer through the first `frames` open containers (all of them by default).
-    std::string path(std::size_t frames = static_cast<std::size_t>(-1)) const {
+    static constexpr std::size_t all_frames = static_cast<std::size_t>(-1);
+    // The path through the first `frames` open containers (all of them by default); with
+    // `escaped` keys as JSON pointer tokens (pointer_token), else as they are.
+    std::string path(std::size_t frames = all_frames, bool escaped = false) const {
         std::string out;
         for (std::size_t i = 0; i < m_stack.size() && i < frames; ++i) {
             const Frame& f = m_stack[i];
             out += '/';
-            out += f.array ? std::to_string(f.index) : f.key;
+            out += f.array ? std::to_string(f.index) : escaped ? pointer_token(f.key) : f.key;
         }
         return out;
     }
@@ -1083,7 +1026,6 @@ Expected<Scene> parse_scene(SceneTextSource& source, std::string_view file_name,
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const Json::out_of_range& e) {
         if (auto r = read_failed()) return *r;
-        if (e.id == 406) return with_file(overflow_error(text));
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const std::exception& e) {
         return with_file(at("", std::string("cannot be read: ") + e.what()));

@@ -47,8 +47,8 @@ Expected<Scene> parse_scene(std::string_view json_text, std::string_view file_na
                             SceneReadOptions options);
 
 // The scene text read in chunks, so that a large file is never held whole: the reader makes up
-// to four passes from byte 0 (the raw bytes' limits, the structure's limits, the tree, and after
-// a number overflow the search for its path), each through one 64 KiB buffer. No I/O here:
+// to three passes from byte 0 (the raw bytes' limits, the structure's limits and the path of a
+// number overflow, the tree), each through one 64 KiB buffer. No I/O here:
 // src/io implements it over a file (read_scene_file). Text past max_scene_file_bytes is refused.
 class SceneTextSource {
 public:
