@@ -1,8 +1,6 @@
 // The plot series (the paper's fig. 9: velocity-time graphs for motion along the curve).
 #include "motion_plot.hpp"
 
-#include <glm/geometric.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
