@@ -83,14 +83,17 @@ void Motion::update_timing(const Scene& scene) {
     m_fps = scene.motion.fps;
 }
 
+const ArcLengthTable& Motion::exact_table() const {
+    return m_arc_length.options().method == ArcLengthMethod::exact ? m_arc_length
+                                                                   : m_exact_reference;
+}
+
 double Motion::exact_distance_at(CurveParam p) const {
-    const bool exact = m_arc_length.options().method == ArcLengthMethod::exact;
-    return (exact ? m_arc_length : m_exact_reference).distance_at_param(p);
+    return exact_table().distance_at_param(p);
 }
 
 double Motion::exact_length() const {
-    const bool exact = m_arc_length.options().method == ArcLengthMethod::exact;
-    return (exact ? m_arc_length : m_exact_reference).total_length();
+    return exact_table().total_length();
 }
 
 MotionSample Motion::at(double t) const {

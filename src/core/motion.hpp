@@ -79,6 +79,9 @@ public:
     MotionSample at_time(double seconds, Playback mode) const;
 
 private:
+    // The exact-method table: m_arc_length when it is exact, else m_exact_reference.
+    const ArcLengthTable& exact_table() const;
+
     Curve m_curve;
     ArcLengthTable m_arc_length;
     // Exact reference for exact_distance_at when m_arc_length is not exact; empty otherwise.
