@@ -141,80 +141,6 @@ private:
 };
 
 // ---------------------------------------------------------------------------------------------
-// Finding where a number overflowed. nlohmann refuses 1e999 (it would be infinite) with an
-// exception that carries no position, so on that error the text is parsed a second time with this
-// SAX handler, which only tracks the JSON pointer of the value being read.
-
-class PathTracker : public nlohmann::json_sax<Json> {
-public:
-    std::string error_path;
-    std::string error_token;
-
-    bool null() override { return value(); }
-    bool boolean(bool) override { return value(); }
-    bool number_integer(number_integer_t) override { return value(); }
-    bool number_unsigned(number_unsigned_t) override { return value(); }
-    bool number_float(number_float_t, const string_t&) override { return value(); }
-    bool string(string_t&) override { return value(); }
-    bool binary(binary_t&) override { return value(); }
-    bool start_object(std::size_t) override {
-        m_stack.push_back({false, 0, {}});
-        return true;
-    }
-    bool key(string_t& k) override {
-        m_stack.back().key = k;
-        return true;
-    }
-    bool end_object() override {
-        m_stack.pop_back();
-        return value();
-    }
-    bool start_array(std::size_t) override {
-        m_stack.push_back({true, 0, {}});
-        return true;
-    }
-    bool end_array() override {
-        m_stack.pop_back();
-        return value();
-    }
-    bool parse_error(std::size_t, const std::string& last_token,
-                     const nlohmann::detail::exception&) override {
-        error_token = last_token;
-        for (const Frame& f : m_stack) {
-            error_path += '/';
-            error_path += f.array ? std::to_string(f.index) : escape(f.key);
-        }
-        return false;
-    }
-
-private:
-    struct Frame {
-        bool array;
-        std::size_t index;
-        std::string key;
-    };
-    std::vector<Frame> m_stack;
-
-    // A value in an array moves the index on to the next element.
-    bool value() {
-        if (!m_stack.empty() && m_stack.back().array) ++m_stack.back().index;
-        return true;
-    }
-    static std::string escape(const std::string& key) { // JSON pointer: ~ -> ~0, / -> ~1
-        std::string out;
-        for (char c : key) {
-            if (c == '~')
-                out += "~0";
-            else if (c == '/')
-                out += "~1";
-            else
-                out += c;
-        }
-        return out;
-    }
-};
-
-// ---------------------------------------------------------------------------------------------
 // Reading
 
 std::string num(double x) {
@@ -279,6 +205,27 @@ Expected<double> read_number(const Json& j, const std::string& path) {
 Expected<std::string> read_string(const Json& j, const std::string& path) {
     if (!j.is_string()) return at(path, "must be a string, got " + describe(j));
     return j.get<std::string>();
+}
+
+// An optional member `key` of the object at `path`: read into `out` when present (its field is
+// path/key), left as it is when absent.
+Status read_optional_number(const Json& object, const std::string& path, const char* key,
+                            double& out) {
+    if (const Json* m = member(object, key)) {
+        Expected<double> x = read_number(*m, path + "/" + key);
+        if (!x) return x.error();
+        out = *x;
+    }
+    return Status::ok();
+}
+Status read_optional_string(const Json& object, const std::string& path, const char* key,
+                            std::string& out) {
+    if (const Json* m = member(object, key)) {
+        Expected<std::string> x = read_string(*m, path + "/" + key);
+        if (!x) return x.error();
+        out = std::move(x).value();
+    }
+    return Status::ok();
 }
 
 Expected<std::vector<glm::dvec2>> read_vectors(const Json& j, const std::string& path,
@@ -375,12 +322,7 @@ Status read_curve(const Json& j, CurveSpec& curve) {
         if (handle_types_are_inferred(curve)) curve.handle_types.clear();
     }
 
-    if (const Json* alpha = member(j, "alpha")) {
-        Expected<double> a = read_number(*alpha, "/curve/alpha");
-        if (!a) return a.error();
-        curve.alpha = *a;
-    }
-    return Status::ok();
+    return read_optional_number(j, "/curve", "alpha", curve.alpha);
 }
 
 // The profile of one span (version 2: /motion/spans/i/) or of the whole motion (version 1:
@@ -520,12 +462,8 @@ Status read_arc_length(const Json& j, MotionSpec& motion) {
                       "unknown method \"" + *name + "\" (expected exact or table)");
         motion.arc_length.method = *method;
     }
-    if (const Json* r = member(*arc, "resolution")) {
-        Expected<double> x = read_number(*r, "/motion/arc_length/resolution");
-        if (!x) return x.error();
-        motion.arc_length.resolution = *x;
-    }
-    return Status::ok();
+    return read_optional_number(*arc, "/motion/arc_length", "resolution",
+                                motion.arc_length.resolution);
 }
 
 // Version 1: one profile over the whole path, read as one span from place 0 at time 0 to place 1
@@ -547,11 +485,7 @@ Status read_motion_v1(const Json& j, MotionSpec& motion) {
         return e;
     }
     double duration = MotionSpec{}.duration();
-    if (const Json* d = member(j, "duration")) {
-        Expected<double> x = read_number(*d, "/motion/duration");
-        if (!x) return x.error();
-        duration = *x;
-    }
+    if (Status s = read_optional_number(j, "/motion", "duration", duration); !s) return s;
     if (!(duration >= min_duration) || duration > max_duration)
         return at("/motion/duration", "must be at least " + num(min_duration) + " and at most " +
                                           num(max_duration) + " seconds, got " + num(duration));
@@ -617,11 +551,7 @@ Status read_motion_v2(const Json& j, MotionSpec& motion) {
     if (Status s = check_object(j, "/motion", {"fps", "keys", "spans", "duration", "arc_length"});
         !s)
         return s;
-    if (const Json* fps = member(j, "fps")) {
-        Expected<double> x = read_number(*fps, "/motion/fps");
-        if (!x) return x.error();
-        motion.fps = *x;
-    }
+    if (Status s = read_optional_number(j, "/motion", "fps", motion.fps); !s) return s;
     Expected<const Json*> keys_member =
         motion_array(j, "keys", "missing (an array of at least 2 keys {\"time\", \"at\"})");
     if (!keys_member) return keys_member.error();
@@ -670,16 +600,10 @@ Status read_object(const Json& j, MovingObject& object) {
                       "unknown shape \"" + *name + "\" (expected ball, arrow or sprite)");
         object.shape = *parsed;
     }
-    if (const Json* sprite = member(j, "sprite")) {
-        Expected<std::string> path = read_string(*sprite, "/object/sprite");
-        if (!path) return path.error();
-        object.sprite = *path;
-    }
-    if (const Json* a = member(j, "angle_offset_deg")) {
-        Expected<double> x = read_number(*a, "/object/angle_offset_deg");
-        if (!x) return x.error();
-        object.angle_offset_deg = *x;
-    }
+    if (Status s = read_optional_string(j, "/object", "sprite", object.sprite); !s) return s;
+    if (Status s = read_optional_number(j, "/object", "angle_offset_deg", object.angle_offset_deg);
+        !s)
+        return s;
     if (const Json* f = member(j, "corner_turn_frames")) {
         Expected<double> x = read_number(*f, "/object/corner_turn_frames");
         if (!x) return x.error();
@@ -702,11 +626,8 @@ Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& ou
     Expected<std::string> text = read_string(*path, "/reference_image/path");
     if (!text) return text.error();
     image.path = *text;
-    if (const Json* o = member(j, "opacity")) {
-        Expected<double> x = read_number(*o, "/reference_image/opacity");
-        if (!x) return x.error();
-        image.opacity = *x;
-    }
+    if (Status s = read_optional_number(j, "/reference_image", "opacity", image.opacity); !s)
+        return s;
     if (const Json* o = member(j, "origin")) {
         if (!o->is_array() || o->size() != 2)
             return at("/reference_image/origin",
@@ -718,11 +639,7 @@ Status read_reference_image(const Json& j, std::optional<ReferenceImageSpec>& ou
             image.origin[axis] = *x;
         }
     }
-    if (const Json* w = member(j, "width")) {
-        Expected<double> x = read_number(*w, "/reference_image/width");
-        if (!x) return x.error();
-        image.width = *x;
-    }
+    if (Status s = read_optional_number(j, "/reference_image", "width", image.width); !s) return s;
     out = image;
     return Status::ok();
 }
@@ -776,15 +693,26 @@ std::string strip_exception_id(const char* what) {
     return printable_text(text);
 }
 
-Error overflow_error(ChunkReader& text) {
-    PathTracker tracker;
-    auto [first, last] = pass(text);
-    Json::sax_parse(first, last, &tracker);
-    const std::string& token = tracker.error_token;
-    return at(tracker.error_path,
-              "the number " + (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
-                  " is too large for a double (it would be infinite; JSON "
-                  "has no infinity or NaN)");
+// A number too large for a double (1e999 would be infinite), at the JSON pointer `path`.
+Error overflow_error(std::string path, const std::string& token) {
+    return at(std::move(path), "the number " +
+                                   (token.size() <= max_quoted_chars ? token : quoted_text(token)) +
+                                   " is too large for a double (it would be infinite; JSON "
+                                   "has no infinity or NaN)");
+}
+
+// A key as a JSON pointer token: ~ -> ~0, / -> ~1.
+std::string pointer_token(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
+    }
+    return out;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -909,6 +837,8 @@ Status check_raw_text(ChunkReader& text, bool& blank) {
 }
 
 // A syntax error ends the pass silently: the parse that follows reports it with its position.
+// A number overflow is reported here: nlohmann's exception for it carries no position, and this
+// pass stands at the value with its path in hand.
 class StructureCheck : public nlohmann::json_sax<Json> {
 public:
     std::optional<Error> error;
@@ -935,7 +865,9 @@ public:
     }
     bool end_object() override { return close(); }
     bool end_array() override { return close(); }
-    bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    bool parse_error(std::size_t, const std::string& last_token,
+                     const nlohmann::detail::exception& e) override {
+        if (e.id == 406) error = overflow_error(path(all_frames, true), last_token);
         return false;
     }
 
@@ -949,13 +881,15 @@ private:
     std::vector<Frame> m_stack;
     std::size_t m_values = 0;
 
-    // The JSON pointer through the first `frames` open containers (all of them by default).
-    std::string path(std::size_t frames = static_cast<std::size_t>(-1)) const {
+    static constexpr std::size_t all_frames = static_cast<std::size_t>(-1);
+    // The path through the first `frames` open containers (all of them by default); with
+    // `escaped` keys as JSON pointer tokens (pointer_token), else as they are.
+    std::string path(std::size_t frames = all_frames, bool escaped = false) const {
         std::string out;
         for (std::size_t i = 0; i < m_stack.size() && i < frames; ++i) {
             const Frame& f = m_stack[i];
             out += '/';
-            out += f.array ? std::to_string(f.index) : f.key;
+            out += f.array ? std::to_string(f.index) : escaped ? pointer_token(f.key) : f.key;
         }
         return out;
     }
@@ -1092,7 +1026,6 @@ Expected<Scene> parse_scene(SceneTextSource& source, std::string_view file_name,
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const Json::out_of_range& e) {
         if (auto r = read_failed()) return *r;
-        if (e.id == 406) return with_file(overflow_error(text));
         return with_file(at("", "not valid JSON: " + strip_exception_id(e.what())));
     } catch (const std::exception& e) {
         return with_file(at("", std::string("cannot be read: ") + e.what()));
