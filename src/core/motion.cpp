@@ -117,23 +117,29 @@ MotionSample Motion::at_time(double seconds, Playback mode) const {
     // t comes from the elapsed time each frame, never from a sum of frame steps, so rounding
     // cannot accumulate: fmod is exact, and the one division rounds once.
     const double d = duration();
+    return at(wrapped_time(seconds, d, mode) / d);
+}
+
+double wrapped_time(double seconds, double duration, Motion::Playback mode) {
+    const double d = duration;
+    if (!(d > 0.0)) return 0.0;
     if (!std::isfinite(seconds)) seconds = seconds > 0 ? d : 0.0; // +inf: the end; -inf/NaN: start
     switch (mode) {
-    case Playback::once:
-        return at(seconds / d);
-    case Playback::loop: {
+    case Motion::Playback::once:
+        return std::clamp(seconds, 0.0, d);
+    case Motion::Playback::loop: {
         double phase = std::fmod(seconds, d);
         if (phase < 0.0) phase += d;
-        return at(phase / d);
+        return phase;
     }
-    case Playback::ping_pong: {
+    case Motion::Playback::ping_pong: {
+        // Forward over [0, d], back over (d, 2d): the turn is on the last point.
         double phase = std::fmod(seconds, 2.0 * d);
         if (phase < 0.0) phase += 2.0 * d;
-        // Forward over [0, d], back over (d, 2d): the turn is on the last point.
-        return at(phase <= d ? phase / d : (2.0 * d - phase) / d);
+        return phase <= d ? phase : 2.0 * d - phase;
     }
     }
-    return at(0.0);
+    return 0.0;
 }
 
 MotionStepper::MotionStepper(const Motion& motion, int steps) : m_motion(&motion), m_steps(steps) {

@@ -99,6 +99,12 @@ std::vector<ResolvedKey> resolve_keys(const MotionSpec& spec, const CurveSpec& c
 double resolve_place(const KeyPlace& place, const CurveSpec& curve,
                      const ArcLengthTable& arc_length);
 
+// Motion time in [0, duration] of the clock time `seconds` in `mode`: the map Motion::at_time
+// applies before its one division (once: clamped; loop: modulo; ping-pong: forward then back;
+// non-finite as at_time takes them). 0 when duration <= 0. The editor's playback shows the same
+// time (ui/playback.hpp).
+double wrapped_time(double seconds, double duration, Motion::Playback mode);
+
 // The paper's loop (steps 1-5) with a fixed step dt (normalized): t = 0, dt, 2 dt, ... and the
 // last sample exactly at t = 1 even when 1 / dt is not an integer (the paper's ball stopped short).
 // Sample i is at t = i / steps.

@@ -74,25 +74,4 @@ double Playback::shown_seconds(double now, double duration, double fps) const {
     return frame_time(frame_on_step(seconds, fps, m_frame_step), fps);
 }
 
-double wrapped_time(double seconds, double duration, Motion::Playback mode) {
-    const double d = duration;
-    if (!(d > 0.0)) return 0.0;
-    if (!std::isfinite(seconds)) seconds = seconds > 0 ? d : 0.0;
-    switch (mode) {
-    case Motion::Playback::once:
-        return std::clamp(seconds, 0.0, d);
-    case Motion::Playback::loop: {
-        double phase = std::fmod(seconds, d);
-        if (phase < 0.0) phase += d;
-        return phase;
-    }
-    case Motion::Playback::ping_pong: {
-        double phase = std::fmod(seconds, 2.0 * d);
-        if (phase < 0.0) phase += 2.0 * d;
-        return phase <= d ? phase : 2.0 * d - phase;
-    }
-    }
-    return 0.0;
-}
-
 } // namespace mp

@@ -59,8 +59,4 @@ private:
     int m_frame_step = 0;
 };
 
-// Motion time in [0, duration] of the clock time `seconds` in `mode`, as Motion::at_time maps it
-// (once: clamped; loop: modulo; ping-pong: forward then back); non-finite as at_time takes them.
-double wrapped_time(double seconds, double duration, Motion::Playback mode);
-
 } // namespace mp
