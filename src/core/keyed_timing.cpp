@@ -89,31 +89,48 @@ KeyedTiming::KeyedTiming()
 KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFunction> spans)
     : m_keys(std::move(keys)), m_given(std::move(spans)) {
     assert(validate_keys(m_keys, m_given).is_ok() && "KeyedTiming built from invalid keys");
-    m_spans.resize(m_given.size());
+    Span sentinel;
+    sentinel.start = std::numeric_limits<double>::infinity();
+    m_spans.assign(m_given.size() + 2, sentinel);
+    m_spans[m_given.size()].p0 = m_keys.back().place;
+    m_kinds.resize(m_given.size());
     m_profiles.resize(m_given.size());
-    m_starts.resize(m_given.size());
     m_bucket.assign(m_given.size() + 1, 0);
     m_continuity.assign(m_keys.size(), KeyContinuity::free);
     for (int i = 0; i < span_count(); ++i)
         place_span(i);
-    index_buckets(0.0, 1.0);
+    index_buckets(0, span_count());
     for (int i = 0; i < key_count(); ++i)
         smooth_key(i);
 }
 
-int KeyedTiming::search(double t, int lo, int hi) const {
-    // The last start <= t among spans lo..hi (m_starts[lo] <= t is known).
-    const auto first = m_starts.begin() + lo + 1;
-    const auto last = m_starts.begin() + hi + 1;
-    return static_cast<int>(std::upper_bound(first, last, t) - m_starts.begin()) - 1;
+int KeyedTiming::bucket_of(double t) const {
+    // Monotone in t (the rounding of t n is), which is all the index relies on.
+    const int n = span_count();
+    const double scaled = t * n;
+    return scaled <= 0.0 ? 0 : scaled >= n - 1 ? n - 1 : static_cast<int>(scaled);
 }
 
-void KeyedTiming::index_buckets(double from, double to) {
+int KeyedTiming::search(double t, int lo, int hi) const {
+    // The last start <= t among spans lo..hi (the start of lo <= t is known).
+    const auto first = m_spans.begin() + lo + 1;
+    const auto last = m_spans.begin() + hi + 1;
+    const auto after =
+        std::partition_point(first, last, [t](const Span& s) { return s.start <= t; });
+    return static_cast<int>(after - m_spans.begin()) - 1;
+}
+
+void KeyedTiming::index_buckets(int first, int last) {
+    // m_bucket[b] = (the first span whose start is in bucket b or later) - 1: starts are
+    // increasing and bucket_of monotone, so that is a partition point (0 when it is span 0).
     const int n = span_count();
-    const auto first = static_cast<int>(std::clamp(std::floor(from * n), 0.0, double(n)));
-    const auto last = static_cast<int>(std::clamp(std::ceil(to * n), 0.0, double(n)));
-    for (int b = first; b <= last; ++b)
-        m_bucket[static_cast<std::size_t>(b)] = search(static_cast<double>(b) / n, 0, n - 1);
+    const auto spans_end = m_spans.begin() + n;
+    for (int b = std::max(first, 0); b <= std::min(last, n); ++b) {
+        const auto later = std::partition_point(
+            m_spans.begin(), spans_end, [&](const Span& s) { return bucket_of(s.start) < b; });
+        m_bucket[static_cast<std::size_t>(b)] =
+            std::max(0, static_cast<int>(later - m_spans.begin()) - 1);
+    }
 }
 
 void KeyedTiming::place_span(int i) {
@@ -122,14 +139,15 @@ void KeyedTiming::place_span(int i) {
     Span& s = m_spans[k];
     // Normalized key times; the last key is t = 1 exactly and the first t = 0, so a single span
     // has start 0 and width 1 and evaluates its profile at t itself.
-    s.start = k == 0 ? 0.0 : m_keys[k].time / d;
+    const double start = k == 0 ? 0.0 : m_keys[k].time / d;
     const double end = k + 2 == m_keys.size() ? 1.0 : m_keys[k + 1].time / d;
-    s.inv_width = 1.0 / (end - s.start);
+    s.start = start;
+    s.inv_width = 1.0 / (end - start);
     s.p0 = m_keys[k].place;
-    s.p1 = m_keys[k + 1].place;
+    s.delta = m_keys[k + 1].place - s.p0;
+    if (k + 2 == m_keys.size()) m_spans[k + 1].p0 = m_keys[k + 1].place; // the first sentinel
     m_profiles[k] = m_given[k];
-    s.kind = m_given[k].kind;
-    m_starts[k] = s.start;
+    m_kinds[k] = m_given[k].kind;
 }
 
 void KeyedTiming::renormalize() {
@@ -137,14 +155,13 @@ void KeyedTiming::renormalize() {
         // Only the times change: keep the smoothed profiles (the smoothing is in seconds and
         // does not depend on the duration).
         const auto k = static_cast<std::size_t>(i);
-        Span& s = m_spans[k];
         const double d = duration();
-        s.start = k == 0 ? 0.0 : m_keys[k].time / d;
+        const double start = k == 0 ? 0.0 : m_keys[k].time / d;
         const double end = k + 2 == m_keys.size() ? 1.0 : m_keys[k + 1].time / d;
-        s.inv_width = 1.0 / (end - s.start);
-        m_starts[k] = s.start;
+        m_spans[k].start = start;
+        m_spans[k].inv_width = 1.0 / (end - start);
     }
-    index_buckets(0.0, 1.0);
+    index_buckets(0, span_count());
 }
 
 void KeyedTiming::smooth_key(int i) {
@@ -157,8 +174,8 @@ void KeyedTiming::smooth_key(int i) {
     const TimingFunction& given_right = m_given[k];
     const double width_left = m_keys[k].time - m_keys[k - 1].time;
     const double width_right = m_keys[k + 1].time - m_keys[k].time;
-    const double delta_left = left.p1 - left.p0;
-    const double delta_right = right.p1 - right.p0;
+    const double delta_left = left.delta;
+    const double delta_right = right.delta;
     const double v_left = world_speed(end_velocity(given_left), delta_left, width_left);
     const double v_right = world_speed(start_velocity(given_right), delta_right, width_right);
     // A cubic-bezier side is free when it moves and its handle has influence (x2 < 1 at its end,
@@ -208,12 +225,12 @@ KeySpeeds KeyedTiming::speeds(int i) const {
     KeySpeeds out;
     if (i > 0) {
         const Span& s = m_spans[k - 1];
-        out.before = world_speed(end_velocity(m_profiles[k - 1]), s.p1 - s.p0,
+        out.before = world_speed(end_velocity(m_profiles[k - 1]), s.delta,
                                  m_keys[k].time - m_keys[k - 1].time);
     }
     if (i < span_count()) {
         const Span& s = m_spans[k];
-        out.after = world_speed(start_velocity(m_profiles[k]), s.p1 - s.p0,
+        out.after = world_speed(start_velocity(m_profiles[k]), s.delta,
                                 m_keys[k + 1].time - m_keys[k].time);
     }
     out.continuity = m_continuity[k];
@@ -223,18 +240,15 @@ KeySpeeds KeyedTiming::speeds(int i) const {
 }
 
 int KeyedTiming::span_at(double t) const {
-    // Bucket b covers t in [b / n, (b + 1) / n): its span lies between the spans holding its two
-    // ends. t outside [0, 1] is clamped by evaluate(); here it lands in the first or last bucket.
-    const int n = span_count();
-    const double scaled = t * n;
-    const int b = scaled <= 0.0 ? 0 : scaled >= n - 1 ? n - 1 : static_cast<int>(scaled);
-    int lo = m_bucket[static_cast<std::size_t>(b)];
-    int hi = m_bucket[static_cast<std::size_t>(b) + 1];
-    // t * n may round into the next bucket when t is within an ulp of b / n: widen by one.
-    if (lo > 0 && m_starts[static_cast<std::size_t>(lo)] > t) --lo;
-    if (hi + 1 < n && m_starts[static_cast<std::size_t>(hi) + 1] <= t) ++hi;
-    if (lo == hi) return lo;
-    return search(t, lo, hi);
+    // t outside [0, 1] is clamped by evaluate(); here it lands in the first or last bucket.
+    const auto b = static_cast<std::size_t>(bucket_of(t));
+    const int lo = m_bucket[b];
+    const int hi = m_bucket[b + 1];
+    if (hi - lo > 2) return search(t, lo, hi);
+    // The span is the last one starting at or before t, and it lies in lo .. hi: starts up to lo
+    // are <= t and starts after hi are > t (the sentinels too), so counting the next two is enough.
+    const Span* next = m_spans.data() + lo + 1;
+    return lo + static_cast<int>(next[0].start <= t) + static_cast<int>(next[1].start <= t);
 }
 
 TimingSample KeyedTiming::evaluate(double t) const {
@@ -244,7 +258,7 @@ TimingSample KeyedTiming::evaluate(double t) const {
     // t = 1 is tau = 1 exactly (the product with the reciprocal width may round below it).
     const double tau = t >= 1.0 ? 1.0 : (t - s.start) * s.inv_width;
     TimingSample local;
-    switch (s.kind) { // the profiles without parameters without touching the profile's memory
+    switch (m_kinds[i]) { // the profiles without parameters without touching the profile's memory
     case ProfileKind::linear:
         local = linear_ease(tau);
         break;
@@ -261,10 +275,10 @@ TimingSample KeyedTiming::evaluate(double t) const {
         local = mp::evaluate(m_profiles[i], tau);
         break;
     }
-    const double delta = s.p1 - s.p0;
+    const double delta = s.delta;
     TimingSample out;
     // s(1) = 1 lands on the next key's place exactly (p0 + delta may round off it).
-    out.s = local.s == 1.0 ? s.p1 : s.p0 + local.s * delta;
+    out.s = local.s == 1.0 ? m_spans[i + 1].p0 : s.p0 + local.s * delta;
     if (delta == 0.0) return {out.s, 0.0, 0.0};
     out.v = local.v * delta * s.inv_width;
     out.a = local.a * delta * s.inv_width * s.inv_width;
@@ -276,14 +290,16 @@ TimingSample KeyedTiming::evaluate(double t) const {
 void KeyedTiming::update_key(int i, const ResolvedKey& key) {
     const auto k = static_cast<std::size_t>(i);
     const bool duration_changed = k + 1 == m_keys.size() && key.time != m_keys[k].time;
-    const double old_start = i < span_count() ? m_starts[k] : 1.0;
+    const int old_bucket = i < span_count() ? bucket_of(m_spans[k].start) : 0;
     m_keys[k] = key;
     if (i > 0) place_span(i - 1);
     if (i < span_count()) place_span(i);
     if (duration_changed)
         renormalize();
-    else if (i < span_count()) // the buckets the moved boundary swept over
-        index_buckets(std::min(old_start, m_starts[k]), std::max(old_start, m_starts[k]));
+    else if (i < span_count()) { // the buckets the moved boundary swept over
+        const int new_bucket = bucket_of(m_spans[k].start);
+        index_buckets(std::min(old_bucket, new_bucket), std::max(old_bucket, new_bucket) + 1);
+    }
     for (int j = std::max(0, i - 1); j <= std::min(key_count() - 1, i + 1); ++j)
         smooth_key(j);
 }

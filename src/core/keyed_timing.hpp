@@ -70,7 +70,7 @@ public:
     KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFunction> spans);
 
     int key_count() const { return static_cast<int>(m_keys.size()); }
-    int span_count() const { return static_cast<int>(m_spans.size()); }
+    int span_count() const { return static_cast<int>(m_given.size()); }
     double duration() const { return m_keys.back().time; }
     const ResolvedKey& key(int i) const { return m_keys[static_cast<std::size_t>(i)]; }
     // The profile of span i as evaluated: the given one with the smooth keys' handle slopes.
@@ -88,9 +88,10 @@ public:
     // span starting there is used (so s is that key's place exactly); t = 1 is the last key's
     // place exactly. With one span from 0 to 1, s(t) is the span profile's s(t) bitwise.
     TimingSample evaluate(double t) const;
-    // The span holding normalized time t: a binary search over the key times, narrowed first by a
-    // bucket index (span_count() equal buckets of t, each knowing the first span that overlaps
-    // it), so evenly spread keys need one or two comparisons and bunched keys a binary search.
+    // The span holding normalized time t: a bucket index (span_count() equal buckets of t, each
+    // knowing the spans that overlap it) narrows the search; where a bucket holds at most three
+    // spans (evenly spread keys) two comparisons without branches pick the span, elsewhere
+    // (bunched keys) a binary search over the bucket's spans does.
     int span_at(double t) const;
 
     // Speeds on both sides of key i and what smoothing made of them.
@@ -107,25 +108,35 @@ public:
     bool operator==(const KeyedTiming&) const = default;
 
 private:
-    // What evaluate() reads, 32 bytes per span; the profiles are apart (a TimingFunction holds
-    // every profile's parameters) so that the hot data of 10 000 spans stays in cache.
-    struct Span {
+    // What evaluate() reads of span i, 32 bytes: one aligned record, so that the span is one
+    // cache line away from the bucket index, whose starts it compares (random times over 10 000
+    // spans miss the core's caches: every dependent miss counts). The kind is apart, in
+    // m_kinds, and the profiles too (a TimingFunction holds every profile's parameters).
+    struct alignas(32) Span {
         double start = 0.0;     // normalized time of its first key
         double inv_width = 1.0; // 1 / normalized width
-        double p0 = 0.0, p1 = 0.0;
-        ProfileKind kind = ProfileKind::linear; // the profiles without parameters need no more
+        double p0 = 0.0;        // place of its first key; p0 + delta of the next record
+        double delta = 0.0;     // p1 - p0; the place of its last key is the next record's p0
         bool operator==(const Span&) const = default;
     };
     std::vector<ResolvedKey> m_keys;
     std::vector<TimingFunction> m_given;
+    // Span records 0 .. n - 1, then two sentinels with start = +infinity (so span_at may read two
+    // past the last span without a bounds check); the first sentinel's p0 is the last key's place.
     std::vector<Span> m_spans;
+    std::vector<ProfileKind> m_kinds;       // the profiles without parameters need no more
     std::vector<TimingFunction> m_profiles; // as evaluated (smoothed)
-    std::vector<double> m_starts;           // m_spans[i].start, contiguous for the binary search
-    std::vector<int> m_bucket;              // m_bucket[b]: the span holding t = b / span_count()
+    // The bucket index of span_at: n = span_count() buckets, b = bucket_of(t) (floor(t n), the
+    // last bucket taking t = 1). m_bucket[b] is the last span whose start lies in an earlier
+    // bucket (0 for b = 0), so the span holding any t of bucket b is in
+    // m_bucket[b] .. m_bucket[b + 1]; size n + 1. Defined by bucket_of itself rather than by the
+    // bucket's bounds b / n, so the rounding of t n needs no widening.
+    std::vector<int> m_bucket;
     std::vector<KeyContinuity> m_continuity;
 
+    int bucket_of(double t) const;
     int search(double t, int lo, int hi) const; // the span holding t among spans lo..hi
-    void index_buckets(double from, double to); // m_bucket for the t in [from, to]
+    void index_buckets(int first, int last);    // m_bucket[first .. last] (clamped to 0 .. n)
 
     void place_span(int i); // times and places of span i from the keys, profile as given
     void smooth_key(int i); // adjusts the handles beside key i when it is smooth
