@@ -1,8 +1,11 @@
 // `motionpath sample` rows per second, through the function the command uses (write_sample_csv:
 // stepper, timing, arc-length lookup, position, shortest round-trip formatting), writing to a
 // stream that discards its bytes, so the figure is the command's own cost without the terminal or
-// disk; and the whole command on 10^7 rows into /dev/null and a pipe, with its peak memory.
+// disk; and the whole command on 10^7 rows into /dev/null and a pipe, with its peak memory; and
+// our shortest formatter against the std::to_chars path it replaced, side by side.
 //   build/<dir>/bench/sample_bench --benchmark_min_time=0.5
+//   build/<dir>/bench/sample_bench --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 #include "core/format_number.hpp"
 #include "core/motion.hpp"
 #include "core/sample_csv.hpp"
@@ -10,15 +13,19 @@
 
 #include <benchmark/benchmark.h>
 
+#include <bit>
 #include <charconv>
+#include <cmath>
 
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <ostream>
+#include <random>
 #include <streambuf>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -95,9 +102,8 @@ void format_row(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 
-// What the formatting is bounded by: libstdc++'s shortest std::to_chars alone on the same six
-// numbers, in the fixed form format_number_to asks for, the exponent form and the plain (shortest
-// of both) form. format_row minus to_chars_forms/0 is our own share of the formatting.
+// libstdc++'s shortest std::to_chars alone on the same six numbers, in the fixed form the old
+// format_number_to asked for, the exponent form and the plain (shortest of both) form.
 void to_chars_forms(benchmark::State& state) {
     const double values[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
                               266.76949439872135,  454.10706460348399,  1.2220309407033145};
@@ -116,6 +122,52 @@ void to_chars_forms(benchmark::State& state) {
     }
     state.SetItemsProcessed(state.iterations());
     state.SetLabel(form == 0 ? "fixed" : form == 1 ? "scientific" : "plain");
+}
+
+// The old format_number_to, std::to_chars in the fixed form with 20 characters of room and else
+// the plain form: the same text as ours (tests/core/shortest_decimal_test.cpp checks that).
+char* to_chars_number(char* out, double x) {
+    const auto fixed = std::to_chars(out, out + 20, x, std::chars_format::fixed);
+    if (fixed.ec == std::errc()) return fixed.ptr;
+    return std::to_chars(out, out + mp::format_number_max_chars, x).ptr;
+}
+
+// Inputs for format_paths: /0 the demo row's six numbers; /1 4096 values like sample's columns
+// (uniform in [0, 1000), 15-17 digits); /2 4096 random bit patterns (all magnitudes, the exponent
+// form mostly). Fixed seeds.
+std::vector<double> format_inputs(std::int64_t kind) {
+    if (kind == 0)
+        return {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
+                266.76949439872135,  454.10706460348399,  1.2220309407033145};
+    std::mt19937_64 random(2024);
+    std::vector<double> values;
+    std::uniform_real_distribution<double> uniform(0.0, 1000.0);
+    while (values.size() < 4096) {
+        const double x = kind == 1 ? uniform(random) : std::bit_cast<double>(random());
+        if (std::isfinite(x)) values.push_back(x);
+    }
+    return values;
+}
+
+// Old (std::to_chars, /x/0) against new (format_number_to, /x/1) on the same numbers; the
+// counter ns_per_number is CPU time per number.
+void format_paths(benchmark::State& state) {
+    const std::vector<double> values = format_inputs(state.range(0));
+    const bool ours = state.range(1) != 0;
+    char buffer[mp::format_number_max_chars];
+    for (auto _ : state) {
+        for (const double v : values) {
+            char* const end = ours ? mp::format_number_to(buffer, v) : to_chars_number(buffer, v);
+            benchmark::DoNotOptimize(end);
+        }
+        benchmark::ClobberMemory();
+    }
+    const auto count = static_cast<double>(values.size());
+    state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(values.size()));
+    state.counters["ns_per_number"] = benchmark::Counter(
+        count * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    const char* const inputs[] = {"demo row", "like sample's columns", "random bit patterns"};
+    state.SetLabel(std::string(inputs[state.range(0)]) + (ours ? ", ours" : ", std::to_chars"));
 }
 
 // Threads: the command's default (every core) against one thread, same rows.
@@ -173,6 +225,7 @@ BENCHMARK(sample_rows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(sample_positions)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(format_row);
 BENCHMARK(to_chars_forms)->Arg(0)->Arg(1)->Arg(2);
+BENCHMARK(format_paths)->ArgsProduct({{0, 1, 2}, {0, 1}});
 BENCHMARK(sample_rows_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifdef MOTIONPATH_BINARY
 BENCHMARK(sample_command)

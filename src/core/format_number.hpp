@@ -12,7 +12,9 @@
 namespace mp {
 
 // Shortest round-trip digits, in full when that takes at most 20 characters ("0.0001",
-// "1000000000000"), else with an exponent ("1e-300"); "inf", "-inf" and "nan" when not finite.
+// "1000000000000"), else with an exponent ("1e-300") unless that is no shorter; "inf", "-inf" and
+// "nan" ("-nan" with the sign bit) when not finite, "-0" for negative zero. Byte for byte what
+// std::to_chars writes (fixed, else plain), with our own digit generation (shortest_decimal.hpp).
 std::string format_number(double x);
 
 // `significant` digits (clamped to [1, 15]) in fixed notation with trailing zeros dropped:
@@ -22,8 +24,9 @@ std::string format_number(double x);
 // not round-trip.
 std::string format_readable(double x, int significant = 4);
 
-// The same text written to `out`, which must have room for format_number_max_chars; returns the
-// end of what was written (no terminating NUL). No allocation: for CSV rows (sample_csv.hpp).
+// The same text written to `out`, which must have room for format_number_max_chars (all of which
+// it may overwrite, past the text too); returns the end of the text (no terminating NUL). No
+// allocation: for CSV rows (sample_csv.hpp).
 inline constexpr std::size_t format_number_max_chars = 24; // "-2.2250738585072014e-308"
 char* format_number_to(char* out, double x);
 

@@ -76,7 +76,7 @@ struct BlockText {
 
 // Rows first .. last - 1 of the sample table, as the text of `text` (replacing what was there).
 // Row i is at t = i / steps, the last exactly at 1 (MotionStepper's rule). Each number goes
-// straight from std::to_chars into the block: no per-row temporary, no copy.
+// straight from format_number_to into the block: no per-row temporary, no copy.
 void format_sample_rows(const Motion& motion, int steps, int first, int last, BlockText& text) {
     const std::size_t room = static_cast<std::size_t>(last - first) * sample_row_max_chars;
     if (text.chars.size() < room) text.chars.resize(room);

@@ -16,7 +16,7 @@ class Motion;
 
 // Rows of numbers as CSV text, built in a reused buffer and handed to `out` in blocks of about
 // 64 KiB: memory stays flat however many rows are written, and the stream sees few, large writes.
-// Cost per number: one std::to_chars (shortest round trip), no allocation.
+// Cost per number: one format_number_to (shortest round trip, shortest_decimal.hpp), no allocation.
 class CsvWriter {
 public:
     explicit CsvWriter(std::ostream& out);
