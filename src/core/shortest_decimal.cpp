@@ -54,44 +54,63 @@ constexpr int k_max = 292;
 
 // ---- exact big integers, only at compile time -----------------------------------------------
 
-// Little-endian 32-bit limbs; 1152 bits hold 10^325 and 2^1120.
+// Little-endian 32-bit limbs, the first `size` of them in use (the rest zero); 1152 bits hold
+// 10^325 and 2^1120.
 struct BigInt {
     std::array<std::uint32_t, 36> limb{};
+    std::size_t size = 0;
 };
 
 constexpr void multiply(BigInt& a, std::uint32_t m) {
     std::uint64_t carry = 0;
-    for (std::uint32_t& l : a.limb) {
-        const std::uint64_t p = std::uint64_t{l} * m + carry;
-        l = static_cast<std::uint32_t>(p);
+    for (std::size_t i = 0; i < a.size; ++i) {
+        const std::uint64_t p = std::uint64_t{a.limb[i]} * m + carry;
+        a.limb[i] = static_cast<std::uint32_t>(p);
         carry = p >> 32;
     }
+    if (carry != 0) a.limb[a.size++] = static_cast<std::uint32_t>(carry);
 }
 
 constexpr void divide(BigInt& a, std::uint32_t d) { // a = floor(a / d)
     std::uint64_t rest = 0;
-    for (std::size_t i = a.limb.size(); i-- > 0;) {
+    for (std::size_t i = a.size; i-- > 0;) {
         const std::uint64_t n = (rest << 32) | a.limb[i];
         a.limb[i] = static_cast<std::uint32_t>(n / d);
         rest = n % d;
     }
+    while (a.size > 0 && a.limb[a.size - 1] == 0)
+        --a.size;
 }
 
 constexpr int bit_length(const BigInt& a) {
-    for (std::size_t i = a.limb.size(); i-- > 0;)
-        if (a.limb[i] != 0) return static_cast<int>(32 * i) + std::bit_width(a.limb[i]);
-    return 0;
+    return a.size == 0 ? 0
+                       : static_cast<int>(32 * (a.size - 1)) + std::bit_width(a.limb[a.size - 1]);
 }
 
 constexpr bool bit(const BigInt& a, int i) {
     return i >= 0 && ((a.limb[static_cast<std::size_t>(i / 32)] >> (i % 32)) & 1u) != 0;
 }
 
+constexpr std::uint32_t limb_at(const BigInt& a, int i) {
+    return i >= 0 && i < static_cast<int>(a.limb.size()) ? a.limb[static_cast<std::size_t>(i)] : 0;
+}
+
 // floor(a / 2^from) when from >= 0, a * 2^-from when from < 0; the result must fit 128 bits.
+// Whole limbs at a time, so that the table stays well within compilers' constexpr step limits.
 constexpr u128 bits_from(const BigInt& a, int from) {
+    if (from < 0) {
+        u128 r = 0;
+        for (int j = 3; j >= 0; --j)
+            r = (r << 32) | limb_at(a, j);
+        return r << -from;
+    }
+    const int word = from / 32;
+    const int offset = from % 32;
     u128 r = 0;
-    for (int i = 127; i >= 0; --i)
-        r = (r << 1) | (bit(a, from + i) ? 1u : 0u);
+    for (int j = 3; j >= 0; --j)
+        r = (r << 32) | limb_at(a, word + j);
+    r >>= offset;
+    if (offset > 0) r |= u128{limb_at(a, word + 4)} << (128 - offset);
     return r;
 }
 
@@ -128,6 +147,7 @@ constexpr Tables make_tables() {
     // 10^j exactly: g(-j) is its top 128 bits (exact when 10^j < 2^128), plus one.
     BigInt p;
     p.limb[0] = 1;
+    p.size = 1;
     for (int j = 0; j < powers; ++j) {
         const int length = bit_length(p);
         t.bits10[static_cast<std::size_t>(j)] = length;
@@ -147,6 +167,7 @@ constexpr Tables make_tables() {
     // with r = 127 + bit_length(10^j) <= 1098, which puts the top bit at 127.
     BigInt x;
     x.limb[35] = 1; // 2^1120
+    x.size = 36;
     for (int j = 1; j <= k_max; ++j) {
         divide(x, 10);
         const int r = 127 + t.bits10[static_cast<std::size_t>(j)];
