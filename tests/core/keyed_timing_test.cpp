@@ -125,6 +125,33 @@ TEST(KeyedTiming, EditingOneKeyEqualsARebuild) {
         EXPECT_EQ(edited.speeds(i).continuity, rebuilt.speeds(i).continuity) << i;
 }
 
+// Retiming a key moves a span start across buckets of the span index: the incremental update of
+// the index must give the same tables as a rebuild (operator== compares them all), and span_at
+// the same spans. Bunched keys put many spans in one bucket, sparse ones leave buckets empty.
+TEST(KeyedTiming, RetimingKeysEqualsARebuild) {
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<ResolvedKey> keys{{0.0, 0.0, false}};
+    for (int i = 1; i <= 60; ++i)
+        keys.push_back(
+            {keys.back().time + (i % 20 < 12 ? 1e-3 : 2.0) * (0.5 + unit(rng)), unit(rng), false});
+    const std::vector<TimingFunction> spans(keys.size() - 1);
+    KeyedTiming edited(keys, spans);
+    for (int e = 0; e < 200; ++e) {
+        const auto i = 1 + static_cast<std::size_t>(rng() % (keys.size() - 2));
+        const double before = keys[i - 1].time, after = keys[i + 1].time;
+        keys[i].time = before + (after - before) * (0.01 + 0.98 * unit(rng));
+        edited.update_key(static_cast<int>(i), keys[i]);
+    }
+    const KeyedTiming rebuilt(keys, spans);
+    EXPECT_TRUE(edited == rebuilt);
+    for (int j = 0; j < 20000; ++j) {
+        const double t = unit(rng);
+        ASSERT_EQ(edited.span_at(t), rebuilt.span_at(t)) << t;
+        ASSERT_EQ(edited.evaluate(t).s, rebuilt.evaluate(t).s) << t;
+    }
+}
+
 TEST(KeyedTiming, ValidateNamesTheKey) {
     const std::vector<TimingFunction> three(3, TimingFunction{});
     const Status s = validate_keys({{0, 0}, {1.5, 0.5}, {1.5, 0.6}, {4, 1}}, three);
