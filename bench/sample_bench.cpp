@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <ostream>
 #include <random>
 #include <streambuf>
@@ -85,14 +86,16 @@ void sample_positions(benchmark::State& state) {
     state.SetLabel(label(method));
 }
 
-// The formatting alone: six numbers of a typical row (the demo's values) per item.
+// Six numbers of a typical row (the demo's values).
+constexpr double demo_row[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
+                                266.76949439872135,  454.10706460348399,  1.2220309407033145};
+
+// The formatting alone: the six numbers of demo_row per item, with their commas.
 void format_row(benchmark::State& state) {
-    const double values[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
-                              266.76949439872135,  454.10706460348399,  1.2220309407033145};
     char buffer[6 * (mp::format_number_max_chars + 1)];
     for (auto _ : state) {
         char* p = buffer;
-        for (double v : values) {
+        for (double v : demo_row) {
             p = mp::format_number_to(p, v);
             *p++ = ',';
         }
@@ -100,28 +103,6 @@ void format_row(benchmark::State& state) {
         benchmark::ClobberMemory();
     }
     state.SetItemsProcessed(state.iterations());
-}
-
-// libstdc++'s shortest std::to_chars alone on the same six numbers, in the fixed form the old
-// format_number_to asked for, the exponent form and the plain (shortest of both) form.
-void to_chars_forms(benchmark::State& state) {
-    const double values[6] = {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
-                              266.76949439872135,  454.10706460348399,  1.2220309407033145};
-    const auto form = state.range(0);
-    char buffer[mp::format_number_max_chars];
-    for (auto _ : state) {
-        for (double v : values) {
-            const std::to_chars_result r =
-                form == 0   ? std::to_chars(buffer, buffer + 20, v, std::chars_format::fixed)
-                : form == 1 ? std::to_chars(buffer, buffer + sizeof buffer, v,
-                                            std::chars_format::scientific)
-                            : std::to_chars(buffer, buffer + sizeof buffer, v);
-            benchmark::DoNotOptimize(r.ptr);
-        }
-        benchmark::ClobberMemory();
-    }
-    state.SetItemsProcessed(state.iterations());
-    state.SetLabel(form == 0 ? "fixed" : form == 1 ? "scientific" : "plain");
 }
 
 // The old format_number_to, std::to_chars in the fixed form with 20 characters of room and else
@@ -132,13 +113,11 @@ char* to_chars_number(char* out, double x) {
     return std::to_chars(out, out + mp::format_number_max_chars, x).ptr;
 }
 
-// Inputs for format_paths: /0 the demo row's six numbers; /1 4096 values like sample's columns
+// Inputs for format_paths: /0 demo_row; /1 4096 values like sample's columns
 // (uniform in [0, 1000), 15-17 digits); /2 4096 random bit patterns (all magnitudes, the exponent
 // form mostly). Fixed seeds.
 std::vector<double> format_inputs(std::int64_t kind) {
-    if (kind == 0)
-        return {0.33333333333333331, 0.29632817654944754, 1.2768638491054736,
-                266.76949439872135,  454.10706460348399,  1.2220309407033145};
+    if (kind == 0) return {std::begin(demo_row), std::end(demo_row)};
     std::mt19937_64 random(2024);
     std::vector<double> values;
     std::uniform_real_distribution<double> uniform(0.0, 1000.0);
@@ -224,7 +203,6 @@ void sample_command(benchmark::State& state) {
 BENCHMARK(sample_rows)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(sample_positions)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(format_row);
-BENCHMARK(to_chars_forms)->Arg(0)->Arg(1)->Arg(2);
 BENCHMARK(format_paths)->ArgsProduct({{0, 1, 2}, {0, 1}});
 BENCHMARK(sample_rows_threads)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 #ifdef MOTIONPATH_BINARY

@@ -91,8 +91,7 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
     assert(validate_keys(m_keys, m_given).is_ok() && "KeyedTiming built from invalid keys");
     Span sentinel;
     sentinel.start = std::numeric_limits<double>::infinity();
-    m_spans.assign(m_given.size() + 2, sentinel);
-    m_spans[m_given.size()].p0 = m_keys.back().place;
+    m_spans.assign(m_given.size() + 2, sentinel); // place_span sets the first one's p0
     m_kinds.resize(m_given.size());
     m_profiles.resize(m_given.size());
     m_bucket.assign(m_given.size() + 1, 0);
