@@ -95,6 +95,8 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
     m_kinds.resize(m_given.size());
     m_profiles.resize(m_given.size());
     m_bucket.assign(m_given.size() + 1, 0);
+    m_bucket_count = static_cast<double>(span_count());
+    m_last_bucket = static_cast<double>(span_count() - 1);
     m_continuity.assign(m_keys.size(), KeyContinuity::free);
     for (int i = 0; i < span_count(); ++i)
         place_span(i);
@@ -104,10 +106,11 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
 }
 
 int KeyedTiming::bucket_of(double t) const {
-    // Monotone in t (the rounding of t n is), which is all the index relies on.
-    const int n = span_count();
-    const double scaled = t * n;
-    return scaled <= 0.0 ? 0 : scaled >= n - 1 ? n - 1 : static_cast<int>(scaled);
+    // Monotone in t (the rounding of t n is), which is all the index relies on. floor(t n), the
+    // last bucket taking t = 1, with n and n - 1 kept as doubles: no integer conversion before
+    // the multiplication, and a min instead of a branch.
+    const double scaled = t * m_bucket_count;
+    return static_cast<int>(scaled < m_last_bucket ? scaled : m_last_bucket);
 }
 
 int KeyedTiming::search(double t, int lo, int hi) const {
@@ -238,8 +241,8 @@ KeySpeeds KeyedTiming::speeds(int i) const {
     return out;
 }
 
-int KeyedTiming::span_at(double t) const {
-    // t outside [0, 1] is clamped by evaluate(); here it lands in the first or last bucket.
+inline int KeyedTiming::find_span(double t) const {
+    // t is in [0, 1] (evaluate() and span_at() clamp it).
     const auto b = static_cast<std::size_t>(bucket_of(t));
     const int lo = m_bucket[b];
     const int hi = m_bucket[b + 1];
@@ -250,9 +253,13 @@ int KeyedTiming::span_at(double t) const {
     return lo + static_cast<int>(next[0].start <= t) + static_cast<int>(next[1].start <= t);
 }
 
+int KeyedTiming::span_at(double t) const {
+    return find_span(clamp_unit(t));
+}
+
 TimingSample KeyedTiming::evaluate(double t) const {
     t = clamp_unit(t);
-    const auto i = static_cast<std::size_t>(span_at(t));
+    const auto i = static_cast<std::size_t>(find_span(t));
     const Span& s = m_spans[i];
     // t = 1 is tau = 1 exactly (the product with the reciprocal width may round below it).
     const double tau = t >= 1.0 ? 1.0 : (t - s.start) * s.inv_width;

@@ -88,10 +88,10 @@ public:
     // span starting there is used (so s is that key's place exactly); t = 1 is the last key's
     // place exactly. With one span from 0 to 1, s(t) is the span profile's s(t) bitwise.
     TimingSample evaluate(double t) const;
-    // The span holding normalized time t: a bucket index (span_count() equal buckets of t, each
-    // knowing the spans that overlap it) narrows the search; where a bucket holds at most three
-    // spans (evenly spread keys) two comparisons without branches pick the span, elsewhere
-    // (bunched keys) a binary search over the bucket's spans does.
+    // The span holding normalized time t (clamped to [0, 1]): a bucket index (span_count() equal
+    // buckets of t, each knowing the spans that overlap it) narrows the search; where a bucket
+    // holds at most three spans (evenly spread keys) two comparisons without branches pick the
+    // span, elsewhere (bunched keys) a binary search over the bucket's spans does.
     int span_at(double t) const;
 
     // Speeds on both sides of key i and what smoothing made of them.
@@ -132,9 +132,12 @@ private:
     // m_bucket[b] .. m_bucket[b + 1]; size n + 1. Defined by bucket_of itself rather than by the
     // bucket's bounds b / n, so the rounding of t n needs no widening.
     std::vector<int> m_bucket;
+    double m_bucket_count = 1.0; // n, and n - 1, for bucket_of
+    double m_last_bucket = 0.0;
     std::vector<KeyContinuity> m_continuity;
 
-    int bucket_of(double t) const;
+    int bucket_of(double t) const; // precondition: 0 <= t <= 1
+    int find_span(double t) const; // span_at of a clamped t, inline in evaluate (in the .cpp only)
     int search(double t, int lo, int hi) const; // the span holding t among spans lo..hi
     void index_buckets(int first, int last);    // m_bucket[first .. last] (clamped to 0 .. n)
 

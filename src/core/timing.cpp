@@ -1,5 +1,6 @@
 // The profile names of the scene file and the dispatch over the profiles. The profiles
-// themselves live one per file: timing_sine.cpp, timing_sine_constant.cpp, timing_trapezoid.cpp.
+// themselves live one per file: timing_sine.inl (inline, for the keyed timing's fast path),
+// timing_sine_constant.cpp, timing_trapezoid.cpp.
 #include "timing.hpp"
 
 #include <array>

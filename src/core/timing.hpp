@@ -38,18 +38,19 @@ struct TimingSample {
 };
 
 // t clamped to [0, 1]; NaN gives 0 (a comparison with NaN is false, so std::clamp would keep it).
+// Written as two selects, which compile to a max and a min (no branch).
 inline double clamp_unit(double t) {
-    if (!(t > 0.0)) return 0.0;
+    t = t > 0.0 ? t : 0.0;
     return t < 1.0 ? t : 1.0;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Linear: s = t, v = 1, a = 0.
-TimingSample linear_ease(double t);
+inline TimingSample linear_ease(double t);
 
 // ---------------------------------------------------------------------------------------------
 // Sine (eq. 2-3): s = (1 - cos(pi t)) / 2, v = (pi / 2) sin(pi t), a = (pi^2 / 2) cos(pi t).
-TimingSample sine_ease(double t);
+inline TimingSample sine_ease(double t);
 
 // ---------------------------------------------------------------------------------------------
 // Sine-constant-sine (eq. 4-12). 0 <= k1 <= k2 <= 1. k1 = 0 or k2 = 1 drop that ease section
@@ -162,3 +163,5 @@ double start_velocity(const TimingFunction& f);
 double end_velocity(const TimingFunction& f);
 
 } // namespace mp
+
+#include "timing_sine.inl"

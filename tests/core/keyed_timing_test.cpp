@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 namespace {
@@ -270,6 +271,10 @@ TEST(KeyedTiming, SpanAtMatchesALinearScan) {
     }
     EXPECT_EQ(k.span_at(0.0), 0);
     EXPECT_EQ(k.span_at(1.0), k.span_count() - 1);
+    // Outside [0, 1] the time is clamped (NaN counts as 0), as in evaluate().
+    EXPECT_EQ(k.span_at(-0.5), 0);
+    EXPECT_EQ(k.span_at(std::numeric_limits<double>::quiet_NaN()), 0);
+    EXPECT_EQ(k.span_at(7.0), k.span_count() - 1);
 }
 
 } // namespace
