@@ -6,7 +6,6 @@
 
 #include "timing_trig.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -28,11 +27,13 @@ inline TimingSample sine_ease(double t) {
     // which keeps the angle in [0, pi/4], where the series is short, and makes s(1) = 1.
     // Without branches: random times make the mirror unpredictable, and in the keyed timing t is
     // known only after the span lookup, so a mispredicted branch there discards the lookups
-    // already in flight. min(t, 1 - t) is the mirrored angle exactly (1 - t is exact for
-    // t >= 1/2 and >= 1/2 otherwise), and multiplying by +-1 and adding 0 or 1 is exact too.
-    const double upper = static_cast<double>(t > 0.5); // 1 in the mirrored half, else 0
-    const double sign = 1.0 - 2.0 * upper;
-    const double h = detail::quarter_sin(0.5 * pi * std::min(t, 1.0 - t));
+    // already in flight. The sign of 1/2 - t (+0 at t = 1/2, so +1 there) comes from copysign,
+    // a bit operation; selects such as (t > 0.5 ? -1 : 1) or std::min(t, 1 - t) are compiled
+    // to branches here. upper + sign t is t or 1 - t exactly (1 - t is exact for t >= 1/2), and
+    // multiplying by +-1 and adding 0 or 1 is exact too.
+    const double sign = std::copysign(1.0, 0.5 - t); // -1 in the mirrored half, else +1
+    const double upper = 0.5 - 0.5 * sign;           // 1 in the mirrored half, else 0
+    const double h = detail::quarter_sin(0.5 * pi * (upper + sign * t));
     const double s = h * h;                           // eq. 2
     const double v = pi * h * std::sqrt(1.0 - s);     // eq. 3: (pi/2) cos(pi t - pi/2)
     const double a = 0.5 * pi * pi * (1.0 - 2.0 * s); // d/dt of eq. 3: (pi^2/2) cos(pi t)
