@@ -261,26 +261,31 @@ TimingSample KeyedTiming::evaluate(double t) const {
     t = clamp_unit(t);
     const auto i = static_cast<std::size_t>(find_span(t));
     const Span& s = m_spans[i];
-    // t = 1 is tau = 1 exactly (the product with the reciprocal width may round below it).
-    const double tau = t >= 1.0 ? 1.0 : (t - s.start) * s.inv_width;
+    // t = 1 is tau = 1 exactly (the product with the reciprocal width may round below it), and
+    // tau may round above 1 by an ulp just before the next key (t >= the start, so tau >= 0).
+    const double scaled = (t - s.start) * s.inv_width;
+    const double tau = t >= 1.0 ? 1.0 : scaled < 1.0 ? scaled : 1.0;
+    const ProfileKind kind = m_kinds[i];
     TimingSample local;
-    switch (m_kinds[i]) { // the profiles without parameters without touching the profile's memory
-    case ProfileKind::linear:
-        local = linear_ease(tau);
-        break;
-    case ProfileKind::sine:
-        local = sine_ease(tau);
-        break;
-    case ProfileKind::min_jerk:
-        local = min_jerk_ease(tau);
-        break;
-    case ProfileKind::hold:
-        local = hold_ease(tau);
-        break;
-    default:
-        local = mp::evaluate(m_profiles[i], tau);
-        break;
-    }
+    // The profiles without parameters without touching the profile's memory; sine, the default,
+    // first and without a second clamp.
+    if (kind == ProfileKind::sine)
+        local = detail::sine_ease_unit(tau);
+    else
+        switch (kind) {
+        case ProfileKind::linear:
+            local = linear_ease(tau);
+            break;
+        case ProfileKind::min_jerk:
+            local = min_jerk_ease(tau);
+            break;
+        case ProfileKind::hold:
+            local = hold_ease(tau);
+            break;
+        default:
+            local = mp::evaluate(m_profiles[i], tau);
+            break;
+        }
     const double delta = s.delta;
     TimingSample out;
     // s(1) = 1 lands on the next key's place exactly (p0 + delta may round off it).

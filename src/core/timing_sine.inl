@@ -15,9 +15,10 @@ inline TimingSample linear_ease(double t) {
     return {clamp_unit(t), 1.0, 0.0};
 }
 
-inline TimingSample sine_ease(double t) {
+namespace detail {
+// sine_ease without the clamp, for callers that know 0 <= t <= 1 (the keyed timing's spans).
+inline TimingSample sine_ease_unit(double t) {
     constexpr double pi = std::numbers::pi;
-    t = clamp_unit(t);
     // eq. 2: s = (sin(pi t - pi/2) + 1) / 2 = (1 - cos(pi t)) / 2 = sin^2(pi t / 2). The last form
     // keeps full relative accuracy near t = 0, where 1 - cos would cancel; sin x = 2 sin(x/2)
     // cos(x/2) and cos x = 1 - 2 sin^2(x/2) then give v and a from the same half angle, whose
@@ -38,6 +39,11 @@ inline TimingSample sine_ease(double t) {
     const double v = pi * h * std::sqrt(1.0 - s);     // eq. 3: (pi/2) cos(pi t - pi/2)
     const double a = 0.5 * pi * pi * (1.0 - 2.0 * s); // d/dt of eq. 3: (pi^2/2) cos(pi t)
     return {upper + sign * s, v, sign * a};
+}
+} // namespace detail
+
+inline TimingSample sine_ease(double t) {
+    return detail::sine_ease_unit(clamp_unit(t));
 }
 
 } // namespace mp
