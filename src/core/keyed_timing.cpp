@@ -96,7 +96,6 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
     m_profiles.resize(m_given.size());
     m_bucket.assign(m_given.size() + 1, 0);
     m_bucket_count = static_cast<double>(span_count());
-    m_last_bucket = static_cast<double>(span_count() - 1);
     m_continuity.assign(m_keys.size(), KeyContinuity::free);
     for (int i = 0; i < span_count(); ++i)
         place_span(i);
@@ -107,10 +106,11 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
 
 int KeyedTiming::bucket_of(double t) const {
     // Monotone in t (the rounding of t n is), which is all the index relies on. floor(t n), the
-    // last bucket taking t = 1, with n and n - 1 kept as doubles: no integer conversion before
-    // the multiplication, and a min instead of a branch.
+    // last bucket taking t = 1, with n kept as a double: no integer conversion before the
+    // multiplication, and a min instead of a branch.
     const double scaled = t * m_bucket_count;
-    return static_cast<int>(scaled < m_last_bucket ? scaled : m_last_bucket);
+    const double last = m_bucket_count - 1.0;
+    return static_cast<int>(scaled < last ? scaled : last);
 }
 
 int KeyedTiming::search(double t, int lo, int hi) const {
@@ -265,27 +265,24 @@ TimingSample KeyedTiming::evaluate(double t) const {
     // tau may round above 1 by an ulp just before the next key (t >= the start, so tau >= 0).
     const double scaled = (t - s.start) * s.inv_width;
     const double tau = t >= 1.0 ? 1.0 : scaled < 1.0 ? scaled : 1.0;
-    const ProfileKind kind = m_kinds[i];
     TimingSample local;
-    // The profiles without parameters without touching the profile's memory; sine, the default,
-    // first and without a second clamp.
-    if (kind == ProfileKind::sine)
+    switch (m_kinds[i]) { // the profiles without parameters without touching the profile's memory
+    case ProfileKind::linear:
+        local = linear_ease(tau);
+        break;
+    case ProfileKind::sine: // tau is in [0, 1]: no second clamp
         local = detail::sine_ease_unit(tau);
-    else
-        switch (kind) {
-        case ProfileKind::linear:
-            local = linear_ease(tau);
-            break;
-        case ProfileKind::min_jerk:
-            local = min_jerk_ease(tau);
-            break;
-        case ProfileKind::hold:
-            local = hold_ease(tau);
-            break;
-        default:
-            local = mp::evaluate(m_profiles[i], tau);
-            break;
-        }
+        break;
+    case ProfileKind::min_jerk:
+        local = min_jerk_ease(tau);
+        break;
+    case ProfileKind::hold:
+        local = hold_ease(tau);
+        break;
+    default:
+        local = mp::evaluate(m_profiles[i], tau);
+        break;
+    }
     const double delta = s.delta;
     TimingSample out;
     // s(1) = 1 lands on the next key's place exactly (p0 + delta may round off it).

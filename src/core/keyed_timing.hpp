@@ -132,8 +132,7 @@ private:
     // m_bucket[b] .. m_bucket[b + 1]; size n + 1. Defined by bucket_of itself rather than by the
     // bucket's bounds b / n, so the rounding of t n needs no widening.
     std::vector<int> m_bucket;
-    double m_bucket_count = 1.0; // n, and n - 1, for bucket_of
-    double m_last_bucket = 0.0;
+    double m_bucket_count = 1.0; // n as a double, for bucket_of
     std::vector<KeyContinuity> m_continuity;
 
     int bucket_of(double t) const; // precondition: 0 <= t <= 1

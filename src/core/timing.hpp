@@ -38,9 +38,8 @@ struct TimingSample {
 };
 
 // t clamped to [0, 1]; NaN gives 0 (a comparison with NaN is false, so std::clamp would keep it).
-// Written as two selects, which compile to a max and a min (no branch).
 inline double clamp_unit(double t) {
-    t = t > 0.0 ? t : 0.0;
+    if (!(t > 0.0)) return 0.0;
     return t < 1.0 ? t : 1.0;
 }
 

@@ -34,7 +34,7 @@ inline TimingSample sine_ease_unit(double t) {
     // multiplying by +-1 and adding 0 or 1 is exact too.
     const double sign = std::copysign(1.0, 0.5 - t); // -1 in the mirrored half, else +1
     const double upper = 0.5 - 0.5 * sign;           // 1 in the mirrored half, else 0
-    const double h = detail::quarter_sin(0.5 * pi * (upper + sign * t));
+    const double h = quarter_sin(0.5 * pi * (upper + sign * t));
     const double s = h * h;                           // eq. 2
     const double v = pi * h * std::sqrt(1.0 - s);     // eq. 3: (pi/2) cos(pi t - pi/2)
     const double a = 0.5 * pi * pi * (1.0 - 2.0 * s); // d/dt of eq. 3: (pi^2/2) cos(pi t)
