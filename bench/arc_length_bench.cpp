@@ -60,6 +60,7 @@ void lookup_random_on(benchmark::State& state, const mp::CurveSpec& spec,
         i = (i + 1) & (s.size() - 1);
     }
     state.SetItemsProcessed(state.iterations());
+    state.counters["direct_fraction"] = table.direct_fraction();
 }
 
 void lookup_random(benchmark::State& state, mp::ArcLengthMethod method, mp::CurveKind kind) {
@@ -230,7 +231,7 @@ private:
 };
 
 enum class Requests { random, sequential };
-enum class Lookup { exact, table, three_js };
+enum class Lookup { exact, exact_polished, table, three_js };
 
 // 4096 requests per pass: uniform random s in [0, L), or playback from 0 to L in 4096 steps.
 std::vector<double> requests(double length, Requests kind) {
@@ -254,16 +255,25 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
             i = (i + 1) & (s.size() - 1);
         }
     } else {
-        const mp::ArcLengthOptions options{lookup == Lookup::exact ? mp::ArcLengthMethod::exact
-                                                                   : mp::ArcLengthMethod::table,
+        const mp::ArcLengthOptions options{lookup == Lookup::table ? mp::ArcLengthMethod::table
+                                                                   : mp::ArcLengthMethod::exact,
                                            0.05};
         const mp::ArcLengthTable table(curve, options);
         const std::vector<double> s = requests(table.total_length(), kind);
         std::size_t i = 0;
-        for (auto _ : state) {
-            benchmark::DoNotOptimize(curve.position(table.param_at_distance(s[i])));
-            i = (i + 1) & (s.size() - 1);
+        if (lookup == Lookup::exact_polished) {
+            // The lookup before the direct interpolant: always the quadrature polish.
+            for (auto _ : state) {
+                benchmark::DoNotOptimize(curve.position(table.param_at_distance_polished(s[i])));
+                i = (i + 1) & (s.size() - 1);
+            }
+        } else {
+            for (auto _ : state) {
+                benchmark::DoNotOptimize(curve.position(table.param_at_distance(s[i])));
+                i = (i + 1) & (s.size() - 1);
+            }
         }
+        if (lookup == Lookup::exact) state.counters["direct_fraction"] = table.direct_fraction();
     }
     state.SetItemsProcessed(state.iterations());
 }
@@ -272,6 +282,9 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
     void BM_##curve##_##requests_kind##_Exact(benchmark::State& state) {                           \
         issue13_case(state, spec(), Requests::requests_kind, Lookup::exact);                       \
     }                                                                                              \
+    void BM_##curve##_##requests_kind##_ExactPolished(benchmark::State& state) {                   \
+        issue13_case(state, spec(), Requests::requests_kind, Lookup::exact_polished);              \
+    }                                                                                              \
     void BM_##curve##_##requests_kind##_Table(benchmark::State& state) {                           \
         issue13_case(state, spec(), Requests::requests_kind, Lookup::table);                       \
     }                                                                                              \
@@ -279,6 +292,7 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
         issue13_case(state, spec(), Requests::requests_kind, Lookup::three_js);                    \
     }                                                                                              \
     BENCHMARK(BM_##curve##_##requests_kind##_Exact);                                               \
+    BENCHMARK(BM_##curve##_##requests_kind##_ExactPolished);                                       \
     BENCHMARK(BM_##curve##_##requests_kind##_Table);                                               \
     BENCHMARK(BM_##curve##_##requests_kind##_ThreeJs)
 
@@ -307,6 +321,23 @@ void BM_BuildTable(benchmark::State& state) {
 }
 BENCHMARK(BM_BuildExact)->Arg(10)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BuildTable)->Arg(10)->Arg(1000)->Arg(100000)->Unit(benchmark::kMicrosecond);
+
+// What the exact method defers to the first lookups: every interval's direct interpolant (or the
+// finding that it has none), built by direct_fraction() on a copy whose cache is empty. Items =
+// segments: the deferred cost per segment, paid once, by whichever lookups come first.
+void BM_DirectInterpolantsOnFirstUse(benchmark::State& state) {
+    const auto n = static_cast<int>(state.range(0));
+    const mp::Curve curve(random_walk_spec(n, mp::CurveKind::catmull_rom, 3));
+    const mp::ArcLengthTable table(curve, {});
+    for (auto _ : state) {
+        state.PauseTiming();
+        const mp::ArcLengthTable fresh = table; // a copy starts with an empty cache
+        state.ResumeTiming();
+        benchmark::DoNotOptimize(fresh.direct_fraction());
+    }
+    state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_DirectInterpolantsOnFirstUse)->Arg(100)->Unit(benchmark::kMicrosecond);
 
 // Curve + exact table from the spec, what the editor does without incremental updates.
 void BM_FullRebuild(benchmark::State& state) {

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdint>
+#include <limits>
 #include <utility>
 
 #if defined(__SSE2__)
@@ -49,9 +50,11 @@ constexpr auto gl2 = gauss_legendre::half_rule<double, 2>();
 
 // An interval is accepted when every singularity of the speed lies outside the Bernstein ellipse
 // E_rho of the interval with rho >= min_rho: the 8-point rule's error then falls like
-// rho^-16 <= 5e-16 and, measured against a long double reference, stays at the rounding level
-// (about 3e-16 of the segment length; docs/arc-length.md).
-constexpr double min_rho = 9.0;
+// rho^-16 <= 1e-17 and, measured against a long double reference, stays at the rounding level
+// (about 3e-16 of the segment length; docs/arc-length.md). rho = 9 was enough for the rule; 12
+// lets the direct interpolant of almost every interval of a smooth curve pass its test (98-100 %
+// of the length on the benchmark curves, against 63-86 % at 9) for about 10 % more knots.
+constexpr double min_rho = 12.0;
 // A root of P'(u) closer than this to the real axis is treated as a real root: a cusp, where the
 // speed has a kink. The interval is split there; the speed is analytic on both sides, and the
 // difference between |u - x| and |u - x - i eps| integrates to about eps^2 (1e-18).
@@ -146,7 +149,36 @@ struct Singularities {
     int kink_count = 0;
     std::array<Complex, 2> poles{}; // complex roots that limit the rule's convergence
     int pole_count = 0;
+    // Every finite root, wherever it lies: 1 / f has a pole at each, so each one also bounds the
+    // convergence of u(s)'s series (even where f itself is a polynomial).
+    std::array<Complex, 2> zeros{};
+    int zero_count = 0;
 };
+
+// |z|, sqrt(z) and x / y without the library's care for infinities and NaNs (hypot, csqrt and
+// __divdc3 took a fifth of the build's time). The operands are finite and small: the derivative's
+// coefficients are scaled into [1, 2), so the discriminant and q below stay under 100 in
+// magnitude. Only a division by a tiny a can overflow; such a root lies far beyond any interval
+// and is dropped as not finite.
+double magnitude(Complex z) {
+    return std::sqrt(z.real() * z.real() + z.imag() * z.imag());
+}
+
+Complex principal_sqrt(Complex z) {
+    const double t = std::sqrt(0.5 * (magnitude(z) + std::abs(z.real())));
+    if (t == 0.0) return {0.0, 0.0};
+    const double other = 0.5 * z.imag() / t;
+    return z.real() >= 0.0 ? Complex(t, other)
+                           : Complex(std::abs(other), std::copysign(t, z.imag()));
+}
+
+Complex quotient(Complex x, Complex y) {
+    const double norm = y.real() * y.real() + y.imag() * y.imag();
+    if (!(norm > 0.0)) return {std::numeric_limits<double>::infinity(), 0.0};
+    const double inv = 1.0 / norm;
+    return {(x.real() * y.real() + x.imag() * y.imag()) * inv,
+            (x.imag() * y.real() - x.real() * y.imag()) * inv};
+}
 
 Singularities find_singularities(const Derivative& d) {
     const Complex a(d.da.x, d.da.y);
@@ -157,23 +189,29 @@ Singularities find_singularities(const Derivative& d) {
     if (a != 0.0) {
         // The stable form: q = -(b + sign sqrt(b^2 - 4ac)) / 2 with the sign that avoids
         // cancellation, r1 = q / a, r2 = c / q.
-        Complex disc = std::sqrt(b * b - 4.0 * a * c);
+        Complex disc = principal_sqrt(b * b - 4.0 * a * c);
         if (std::real(std::conj(b) * disc) < 0.0) disc = -disc;
         const Complex q = -0.5 * (b + disc);
-        roots[0] = q / a;
-        roots[1] = q != 0.0 ? c / q : Complex(0.0);
+        roots[0] = quotient(q, a);
+        roots[1] = q != 0.0 ? quotient(c, q) : Complex(0.0);
         count = 2;
     } else if (b != 0.0) {
         roots[0] = -c / b;
         count = 1;
     }
     Singularities out;
+    for (int k = 0; k < count; ++k) {
+        const Complex r = roots[static_cast<std::size_t>(k)];
+        if (std::isfinite(r.real()) && std::isfinite(r.imag())) {
+            out.zeros[static_cast<std::size_t>(out.zero_count++)] = r;
+        }
+    }
     if (count == 2) {
         const Complex r1 = roots[0];
         const Complex r2 = roots[1];
-        const double size = std::max({1.0, std::abs(r1), std::abs(r2)});
+        const double size = std::max({1.0, magnitude(r1), magnitude(r2)});
         if (std::abs(r1.imag()) > real_root_tolerance * size &&
-            std::abs(r2 - std::conj(r1)) <= real_root_tolerance * size) {
+            magnitude(r2 - std::conj(r1)) <= real_root_tolerance * size) {
             return out; // a conjugate pair: the speed is a polynomial
         }
     }
@@ -278,7 +316,11 @@ double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
     CompensatedSum s;
     // Depth-first bisection, left half first, so accepted intervals come out in order. The stack
     // holds at most one pending right half per level.
-    std::array<std::pair<double, double>, 64> stack{};
+    // Left uninitialized: zeroing it took 5 % of the build.
+    struct Pending {
+        double lo, hi;
+    };
+    std::array<Pending, 64> stack;
     for (int piece = 0; piece + 1 < break_count; ++piece) {
         std::size_t top = 0;
         stack[top++] = {breaks[static_cast<std::size_t>(piece)],
@@ -342,6 +384,27 @@ Derivative derivative_of(const CubicSegment& seg) {
     return d;
 }
 
+// Whether the interval [k, next] of a segment with derivative d has a direct interpolant, built
+// into `out`: the speed must be regular at both knots (the guess's slopes finite, the same test
+// solve_exact uses for its degenerate path), no zero of P' (real or complex, inside the segment
+// or not) within the interval's rho = min_rho ellipse, and the interpolant's own check must pass.
+// About 1 us: two Taylor series and the coefficients.
+bool has_direct_interpolant(const Derivative& d, const Knot& k, const Knot& next,
+                            detail::DirectInterpolant& out) {
+    const double width = next.u - k.u;
+    const double ds = next.s - k.s;
+    if (!(ds > 0.0 && ds * k.inv_speed <= 3.0 * width && ds * next.inv_speed <= 3.0 * width)) {
+        return false;
+    }
+    const Singularities sing = find_singularities(d);
+    for (int j = 0; j < sing.zero_count; ++j) {
+        if (!outside_ellipse(sing.zeros[static_cast<std::size_t>(j)], k.u, next.u)) return false;
+    }
+    return detail::make_direct_interpolant(detail::u_taylor(d.da, d.db, d.dc, k.u),
+                                           detail::u_taylor(d.da, d.db, d.dc, next.u), width, ds,
+                                           out);
+}
+
 } // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -400,6 +463,10 @@ ArcLengthTable::ArcLengthTable(const Curve& curve, ArcLengthOptions options) : m
             m_runs[i] = {static_cast<int>(before), static_cast<int>(m_knots.size() - before)};
         }
         m_live_knots = m_knots.size();
+        m_direct.reset(m_knots.size());
+        m_knot_cells.resize(n * (knot_cells + 1));
+        for (std::size_t i = 0; i < n; ++i)
+            index_knots(static_cast<int>(i));
     }
     update_prefix_sums(0, static_cast<int>(n) - 1);
 }
@@ -455,11 +522,14 @@ void ArcLengthTable::rebuild_range(const Curve& curve, int first, int last) {
             // Does not fit: move the run to the end, leaving a hole where it was.
             run.first = static_cast<int>(m_knots.size());
             m_knots.insert(m_knots.end(), fresh.begin(), fresh.end());
+            m_direct.grow(m_knots.size());
         } else {
             std::copy(fresh.begin(), fresh.end(),
                       m_knots.begin() + static_cast<std::ptrdiff_t>(run.first));
+            m_direct.forget(static_cast<std::size_t>(run.first), fresh.size());
         }
         run.count = count;
+        index_knots(i);
     }
     // Holes never take more than the live knots: compacting costs O(total) but happens at most
     // once per that many moved knots.
@@ -469,12 +539,17 @@ void ArcLengthTable::rebuild_range(const Curve& curve, int first, int last) {
 void ArcLengthTable::compact_knots() {
     std::vector<Knot> packed;
     packed.reserve(m_live_knots);
+    detail::DirectInterpolantCache direct;
+    direct.reset(m_live_knots);
     for (KnotRun& run : m_runs) {
         const auto begin = m_knots.begin() + static_cast<std::ptrdiff_t>(run.first);
+        direct.copy_slots(m_direct, static_cast<std::size_t>(run.first), packed.size(),
+                          static_cast<std::size_t>(run.count));
         run.first = static_cast<int>(packed.size());
         packed.insert(packed.end(), begin, begin + run.count);
     }
     m_knots = std::move(packed);
+    m_direct = std::move(direct);
 }
 
 void ArcLengthTable::update_segments(const Curve& curve, SegmentRange range) {
@@ -492,15 +567,74 @@ double ArcLengthTable::segment_start(int i) const {
     return m_block_start[k / block_size] + m_local_start[k];
 }
 
+namespace {
+
+// The index cell of distance r >= 0 (knot_cells of them): the same expression at build and
+// lookup, so that it is monotone in r across both.
+int knot_cell(double r, double cells_per_s, int cells) {
+    return static_cast<int>(std::min(r * cells_per_s, static_cast<double>(cells - 1)));
+}
+
+} // namespace
+
+void ArcLengthTable::index_knots(int i) {
+    KnotRun& run = m_runs[static_cast<std::size_t>(i)];
+    const Knot* first = m_knots.data() + run.first;
+    const double length = first[run.count - 1].s;
+    run.cells_per_s = length > 0.0 ? knot_cells / length : 0.0;
+    // A subnormal length would make it infinite (and 0 * inf NaN): one cell then, the whole run.
+    if (!std::isfinite(run.cells_per_s)) run.cells_per_s = 0.0;
+    std::uint16_t* cells = m_knot_cells.data() + static_cast<std::size_t>(i) * (knot_cells + 1);
+    // cells[c + 1] = the last interval start with cell <= c; cells[0] = 0. Since knot_cell is
+    // monotone, a knot whose cell is below r's has s < r, and a knot with s <= r has a cell at
+    // most r's: the answer lies in [cells[c], cells[c + 1]].
+    assert(run.count - 1 <= 65535 && "knot offsets fit the index");
+    cells[0] = 0;
+    int c = 0; // cells[0 .. c] are final
+    std::uint16_t last = 0;
+    for (int k = 1; k + 1 < run.count; ++k) {
+        const int cell = knot_cell(first[k].s, run.cells_per_s, knot_cells);
+        for (; c < cell; ++c)
+            cells[c + 1] = last;
+        last = static_cast<std::uint16_t>(k);
+    }
+    for (; c < knot_cells; ++c)
+        cells[c + 1] = last;
+}
+
 const ArcLengthTable::Knot* ArcLengthTable::find_interval(int i, double r) const {
     const KnotRun run = m_runs[static_cast<std::size_t>(i)];
     const Knot* first = m_knots.data() + run.first;
-    // Every interval but the last starts at or before r (first->s = 0 <= r).
-    return last_not_above(first, static_cast<std::size_t>(run.count - 1), r,
+    const std::uint16_t* cells =
+        m_knot_cells.data() + static_cast<std::size_t>(i) * (knot_cells + 1);
+    const int c = knot_cell(r, run.cells_per_s, knot_cells);
+    const int lo = cells[c];
+    // The knot at lo starts at or before r (the index's promise; first->s = 0 <= r for lo = 0).
+    return last_not_above(first + lo, static_cast<std::size_t>(cells[c + 1] - lo + 1), r,
                           [](const Knot& k) { return k.s; });
 }
 
-double ArcLengthTable::solve_exact(int i, double r) const {
+const detail::DirectInterpolant*
+ArcLengthTable::direct_interpolant(int i, const Knot& k, detail::DirectInterpolant& scratch) const {
+    const auto slot = static_cast<std::size_t>(&k - m_knots.data());
+    switch (m_direct.state(slot)) {
+    case detail::DirectInterpolantCache::State::ready:
+        return &m_direct.value(slot);
+    case detail::DirectInterpolantCache::State::polished:
+        return nullptr;
+    case detail::DirectInterpolantCache::State::unknown:
+    case detail::DirectInterpolantCache::State::claimed:
+        break;
+    }
+    // Built here, the same bits whoever builds it; published unless another thread is at it.
+    const Knot& next = *(&k + 1);
+    const bool built =
+        has_direct_interpolant(m_derivatives[static_cast<std::size_t>(i)], k, next, scratch);
+    m_direct.publish(slot, built ? &scratch : nullptr);
+    return built ? &scratch : nullptr;
+}
+
+double ArcLengthTable::solve_exact(int i, double r, bool allow_direct) const {
     const Knot& k = *find_interval(i, r);
     const Knot& next = *(&k + 1);
     const Derivative& d = m_derivatives[static_cast<std::size_t>(i)];
@@ -513,6 +647,14 @@ double ArcLengthTable::solve_exact(int i, double r) const {
     // A straight segment runs at constant speed: the linear inverse is exact.
     if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
         return std::min(k.u + (target * k.inv_ds) * width, next.u);
+    }
+    if (allow_direct) {
+        detail::DirectInterpolant scratch;
+        if (const detail::DirectInterpolant* direct = direct_interpolant(i, k, scratch)) {
+            // Exact to rounding on this interval (its build checked): no polish.
+            return std::clamp(k.u + width * detail::direct_value(*direct, target * k.inv_ds), k.u,
+                              next.u);
+        }
     }
     // Distances below this are far under one rounding of r.
     const double tolerance = 0x1p-56 * next.s;
@@ -626,19 +768,9 @@ CurveParam ArcLengthTable::param_at_distance(double s) const {
     // NaN fails the comparison and maps to the start, like s <= 0.
     if (n == 0 || !(s > 0.0) || !(m_total > 0.0)) return {0, 0.0};
     if (s >= m_total) return {n - 1, 1.0};
-    // The last segment starting at or before s; zero-length segments before it are skipped.
-    const auto identity = [](double v) { return v; };
-    const double* block = last_not_above(m_block_start.data(), m_block_start.size(), s, identity);
-    const std::ptrdiff_t b = block - m_block_start.data();
-    const double rb = s - *block;
-    const double* local_first = m_local_start.data() + b * block_size;
-    const auto in_block = static_cast<std::size_t>(
-        std::min<std::ptrdiff_t>(block_size, segment_count() - b * block_size));
-    const double* local = last_not_above(local_first, in_block, rb, identity);
-    const int i = static_cast<int>(local - m_local_start.data());
-    const double r = rb - *local;
+    const auto [i, r] = find_segment(s);
     if (m_options.method == ArcLengthMethod::exact) {
-        return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale)};
+        return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale, true)};
     }
     // The paper's lookup: bracket, then linear interpolation between the two samples.
     const double* samples = m_samples.data() + m_runs[static_cast<std::size_t>(i)].first;
@@ -649,6 +781,51 @@ CurveParam ArcLengthTable::param_at_distance(double s) const {
     const double sigma = ds > 0.0 ? std::clamp((r - below[0]) / ds, 0.0, 1.0) : 0.0;
     const double u0 = table_u(j);
     return {i, u0 + sigma * (table_u(j + 1) - u0)};
+}
+
+CurveParam ArcLengthTable::param_at_distance_polished(double s) const {
+    const int n = segment_count();
+    if (m_options.method != ArcLengthMethod::exact || n == 0 || !(s > 0.0) || !(m_total > 0.0) ||
+        s >= m_total) {
+        return param_at_distance(s);
+    }
+    const auto [i, r] = find_segment(s);
+    return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale, false)};
+}
+
+double ArcLengthTable::direct_fraction() const {
+    if (m_options.method != ArcLengthMethod::exact || !(m_total > 0.0)) return 0.0;
+    CompensatedSum direct;
+    detail::DirectInterpolant scratch;
+    for (std::size_t i = 0; i < m_runs.size(); ++i) {
+        const Derivative& d = m_derivatives[i];
+        if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
+            direct.add(m_segment_length[i]);
+            continue;
+        }
+        const KnotRun run = m_runs[i];
+        for (int j = run.first; j + 1 < run.first + run.count; ++j) {
+            const Knot& k = m_knots[static_cast<std::size_t>(j)];
+            if (direct_interpolant(static_cast<int>(i), k, scratch)) {
+                direct.add(((&k + 1)->s - k.s) * d.unscale);
+            }
+        }
+    }
+    return direct.value() / m_total;
+}
+
+std::pair<int, double> ArcLengthTable::find_segment(double s) const {
+    // The last segment starting at or before s; zero-length segments before it are skipped.
+    const auto identity = [](double v) { return v; };
+    const double* block = last_not_above(m_block_start.data(), m_block_start.size(), s, identity);
+    const std::ptrdiff_t b = block - m_block_start.data();
+    const double rb = s - *block;
+    const double* local_first = m_local_start.data() + b * block_size;
+    const auto in_block = static_cast<std::size_t>(
+        std::min<std::ptrdiff_t>(block_size, segment_count() - b * block_size));
+    const double* local = last_not_above(local_first, in_block, rb, identity);
+    const int i = static_cast<int>(local - m_local_start.data());
+    return {i, rb - *local};
 }
 
 double ArcLengthTable::table_u(int j) const {

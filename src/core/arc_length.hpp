@@ -2,18 +2,22 @@
 // L_arc(u) = s(t)"). Built from a Curve as an explicit object and rebuilt when the curve changes.
 #pragma once
 
+#include "arc_length_direct.hpp"
 #include "curve.hpp"
 
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace mp {
 
 enum class ArcLengthMethod {
     // Gauss-Legendre interval lengths with compensated prefix sums; lookup brackets the interval
-    // and polishes a first guess with a safeguarded Newton step. max |L(U(s)) - s| <= 2e-15 L on
-    // smooth curves, <= 1e-13 L on degenerate ones (cusps, zero-length handles or segments);
-    // measured against a long double reference: <= 1.2e-16 L smooth, <= 5e-16 L degenerate.
-    // Build about 0.3 us per segment, lookup about 100 ns (docs/arc-length.md).
+    // and evaluates its direct interpolant of u(s) (degree 23, built on the interval's first
+    // lookup) or, where there is none, polishes a first guess with a safeguarded Newton step.
+    // max |L(U(s)) - s| <= 2e-15 L on smooth curves, <= 1e-13 L on degenerate ones (cusps,
+    // zero-length handles or segments); measured against a long double reference: <= 1.7e-16 L
+    // smooth, <= 5e-16 L degenerate (docs/arc-length.md).
     exact,
     // The paper's table: samples at regular u steps of `resolution` per segment, s by summed
     // chords, lookup by bracketing + linear interpolation. Kept to show its error beside exact:
@@ -90,9 +94,20 @@ public:
     // way); next to a knot where the speed vanishes, where s pins u only loosely, the answer is
     // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0};
     // zero-length segments are skipped (s at their distance lands at u = 0 of the next non-empty
-    // segment). Cost: O(log n) branch-free bisection, then (exact) one 8-point quadrature and one
-    // third-order correction; degenerate intervals fall back to safeguarded Newton + bisection.
+    // segment). Cost: O(log n) branch-free bisection, then (exact) one polynomial where the
+    // interval has a direct interpolant (the first lookup of an interval builds it, about 1 us),
+    // else one 8-point quadrature and one third-order correction; degenerate intervals fall back
+    // to safeguarded Newton + bisection. The answer does not depend on what was looked up before,
+    // nor on other threads' lookups: safe to call from several threads at once.
     CurveParam param_at_distance(double s) const;
+    // The exact method's lookup without the direct interpolant: always the quadrature polish
+    // (kept to compare speed and results). Table: the same as param_at_distance.
+    CurveParam param_at_distance_polished(double s) const;
+    // Exact method: the fraction of the total length lying in intervals that have a direct
+    // interpolant (builds every interval's), i.e. the share of uniformly spread requests that
+    // skip the quadrature. Straight segments count too (their inverse is exact). 0 for the table
+    // method and empty curves.
+    double direct_fraction() const;
     // L(U): distance from the start to `p` by this table's method (p.u clamped to [0, 1]; p.segment
     // must be valid, asserted). Exact: one 8-point quadrature. Table: linear between samples, the
     // inverse of its param_at_distance.
@@ -112,7 +127,18 @@ private:
     struct KnotRun {
         int first = 0;
         int count = 0;
+        // Exact method: knot_cells / the segment's length (scaled units), so that a distance r
+        // from the segment start lies in cell min(r * cells_per_s, knot_cells - 1) of the index.
+        double cells_per_s = 0.0;
     };
+    // Exact method: an O(1) index into each run. The segment's distance is cut into knot_cells
+    // equal cells; entry c of the segment's knot_cells + 1 entries in m_knot_cells is the last
+    // knot (offset in the run, never the final knot) whose own cell is below c, entry c + 1 the
+    // last whose cell is at most c: the interval holding r lies between the two (usually the same
+    // knot or neighbours), so the lookup bisects one or two knots instead of the whole run.
+    static constexpr int knot_cells = 32;
+    // Fills the run's cells_per_s and the segment's index entries.
+    void index_knots(int i);
     // Rebuilds the knots and lengths of segments first..last of `curve`.
     void rebuild_range(const Curve& curve, int first, int last);
     // Rewrites m_knots in segment order without holes.
@@ -130,18 +156,28 @@ private:
     // The knot interval of segment i holding distance r from the segment start (the last knot
     // with knot.s <= r, never the segment's final knot).
     const Knot* find_interval(int i, double r) const;
-    // Exact method: the local u in segment i at distance r from its start.
-    double solve_exact(int i, double r) const;
+    // s -> (segment, distance from its start in absolute units); s in (0, L).
+    std::pair<int, double> find_segment(double s) const;
+    // Exact method: the local u in segment i at distance r from its start (scaled units).
+    double solve_exact(int i, double r, bool allow_direct) const;
+    // Exact method: the direct interpolant of the interval that knot k of segment i starts, from
+    // the cache or built into `scratch`; null where the interval has none.
+    const detail::DirectInterpolant* direct_interpolant(int i, const Knot& k,
+                                                        detail::DirectInterpolant& scratch) const;
 
     ArcLengthOptions m_options;
-    std::vector<Derivative> m_derivatives; // size n
-    std::vector<double> m_local_start;     // distance from the block's start, size n
-    std::vector<double> m_block_start;     // size ceil(n / block_size)
-    std::vector<double> m_block_length;    // size ceil(n / block_size)
-    std::vector<double> m_segment_length;  // size n
-    std::vector<KnotRun> m_runs;           // size n
-    std::vector<Knot> m_knots;             // exact method
-    std::size_t m_live_knots = 0;          // knots referenced by m_runs (the rest are holes)
+    std::vector<Derivative> m_derivatives;   // size n
+    std::vector<double> m_local_start;       // distance from the block's start, size n
+    std::vector<double> m_block_start;       // size ceil(n / block_size)
+    std::vector<double> m_block_length;      // size ceil(n / block_size)
+    std::vector<double> m_segment_length;    // size n
+    std::vector<KnotRun> m_runs;             // size n
+    std::vector<Knot> m_knots;               // exact method
+    std::vector<std::uint16_t> m_knot_cells; // exact method, (knot_cells + 1) per segment
+    std::size_t m_live_knots = 0;            // knots referenced by m_runs (the rest are holes)
+    // One slot per entry of m_knots, filled by lookups; not part of the value (a copy of the
+    // table starts with an empty cache and answers the same).
+    detail::DirectInterpolantCache m_direct;
     // Table method: per segment the distances at u = j * resolution, j = 0 .. m_table_steps
     // (the last at u = 1), m_table_steps + 1 per segment in segment order.
     std::vector<double> m_samples;

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 #include <vector>
 
 namespace mp {
@@ -272,6 +273,107 @@ TEST(ArcLength, DistanceAtParamMatchesTheReferenceAndInvertsTheLookup) {
     EXPECT_EQ(table.distance_at_param({0, 0.0}), 0.0);
     EXPECT_EQ(table.distance_at_param({9, 1.0}), table.total_length());
     EXPECT_EQ(table.distance_at_param({3, 1.0}), table.segment_start(4));
+}
+
+// The direct interpolant (no quadrature) against the polished lookup, on the curves of the tests
+// above: where the build lets a lookup return it, it lands within the polish's own rounding (a
+// few ulps of u), the reached distance matches the reference as tightly, and it is taken on most
+// of the length of smooth curves.
+TEST(ArcLength, DirectInterpolantMatchesThePolishedLookup) {
+    std::vector<CurveSpec> specs;
+    for (CurveKind kind : test::all_kinds) {
+        for (std::uint64_t seed : {1u, 2u, 3u})
+            specs.push_back(test::random_walk(kind, 24, seed));
+    }
+    CurveSpec bezier;
+    bezier.kind = CurveKind::bezier;
+    bezier.points = {{0.0, 0.0}, {0.1, 1.0}, {0.9, -1.0}, {1.0, 0.0}};
+    CurveSpec catmull_rom;
+    catmull_rom.kind = CurveKind::catmull_rom;
+    catmull_rom.alpha = 0.0;
+    catmull_rom.points = {{0.0, 0.0}, {1.0, 2.0}, {2.0, -1.0}, {3.0, 1.5}, {4.0, -0.5}, {5.0, 0.0}};
+    specs.push_back(bezier);
+    specs.push_back(catmull_rom);
+    std::mt19937_64 rng(41);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    for (std::size_t c = 0; c < specs.size(); ++c) {
+        const Curve curve(specs[c]);
+        const ArcLengthTable table(curve, {});
+        const std::vector<long double> starts = test::reference_segment_starts(curve);
+        const double length = table.total_length();
+        int differing = 0; // lookups where the direct path's u differs from the polish's
+        double worst_ulps = 0.0;
+        double worst_error = 0.0;
+        double worst_polished = 0.0;
+        constexpr int count = 20000;
+        for (int i = 0; i < count; ++i) {
+            const double s = unit(rng) * length;
+            const CurveParam p = table.param_at_distance(s);
+            const CurveParam q = table.param_at_distance_polished(s);
+            ASSERT_EQ(p.segment, q.segment) << "curve " << c << " s = " << s;
+            if (p.u != q.u) ++differing;
+            const double ulp = std::nextafter(std::max(p.u, q.u), 2.0) - std::max(p.u, q.u);
+            worst_ulps = std::max(worst_ulps, std::abs(p.u - q.u) / ulp);
+            const auto error = [&](CurveParam x) {
+                return static_cast<double>(
+                    std::fabs(test::reference_distance(curve, starts, x) - s) / starts.back());
+            };
+            worst_error = std::max(worst_error, error(p));
+            worst_polished = std::max(worst_polished, error(q));
+        }
+        // Measured: every interval of these curves takes the direct path, within 13 ulps of the
+        // polish, the reached distance within 1.7e-16 L of the reference (polish: 2e-16 L).
+        EXPECT_GE(table.direct_fraction(), 0.9) << "curve " << c;
+        if (specs[c].kind != CurveKind::linear) {
+            EXPECT_GT(differing, count / 10) << "curve " << c;
+        }
+        EXPECT_LE(worst_ulps, 32.0) << "curve " << c;
+        EXPECT_LE(worst_error, 2.5e-16) << "curve " << c << " (polished " << worst_polished << ")";
+    }
+}
+
+// Interpolants are built on an interval's first lookup and cached: the answers must not depend on
+// that. Four threads look up the same distances, each in its own order, on one fresh table (so
+// they race to build and publish the same slots), a copy answers too, and everything equals a
+// second table's answers given one at a time.
+TEST(ArcLength, LookupsAgreeWhateverTheCacheHolds) {
+    const Curve curve(test::random_walk(CurveKind::catmull_rom, 40, 7));
+    const ArcLengthTable shared(curve, {});
+    const ArcLengthTable alone(curve, {});
+    const double length = alone.total_length();
+    constexpr int count = 4000;
+    std::vector<double> s(count);
+    for (int j = 0; j < count; ++j)
+        s[static_cast<std::size_t>(j)] = length * (j + 0.5) / count;
+    std::vector<std::vector<double>> found(4, std::vector<double>(count));
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+            std::vector<int> order(count);
+            for (int j = 0; j < count; ++j)
+                order[static_cast<std::size_t>(j)] = j;
+            std::shuffle(order.begin(), order.end(), std::mt19937(static_cast<unsigned>(t)));
+            for (int j : order) {
+                const CurveParam p = shared.param_at_distance(s[static_cast<std::size_t>(j)]);
+                found[static_cast<std::size_t>(t)][static_cast<std::size_t>(j)] = p.segment + p.u;
+            }
+        });
+    }
+    for (std::thread& thread : threads)
+        thread.join();
+    const ArcLengthTable copy = shared; // starts with an empty cache
+    for (int j = 0; j < count; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        const CurveParam p = alone.param_at_distance(s[k]);
+        const double expected = p.segment + p.u;
+        for (int t = 0; t < 4; ++t)
+            ASSERT_EQ(found[static_cast<std::size_t>(t)][k], expected) << "thread " << t;
+        const CurveParam c = copy.param_at_distance(s[k]);
+        ASSERT_EQ(c.segment + c.u, expected);
+        const CurveParam again = shared.param_at_distance(s[k]);
+        ASSERT_EQ(again.segment + again.u, expected);
+    }
+    EXPECT_GE(alone.direct_fraction(), 0.9);
 }
 
 // ---------------------------------------------------------------------------------------------
