@@ -30,3 +30,16 @@ foreach(source IN LISTS bench_sources)
     endif()
   endif()
 endforeach()
+
+# Issue 13's lookup table side by side with three.js itself (Node.js; scripts/dev installs three
+# with npm into bench/three_js). A short run that checks both programs still measure every case;
+# the figures for the docs come from `bench/lookup_comparison.py` with its default rounds.
+find_program(MOTIONPATH_NODE node)
+find_package(Python3 COMPONENTS Interpreter)
+if(MOTIONPATH_BUILD_TESTS AND MOTIONPATH_NODE AND Python3_Interpreter_FOUND
+   AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/three_js/node_modules/three/package.json)
+  add_test(NAME bench.lookup_comparison
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/lookup_comparison.py --rounds 1
+                   --min-time 0.05 --bench $<TARGET_FILE:arc_length_bench>)
+  set_tests_properties(bench.lookup_comparison PROPERTIES LABELS bench RUN_SERIAL TRUE TIMEOUT 600)
+endif()
