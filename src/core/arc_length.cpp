@@ -388,7 +388,7 @@ Derivative derivative_of(const CubicSegment& seg) {
 // into `out`: the speed must be regular at both knots (the guess's slopes finite, the same test
 // solve_exact uses for its degenerate path), no zero of P' (real or complex, inside the segment
 // or not) within the interval's rho = min_rho ellipse, and the interpolant's own check must pass.
-// About 1 us: two Taylor series and the coefficients.
+// About 0.7 us: two Taylor series and the coefficients.
 bool has_direct_interpolant(const Derivative& d, const Knot& k, const Knot& next,
                             detail::DirectInterpolant& out) {
     const double width = next.u - k.u;

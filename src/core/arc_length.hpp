@@ -95,7 +95,7 @@ public:
     // found by bisection and is monotone exactly. A zero-length curve maps everything to {0, 0};
     // zero-length segments are skipped (s at their distance lands at u = 0 of the next non-empty
     // segment). Cost: O(log n) branch-free bisection, then (exact) one polynomial where the
-    // interval has a direct interpolant (the first lookup of an interval builds it, about 1 us),
+    // interval has a direct interpolant (the first lookup of an interval builds it, about 0.7 us),
     // else one 8-point quadrature and one third-order correction; degenerate intervals fall back
     // to safeguarded Newton + bisection. The answer does not depend on what was looked up before,
     // nor on other threads' lookups: safe to call from several threads at once.

@@ -2,9 +2,9 @@
 //
 // On a knot interval where it is accurate to rounding, a lookup evaluates one polynomial in the
 // fraction of the interval's distance instead of the quadrature polish (docs/arc-length.md,
-// "The direct interpolant"). Building one costs about as much as a few hundred lookups, more
-// than the whole table's build budget per segment, so intervals get theirs on their first
-// lookup, from any thread; the answer is bitwise the same whether the interpolant was cached,
+// "The direct interpolant"). Building one costs about 0.7 us, some fifteen lookups and more than
+// the table's whole build budget per segment, so intervals get theirs on their first lookup,
+// from any thread; the answer is bitwise the same whether the interpolant was cached,
 // being built by another thread, or built for this one lookup.
 #pragma once
 

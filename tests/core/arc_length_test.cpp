@@ -204,17 +204,25 @@ TEST(ArcLength, InversionErrorOnRandomCurvesOfEveryKind) {
     }
 }
 
-// Issue 13's two benchmark curves (bench/arc_length_bench.cpp), exactly as benchmarked: the
-// accuracy the speed figures are quoted at, and the end point bitwise.
-TEST(ArcLength, IssueThirteenBenchmarkCurves) {
+// Issue 13's two benchmark curves (bench/arc_length_bench.cpp), exactly as benchmarked.
+CurveSpec s_shaped_bezier() {
     CurveSpec bezier;
     bezier.kind = CurveKind::bezier;
     bezier.points = {{0.0, 0.0}, {0.1, 1.0}, {0.9, -1.0}, {1.0, 0.0}};
+    return bezier;
+}
+
+CurveSpec uniform_catmull_rom_through_six_points() {
     CurveSpec catmull_rom;
     catmull_rom.kind = CurveKind::catmull_rom;
     catmull_rom.alpha = 0.0;
     catmull_rom.points = {{0.0, 0.0}, {1.0, 2.0}, {2.0, -1.0}, {3.0, 1.5}, {4.0, -0.5}, {5.0, 0.0}};
-    for (const CurveSpec& spec : {bezier, catmull_rom}) {
+    return catmull_rom;
+}
+
+// The accuracy the speed figures are quoted at, and the end point bitwise.
+TEST(ArcLength, IssueThirteenBenchmarkCurves) {
+    for (const CurveSpec& spec : {s_shaped_bezier(), uniform_catmull_rom_through_six_points()}) {
         SCOPED_TRACE(to_string(spec.kind));
         const Curve curve(spec);
         const ArcLengthTable table(curve, {});
@@ -276,8 +284,8 @@ TEST(ArcLength, DistanceAtParamMatchesTheReferenceAndInvertsTheLookup) {
 }
 
 // The direct interpolant (no quadrature) against the polished lookup, on the curves of the tests
-// above: where the build lets a lookup return it, it lands within the polish's own rounding (a
-// few ulps of u), the reached distance matches the reference as tightly, and it is taken on most
+// above: where an interval has one, its answer lands within the polish's own rounding (a few
+// ulps of u), the reached distance matches the reference as tightly, and it is taken on most
 // of the length of smooth curves.
 TEST(ArcLength, DirectInterpolantMatchesThePolishedLookup) {
     std::vector<CurveSpec> specs;
@@ -285,15 +293,8 @@ TEST(ArcLength, DirectInterpolantMatchesThePolishedLookup) {
         for (std::uint64_t seed : {1u, 2u, 3u})
             specs.push_back(test::random_walk(kind, 24, seed));
     }
-    CurveSpec bezier;
-    bezier.kind = CurveKind::bezier;
-    bezier.points = {{0.0, 0.0}, {0.1, 1.0}, {0.9, -1.0}, {1.0, 0.0}};
-    CurveSpec catmull_rom;
-    catmull_rom.kind = CurveKind::catmull_rom;
-    catmull_rom.alpha = 0.0;
-    catmull_rom.points = {{0.0, 0.0}, {1.0, 2.0}, {2.0, -1.0}, {3.0, 1.5}, {4.0, -0.5}, {5.0, 0.0}};
-    specs.push_back(bezier);
-    specs.push_back(catmull_rom);
+    specs.push_back(s_shaped_bezier());
+    specs.push_back(uniform_catmull_rom_through_six_points());
     std::mt19937_64 rng(41);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     for (std::size_t c = 0; c < specs.size(); ++c) {
@@ -321,8 +322,9 @@ TEST(ArcLength, DirectInterpolantMatchesThePolishedLookup) {
             worst_error = std::max(worst_error, error(p));
             worst_polished = std::max(worst_polished, error(q));
         }
-        // Measured: every interval of these curves takes the direct path, within 13 ulps of the
-        // polish, the reached distance within 1.7e-16 L of the reference (polish: 2e-16 L).
+        // Measured: 91-100 % of the length of these curves has an interpolant, its answers
+        // within 7 ulps of the polish's, the reached distance within 1.7e-16 L of the reference
+        // (polish: 2e-16 L).
         EXPECT_GE(table.direct_fraction(), 0.9) << "curve " << c;
         if (specs[c].kind != CurveKind::linear) {
             EXPECT_GT(differing, count / 10) << "curve " << c;
