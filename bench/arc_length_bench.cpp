@@ -260,18 +260,15 @@ void issue13_case(benchmark::State& state, const mp::CurveSpec& spec, Requests k
                                            0.05};
         const mp::ArcLengthTable table(curve, options);
         const std::vector<double> s = requests(table.total_length(), kind);
+        // exact_polished: the lookup before the direct interpolant, always the quadrature polish.
+        // (Both are out-of-line calls either way: the pointer costs nothing measurable.)
+        const auto find = lookup == Lookup::exact_polished
+                              ? &mp::ArcLengthTable::param_at_distance_polished
+                              : &mp::ArcLengthTable::param_at_distance;
         std::size_t i = 0;
-        if (lookup == Lookup::exact_polished) {
-            // The lookup before the direct interpolant: always the quadrature polish.
-            for (auto _ : state) {
-                benchmark::DoNotOptimize(curve.position(table.param_at_distance_polished(s[i])));
-                i = (i + 1) & (s.size() - 1);
-            }
-        } else {
-            for (auto _ : state) {
-                benchmark::DoNotOptimize(curve.position(table.param_at_distance(s[i])));
-                i = (i + 1) & (s.size() - 1);
-            }
+        for (auto _ : state) {
+            benchmark::DoNotOptimize(curve.position((table.*find)(s[i])));
+            i = (i + 1) & (s.size() - 1);
         }
         if (lookup == Lookup::exact) state.counters["direct_fraction"] = table.direct_fraction();
     }

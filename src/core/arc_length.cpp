@@ -291,13 +291,27 @@ void set_guess_slopes(const Derivative& d, Knot& knot) {
     knot.bend = slopes.bend;
 }
 
+// A straight segment (a = b = 0) runs at constant speed: one interval, an exact linear inverse.
+bool is_straight(const Derivative& d) {
+    return d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0);
+}
+
+// Whether the speed is bounded away from 0 at both knots of an interval: the first guess's slope
+// ds / f stays within three widths at each end. Where it does not, the polish splits off a sliver
+// at that end and the interval has no direct interpolant.
+bool regular_interval(const Knot& k, const Knot& next) {
+    const double width = next.u - k.u;
+    const double ds = next.s - k.s;
+    return ds * k.inv_speed <= 3.0 * width && ds * next.inv_speed <= 3.0 * width;
+}
+
 // Appends knots u = 0 .. 1 of one segment for the exact method; returns the segment's length.
 double append_exact_knots(const Derivative& d, std::vector<Knot>& knots) {
     const std::size_t first = knots.size();
     const Speed f(d);
     knots.push_back({0.0, 0.0});
-    if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
-        // A straight segment at constant speed: one interval, its length and inverse are exact.
+    if (is_straight(d)) {
+        // One interval; its length and inverse are exact.
         const double length = std::hypot(d.dc.x, d.dc.y);
         knots.push_back({1.0, length, 0.0, inverse_speed(length)});
         knots[first].inv_ds = length > 0.0 ? 1.0 / length : 0.0;
@@ -385,17 +399,15 @@ Derivative derivative_of(const CubicSegment& seg) {
 }
 
 // Whether the interval [k, next] of a segment with derivative d has a direct interpolant, built
-// into `out`: the speed must be regular at both knots (the guess's slopes finite, the same test
-// solve_exact uses for its degenerate path), no zero of P' (real or complex, inside the segment
-// or not) within the interval's rho = min_rho ellipse, and the interpolant's own check must pass.
-// About 0.7 us: two Taylor series and the coefficients.
+// into `out`: the interval must be regular (the same test solve_exact uses for its degenerate
+// path), no zero of P' (real or complex, inside the segment or not) within the interval's
+// rho = min_rho ellipse, and the interpolant's own check must pass. About 0.7 us: two Taylor
+// series and the coefficients.
 bool has_direct_interpolant(const Derivative& d, const Knot& k, const Knot& next,
                             detail::DirectInterpolant& out) {
     const double width = next.u - k.u;
     const double ds = next.s - k.s;
-    if (!(ds > 0.0 && ds * k.inv_speed <= 3.0 * width && ds * next.inv_speed <= 3.0 * width)) {
-        return false;
-    }
+    if (!(ds > 0.0 && regular_interval(k, next))) return false;
     const Singularities sing = find_singularities(d);
     for (int j = 0; j < sing.zero_count; ++j) {
         if (!outside_ellipse(sing.zeros[static_cast<std::size_t>(j)], k.u, next.u)) return false;
@@ -645,7 +657,7 @@ double ArcLengthTable::solve_exact(int i, double r, bool allow_direct) const {
     // Solve L(k.u .. u) = target for u in [k.u, next.u].
     const double target = std::clamp(r - k.s, 0.0, ds);
     // A straight segment runs at constant speed: the linear inverse is exact.
-    if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
+    if (is_straight(d)) {
         return std::min(k.u + (target * k.inv_ds) * width, next.u);
     }
     if (allow_direct) {
@@ -669,7 +681,7 @@ double ArcLengthTable::solve_exact(int i, double r, bool allow_direct) const {
     // Where the result must land when an end's sliver is split off below.
     double floor_u = k.u;
     double ceiling_u = next.u;
-    if (!(m0 <= 3.0 * width && m1 <= 3.0 * width)) {
+    if (!regular_interval(k, next)) {
         // The speed (nearly) vanishes at an end of this interval. Next to that end s grows like
         // (u - end)^2, so the tolerance on s leaves u uncertain by tolerance / f, far more than
         // its rounding: answers for nearby s stepped back by up to 2.4e-10 in u. So the sliver
@@ -764,13 +776,22 @@ double ArcLengthTable::solve_exact(int i, double r, bool allow_direct) const {
 }
 
 CurveParam ArcLengthTable::param_at_distance(double s) const {
+    return lookup(s, true);
+}
+
+CurveParam ArcLengthTable::param_at_distance_polished(double s) const {
+    return lookup(s, false);
+}
+
+CurveParam ArcLengthTable::lookup(double s, bool allow_direct) const {
     const int n = segment_count();
     // NaN fails the comparison and maps to the start, like s <= 0.
     if (n == 0 || !(s > 0.0) || !(m_total > 0.0)) return {0, 0.0};
     if (s >= m_total) return {n - 1, 1.0};
     const auto [i, r] = find_segment(s);
     if (m_options.method == ArcLengthMethod::exact) {
-        return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale, true)};
+        return {i,
+                solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale, allow_direct)};
     }
     // The paper's lookup: bracket, then linear interpolation between the two samples.
     const double* samples = m_samples.data() + m_runs[static_cast<std::size_t>(i)].first;
@@ -783,23 +804,13 @@ CurveParam ArcLengthTable::param_at_distance(double s) const {
     return {i, u0 + sigma * (table_u(j + 1) - u0)};
 }
 
-CurveParam ArcLengthTable::param_at_distance_polished(double s) const {
-    const int n = segment_count();
-    if (m_options.method != ArcLengthMethod::exact || n == 0 || !(s > 0.0) || !(m_total > 0.0) ||
-        s >= m_total) {
-        return param_at_distance(s);
-    }
-    const auto [i, r] = find_segment(s);
-    return {i, solve_exact(i, r * m_derivatives[static_cast<std::size_t>(i)].scale, false)};
-}
-
 double ArcLengthTable::direct_fraction() const {
     if (m_options.method != ArcLengthMethod::exact || !(m_total > 0.0)) return 0.0;
     CompensatedSum direct;
     detail::DirectInterpolant scratch;
     for (std::size_t i = 0; i < m_runs.size(); ++i) {
         const Derivative& d = m_derivatives[i];
-        if (d.da == glm::dvec2(0.0) && d.db == glm::dvec2(0.0)) {
+        if (is_straight(d)) {
             direct.add(m_segment_length[i]);
             continue;
         }

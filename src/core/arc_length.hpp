@@ -156,6 +156,8 @@ private:
     // The knot interval of segment i holding distance r from the segment start (the last knot
     // with knot.s <= r, never the segment's final knot).
     const Knot* find_interval(int i, double r) const;
+    // param_at_distance, with (exact method) the direct interpolant or always the polish.
+    CurveParam lookup(double s, bool allow_direct) const;
     // s -> (segment, distance from its start in absolute units); s in (0, L).
     std::pair<int, double> find_segment(double s) const;
     // Exact method: the local u in segment i at distance r from its start (scaled units).
