@@ -12,6 +12,7 @@
 #include "core/scene_json.hpp"
 #include "export/svg_import.hpp"
 #include "io/file_io.hpp"
+#include "io/image_file.hpp"
 #include "io/scene_file.hpp"
 
 #include <glm/common.hpp>
@@ -251,8 +252,71 @@ void Editor::on_file_chosen(const std::filesystem::path& path) {
     case FileDialog::Purpose::import_svg:
         import_svg(path);
         break;
+    case FileDialog::Purpose::reference_image:
+        choose_reference_image(path);
+        break;
+    case FileDialog::Purpose::sprite_image:
+        choose_sprite(path);
+        break;
     }
 }
+
+ReferenceImageSpec Editor::fresh_reference_spec() const {
+    ReferenceImageSpec spec;
+    const glm::dvec2 a = m_view.to_scene({0.0, m_view.canvas_size.y});
+    const glm::dvec2 b = m_view.to_scene({m_view.canvas_size.x, 0.0});
+    const glm::dvec2 lo = glm::min(a, b);
+    const double width = std::abs(b.x - a.x);
+    const bool fits = std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(width) &&
+                      width > 0.0 && width <= max_coordinate && std::abs(lo.x) <= max_coordinate &&
+                      std::abs(lo.y) <= max_coordinate;
+    if (fits) {
+        spec.origin = lo;
+        spec.width = width;
+    }
+    return spec;
+}
+
+void Editor::choose_reference_image(const std::filesystem::path& path) {
+    ReferenceImageSpec spec = m_doc.scene().reference_image.value_or(fresh_reference_spec());
+    spec.path = relative_to_scene(m_doc.path(), path);
+    const std::uint64_t before = m_doc.revision();
+    apply_panel_edits(
+        {PanelEdit{PanelEdit::Kind::once, "Reference image", SetReferenceImage{spec}}});
+    // Said over an older warning about the image this one replaces (a read failure is said
+    // after this, by the look, when it loads the file).
+    if (m_doc.revision() != before)
+        say(info_message("Reference image: " + spec.path, "View > Reference image places it"));
+}
+
+void Editor::choose_sprite(const std::filesystem::path& path) {
+    MovingObject object = m_doc.scene().object;
+    object.shape = ObjectShape::sprite;
+    object.sprite = relative_to_scene(m_doc.path(), path);
+    const std::uint64_t before = m_doc.revision();
+    apply_panel_edits({PanelEdit{PanelEdit::Kind::once, "Object sprite", SetObject{object}}});
+    if (m_doc.revision() != before)
+        say(info_message("Sprite: " + object.sprite, "View > Moving object turns and offsets it"));
+}
+
+namespace {
+
+// Where an image picker starts: at the image the scene names when it is there, else in that
+// image's folder when that is there, else in the scene file's folder (the working directory for
+// a scene not saved yet). A folder is given with a separator at its end, so that it is listed.
+std::filesystem::path image_dialog_start(const std::filesystem::path& scene_file,
+                                         const std::string& image_path) {
+    std::error_code ec;
+    if (!image_path.empty()) {
+        const std::filesystem::path image = resolve_scene_relative(scene_file, image_path);
+        if (std::filesystem::is_regular_file(image, ec)) return image;
+        if (image.has_parent_path() && std::filesystem::is_directory(image.parent_path(), ec))
+            return image.parent_path() / "";
+    }
+    return scene_file.has_parent_path() ? scene_file.parent_path() / "" : std::filesystem::path();
+}
+
+} // namespace
 
 void Editor::carry_out(UnsavedChanges::Step step) {
     using Step = UnsavedChanges::Step;
@@ -632,11 +696,23 @@ void Editor::draw_look_windows() {
                      m_tools,       m_model.playback(),
                      motion(),      m_model.derived().continuity_summary(),
                      m_now,         {}};
-    if (m_show_object_window)
+    const bool browse_sprite =
+        m_show_object_window &&
         draw_object_window(ctx, m_look, m_model.sample().t, &m_show_object_window);
-    if (m_show_reference_window)
-        draw_reference_window(ctx, m_look, m_doc.path(), &m_show_reference_window);
+    const bool browse_reference =
+        m_show_reference_window &&
+        draw_reference_window(ctx, m_look, m_doc.path(), fresh_reference_spec(),
+                              &m_show_reference_window);
     apply_panel_edits(ctx.edits);
+    const Scene& scene = m_doc.scene();
+    if (browse_sprite)
+        m_file_dialog.open(FileDialog::Purpose::sprite_image,
+                           image_dialog_start(m_doc.path(), scene.object.sprite));
+    if (browse_reference)
+        m_file_dialog.open(FileDialog::Purpose::reference_image,
+                           image_dialog_start(m_doc.path(), scene.reference_image
+                                                                ? scene.reference_image->path
+                                                                : std::string()));
 }
 
 void Editor::apply_panel_edits(const std::vector<PanelEdit>& edits) {

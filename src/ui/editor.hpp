@@ -79,6 +79,15 @@ public:
     // step; the motion settings stay. A bad file is a status-bar error and changes nothing.
     void import_svg(const std::filesystem::path& path);
 
+    // View > Reference image > Browse... and Moving object > Browse...: `path` (relative paths are
+    // from the working directory, as the file dialog's) becomes the reference image, or the
+    // sprite (and the object's shape a sprite), stored relative to the scene file; one undo step.
+    // An image that cannot be read is the look's usual status-bar message, and the path is kept.
+    // A first reference image is placed over the part of the scene the canvas shows (its width
+    // the view's; the height follows the image), so it appears under the path at a useful size.
+    void choose_reference_image(const std::filesystem::path& path);
+    void choose_sprite(const std::filesystem::path& path);
+
     // Window close and File > Quit: asks first when there are unsaved changes.
     void request_quit();
     bool should_quit() const { return m_quit; }
@@ -95,6 +104,7 @@ public:
     const Document& document() const { return m_model.document(); }
     const StatusBar& status() const { return m_model.status(); }
     const CanvasTools& tools() const { return m_tools; }
+    const SceneLook& look() const { return m_look; } // the images as read for the canvas
     Playback& playback() { return m_model.playback(); }
     const ViewTransform& view() const { return m_view; }
     const CanvasStyle& style() const { return m_style; }
@@ -144,6 +154,7 @@ private:
     // Applies what the panels returned this frame, in order.
     void apply_panel_edits(const std::vector<PanelEdit>& edits);
     void fit_view();
+    ReferenceImageSpec fresh_reference_spec() const; // see choose_reference_image
 
     void layout(float menu_height);
     void draw_left_panel();

@@ -7,6 +7,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <optional>
 #include <system_error>
 
 namespace mp {
@@ -27,6 +28,10 @@ const char* title(FileDialog::Purpose p) {
         return "Export motion";
     case FileDialog::Purpose::import_svg:
         return "Import SVG path";
+    case FileDialog::Purpose::reference_image:
+        return "Choose the reference image";
+    case FileDialog::Purpose::sprite_image:
+        return "Choose the sprite";
     }
     return "";
 }
@@ -39,35 +44,99 @@ const char* action(FileDialog::Purpose p) {
         return "Save";
     case FileDialog::Purpose::import_svg:
         return "Import";
+    case FileDialog::Purpose::reference_image:
+    case FileDialog::Purpose::sprite_image:
+        return "Choose";
     default:
         return "Export";
     }
 }
 
-const char* extension(FileDialog::Purpose p) {
+std::vector<std::string> extensions(FileDialog::Purpose p) {
     switch (p) {
     case FileDialog::Purpose::export_csv:
-        return ".csv";
+        return {".csv"};
     case FileDialog::Purpose::export_png:
-        return ".png";
+        return {".png"};
     case FileDialog::Purpose::import_svg:
-        return ".svg";
+        return {".svg"};
+    case FileDialog::Purpose::reference_image:
+    case FileDialog::Purpose::sprite_image:
+        return {".png", ".jpg", ".jpeg"};
     default:
-        return ".json";
+        return {".json"};
     }
+}
+
+// The purposes that pick a file which is there already (the others name one to write).
+bool picks_existing(FileDialog::Purpose p) {
+    return p == FileDialog::Purpose::open || p == FileDialog::Purpose::import_svg ||
+           p == FileDialog::Purpose::reference_image || p == FileDialog::Purpose::sprite_image;
+}
+
+std::string lowercase(std::string text) {
+    for (char& c : text)
+        if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
+    return text;
+}
+
+// A directory as the path field shows it: with one separator at the end, so that the listing
+// is of the directory itself and a file name can be typed after it.
+std::string directory_text(const std::filesystem::path& dir) {
+    std::string text = dir.string();
+    if (text.empty() || text.back() != std::filesystem::path::preferred_separator)
+        text += std::filesystem::path::preferred_separator;
+    return text;
+}
+
+// The directory above `dir`, or nothing at the root.
+std::optional<std::filesystem::path> parent_directory(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::path here = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (ec) return std::nullopt;
+    if (!here.has_filename()) here = here.parent_path(); // "a/b/" names b
+    const std::filesystem::path up = here.parent_path();
+    if (up.empty() || up == here) return std::nullopt;
+    return up;
 }
 
 } // namespace
 
 void FileDialog::open(Purpose purpose, const std::filesystem::path& initial) {
     m_purpose = purpose;
-    m_extension = purpose == Purpose::export_motion && initial.has_extension()
-                      ? initial.extension().string()
-                      : extension(purpose);
+    m_extensions = purpose == Purpose::export_motion && initial.has_extension()
+                       ? std::vector<std::string>{initial.extension().string()}
+                       : extensions(purpose);
     m_path = initial.string();
     m_request_open = true;
     m_focus_input = true;
     m_listed_dir.clear();
+}
+
+DirectoryListing list_directory(const std::filesystem::path& dir,
+                                std::span<const std::string_view> extensions, std::size_t limit) {
+    DirectoryListing listing;
+    std::error_code ec;
+    for (auto it = std::filesystem::directory_iterator(dir, ec);
+         !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+        const std::filesystem::path& p = it->path();
+        const std::string name = p.filename().string();
+        std::error_code type_error;
+        const bool folder = it->is_directory(type_error);
+        const std::string ext = lowercase(p.extension().string());
+        const bool wanted =
+            folder ? !name.empty() && name.front() != '.'
+                   : std::find(extensions.begin(), extensions.end(), ext) != extensions.end();
+        if (!wanted) continue;
+        if (listing.folders.size() + listing.files.size() == limit) {
+            listing.truncated = true;
+            break;
+        }
+        (folder ? listing.folders : listing.files).push_back(p);
+    }
+    std::sort(listing.folders.begin(), listing.folders.end());
+    std::sort(listing.files.begin(), listing.files.end());
+    return listing;
 }
 
 void FileDialog::refresh_listing() {
@@ -80,14 +149,8 @@ void FileDialog::refresh_listing() {
         dir = typed;
     if (dir == m_listed_dir) return;
     m_listed_dir = dir;
-    m_listing.clear();
-    // Bounded: a huge directory must not stall a frame.
-    for (auto it = std::filesystem::directory_iterator(dir, ec);
-         !ec && it != std::filesystem::directory_iterator() && m_listing.size() < 200;
-         it.increment(ec)) {
-        if (it->path().extension() == m_extension) m_listing.push_back(it->path());
-    }
-    std::sort(m_listing.begin(), m_listing.end());
+    const std::vector<std::string_view> wanted(m_extensions.begin(), m_extensions.end());
+    m_listing = list_directory(dir, wanted);
 }
 
 std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent) {
@@ -122,10 +185,14 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
     refresh_listing();
 
     std::error_code ec;
-    const bool exists = !m_path.empty() && std::filesystem::exists(m_path, ec);
-    if (m_purpose != Purpose::open && exists)
+    const bool is_dir = !m_path.empty() && std::filesystem::is_directory(m_path, ec);
+    const bool exists = !is_dir && !m_path.empty() && std::filesystem::exists(m_path, ec);
+    const bool must_exist = picks_existing(m_purpose);
+    if (is_dir)
+        ImGui::TextColored(theme::dim_text, "A folder: pick a file below, or type its name.");
+    else if (!must_exist && exists)
         ImGui::TextColored(theme::warning_text, "The file exists and will be replaced.");
-    else if (m_purpose == Purpose::open && !m_path.empty() && !exists)
+    else if (must_exist && !m_path.empty() && !exists)
         ImGui::TextColored(theme::warning_text, "No such file.");
     else
         ImGui::TextUnformatted("");
@@ -144,10 +211,21 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         }
         ImGui::EndChild();
     }
-    ImGui::Text("%s files in %s", m_extension.c_str(), m_listed_dir.string().c_str());
+    std::string kinds;
+    for (const std::string& e : m_extensions)
+        kinds += (kinds.empty() ? "" : ", ") + e;
+    ImGui::Text("Folders and %s files in %s", kinds.c_str(), m_listed_dir.string().c_str());
     ImGui::BeginChild("##listing", ImVec2(0, list_h), true);
-    if (m_listing.empty()) ImGui::TextColored(theme::dim_text, "(none)");
-    for (const auto& f : m_listing) {
+    // A folder (or "..") is entered at once: the listing follows the path field.
+    std::optional<std::filesystem::path> enter;
+    if (const auto up = parent_directory(m_listed_dir)) {
+        if (ImGui::Selectable("../")) enter = *up;
+    }
+    for (const auto& d : m_listing.folders) {
+        const std::string name = d.filename().string() + "/";
+        if (ImGui::Selectable(name.c_str())) enter = d;
+    }
+    for (const auto& f : m_listing.files) {
         const std::string name = f.filename().string();
         if (ImGui::Selectable(name.c_str(), f.string() == m_path,
                               ImGuiSelectableFlags_AllowDoubleClick)) {
@@ -155,9 +233,21 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
             if (ImGui::IsMouseDoubleClicked(0)) chosen = f;
         }
     }
+    if (m_listing.folders.empty() && m_listing.files.empty())
+        ImGui::TextColored(theme::dim_text, "(none)");
+    if (m_listing.truncated) ImGui::TextColored(theme::dim_text, "(more not shown)");
     ImGui::EndChild();
+    if (enter) {
+        // A name being saved to keeps its file name in the new folder; a file to pick is picked
+        // from the listing there.
+        const std::filesystem::path typed(m_path);
+        std::error_code dir_error;
+        const bool keep_name =
+            !must_exist && typed.has_filename() && !std::filesystem::is_directory(typed, dir_error);
+        m_path = keep_name ? (*enter / typed.filename()).string() : directory_text(*enter);
+    }
 
-    const bool can_confirm = !m_path.empty() && (m_purpose != Purpose::open || exists);
+    const bool can_confirm = !m_path.empty() && !is_dir && (!must_exist || exists);
     ImGui::BeginDisabled(!can_confirm);
     const bool pressed = ImGui::Button(action(m_purpose), ImVec2(ImGui::GetFontSize() * 7, 0));
     ImGui::EndDisabled();

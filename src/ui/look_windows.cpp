@@ -24,12 +24,14 @@ bool input_path(const char* label, std::string& value) {
 
 } // namespace
 
-void draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open) {
-    ImGui::SetNextWindowSize(ImVec2(380, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Moving object", open, ImGuiWindowFlags_NoCollapse)) {
+bool draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open) {
+    // Sized to its content, which grows with the shape (the sprite's path, the heading plot).
+    if (!ImGui::Begin("Moving object", open,
+                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
-        return;
+        return false;
     }
+    bool browse = false;
     MovingObject object = ctx.scene.object;
     int shape = static_cast<int>(object.shape);
     const char* shapes[] = {"Ball", "Arrow", "Sprite"};
@@ -46,8 +48,12 @@ void draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open
             object.sprite = typed;
             ctx.apply("Object sprite", SetObject{object});
         }
-        if (!look.sprite_error().empty())
+        browse = ImGui::Button("Browse...##sprite");
+        if (!look.sprite_error().empty()) {
+            ImGui::PushTextWrapPos(ImGui::GetFontSize() * 24.0f);
             ImGui::TextWrapped("%s (drawn as an arrow)", look.sprite_error().c_str());
+            ImGui::PopTextWrapPos();
+        }
     }
     float offset = static_cast<float>(object.angle_offset_deg);
     if (ImGui::DragFloat("Angle offset", &offset, 0.5f, -360.0f, 360.0f, "%.1f deg",
@@ -79,25 +85,29 @@ void draw_object_window(PanelContext& ctx, SceneLook& look, double t, bool* open
         std::snprintf(overlay, sizeof overlay, "now %.3f rad/s", now);
         ImGui::Text("Angular speed (rad/s), %.2f .. %.2f", lo, hi);
         ImGui::PlotLines("##omega", omega.data(), samples, 0, overlay, lo, hi == lo ? lo + 1 : hi,
-                         ImVec2(-1, 80));
+                         ImVec2(ImGui::GetFontSize() * 24.0f, 80));
     }
     ImGui::End();
+    return browse;
 }
 
-void draw_reference_window(PanelContext& ctx, const SceneLook& look,
-                           const std::filesystem::path& scene_file, bool* open) {
-    ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
-    if (!ImGui::Begin("Reference image", open, ImGuiWindowFlags_NoCollapse)) {
+bool draw_reference_window(PanelContext& ctx, const SceneLook& look,
+                           const std::filesystem::path& scene_file, const ReferenceImageSpec& fresh,
+                           bool* open) {
+    // Sized to its content: choosing an image adds the placement controls below the path.
+    if (!ImGui::Begin("Reference image", open,
+                      ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
         ImGui::End();
-        return;
+        return false;
     }
     static std::string typed;
     const auto& current = ctx.scene.reference_image;
     if (!ImGui::IsAnyItemActive() && current) typed = current->path;
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 26.0f);
     ImGui::TextWrapped(
         "A PNG or JPEG under the path; its path is kept relative to the scene file.");
     if (input_path("File (Enter)", typed) && !typed.empty()) {
-        ReferenceImageSpec spec = current.value_or(ReferenceImageSpec{});
+        ReferenceImageSpec spec = current.value_or(fresh);
         // A path typed relative to the working directory is stored relative to the scene file.
         std::error_code ec;
         const std::filesystem::path p(typed);
@@ -106,7 +116,9 @@ void draw_reference_window(PanelContext& ctx, const SceneLook& look,
                         : typed;
         ctx.apply("Reference image", SetReferenceImage{spec});
     }
+    const bool browse = ImGui::Button("Browse...##reference");
     if (!look.reference_error().empty()) ImGui::TextWrapped("%s", look.reference_error().c_str());
+    ImGui::PopTextWrapPos();
     if (current) {
         ReferenceImageSpec spec = *current;
         float opacity = static_cast<float>(spec.opacity);
@@ -136,6 +148,7 @@ void draw_reference_window(PanelContext& ctx, const SceneLook& look,
         if (ImGui::Button("Remove")) ctx.apply("Remove reference image", SetReferenceImage{});
     }
     ImGui::End();
+    return browse;
 }
 
 } // namespace mp

@@ -5,6 +5,7 @@
 
 #include "core/scene_json.hpp"
 #include "ui/document.hpp"
+#include "ui/editor.hpp"
 #include "ui/scene_look.hpp"
 
 #include <gtest/gtest.h>
@@ -95,6 +96,75 @@ TEST(SceneLook, EditorKeepsASceneWhoseReferenceImageIsMissing) {
     ASSERT_TRUE(scene.reference_image);
     EXPECT_EQ(scene.reference_image->path, "nowhere/ref.jpg");
     EXPECT_NE(editor.motion(), nullptr);
+}
+
+TEST(SceneLook, ImagesChosenInTheDialogAreStoredRelativeToTheSceneAndShown) {
+    // Browse... picks a file by a path from the working directory (the dialog's); the scene keeps
+    // it relative to its own file, so the pair can move together.
+    test::TempDir dir;
+    const std::filesystem::path sprites =
+        std::filesystem::path(MOTIONPATH_SOURCE_DIR) / "assets" / "sprites";
+    std::filesystem::create_directories(dir / "shot" / "layout");
+    std::filesystem::copy_file(sprites / "plane.png", dir / "shot" / "layout" / "plane.png");
+    std::filesystem::copy_file(sprites / "plane.png", dir / "shot" / "a.png");
+    const std::filesystem::path file = dir / "shot" / "scene.json";
+    std::ofstream(file) << scene_to_json(line_with_reference("a.png"));
+    test::ImGuiHarness ui;
+    Editor editor(test::test_options(dir / "state", file));
+    ui.frames(editor, 2);
+    const std::uint64_t before = editor.document().revision();
+
+    editor.choose_reference_image(dir / "shot" / "layout" / "plane.png");
+    ui.frames(editor, 2);
+    const Scene& scene = editor.document().scene();
+    ASSERT_TRUE(scene.reference_image);
+    EXPECT_EQ(scene.reference_image->path, "layout/plane.png");
+    EXPECT_EQ(scene.reference_image->opacity, 0.4) << "the rest of the placement is kept";
+    EXPECT_NE(editor.document().revision(), before);
+    EXPECT_TRUE(editor.document().dirty());
+    ASSERT_NE(editor.look().reference(), nullptr) << editor.look().reference_error();
+    EXPECT_EQ(editor.look().reference()->pixels.width, 48);
+
+    editor.choose_sprite(dir / "shot" / "layout" / "plane.png");
+    ui.frames(editor, 2);
+    EXPECT_EQ(editor.document().scene().object.shape, ObjectShape::sprite);
+    EXPECT_EQ(editor.document().scene().object.sprite, "layout/plane.png");
+    EXPECT_TRUE(editor.look().sprite_error().empty()) << editor.look().sprite_error();
+    EXPECT_EQ(editor.status().message().text, "Sprite: layout/plane.png");
+
+    // One undo step each: the sprite, then the reference image go back.
+    ui.tap(editor, 'Z', true);
+    ui.frames(editor, 1);
+    EXPECT_EQ(editor.document().scene().object.shape, ObjectShape::ball);
+    ui.tap(editor, 'Z', true);
+    ui.frames(editor, 1);
+    ASSERT_TRUE(editor.document().scene().reference_image);
+    EXPECT_EQ(editor.document().scene().reference_image->path, "a.png");
+}
+
+TEST(SceneLook, AFirstReferenceImageCoversTheViewedPartOfTheScene) {
+    test::TempDir dir;
+    const std::filesystem::path image =
+        std::filesystem::path(MOTIONPATH_SOURCE_DIR) / "assets" / "sprites" / "plane.png";
+    Scene scene = line_with_reference("");
+    scene.reference_image.reset();
+    const std::filesystem::path file = dir / "scene.json";
+    std::ofstream(file) << scene_to_json(scene);
+    test::ImGuiHarness ui;
+    Editor editor(test::test_options(dir / "state", file));
+    ui.frames(editor, 3);
+    editor.choose_reference_image(image);
+    ui.frames(editor, 2);
+    const auto& chosen = editor.document().scene().reference_image;
+    ASSERT_TRUE(chosen);
+    // The canvas's lower-left corner and its width, in scene units.
+    const ViewTransform& view = editor.view();
+    const glm::dvec2 lower_left = view.to_scene({0.0, view.canvas_size.y});
+    EXPECT_NEAR(chosen->origin.x, lower_left.x, 1e-9);
+    EXPECT_NEAR(chosen->origin.y, lower_left.y, 1e-9);
+    EXPECT_NEAR(chosen->width, view.canvas_size.x / view.pixels_per_unit, 1e-9);
+    EXPECT_GT(chosen->width, 290.0) << "the fitted view shows at least the line's 290 units";
+    ASSERT_NE(editor.look().reference(), nullptr) << editor.look().reference_error();
 }
 
 TEST(SceneLook, ObjectAndReferenceEditsAreUndoableAndChecked) {
