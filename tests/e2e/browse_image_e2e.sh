@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # End to end: a reference image picked in the file dialog. View > Reference image..., Browse...:
 # the dialog opens in the scene's folder and lists its subfolder; a click goes into layout/, a
-# double-click on the drawing chooses it. The status bar names it, the canvas shows it (its
+# click on the drawing and one on Choose pick it. The status bar names it, the canvas shows it (its
 # colour at the bottom of the view, where a first image is placed), and Ctrl+S saves its path
 # relative to the scene file.
 #   usage: browse_image_e2e.sh MOTIONPATH_BINARY
@@ -39,10 +39,8 @@ e2e_click 160 151 # Reference image...
 e2e_click 108 169 # Browse...
 e2e_wait modal '==' 1
 e2e_click 400 407 # layout/ (below ../)
-e2e_move 420 407  # sketch.png, now the first entry below ../
-b=$(e2e_field buttons)
-e2e_xdo click --repeat 2 --delay 60 1
-e2e_wait buttons '>=' $((b + 2))
+e2e_click 420 407 # sketch.png, now the first entry below ../: into the path field
+e2e_click 418 533 # Choose (one click each: no double-click timing to depend on)
 e2e_wait modal '==' 0
 named() { case "$(e2e_status)" in *"Reference image: layout/sketch.png"*) return 0 ;; esac; return 1; }
 e2e_until "the status names the image" named
@@ -58,4 +56,4 @@ image = json.load(open(sys.argv[1]))["reference_image"]
 assert image["path"] == "layout/sketch.png", image
 assert image["width"] > 0, image
 PY
-echo "PASS: Browse... went into layout/, chose the drawing, showed it and saved it relative ($before -> $after)"
+echo "PASS: Browse... went into layout/, picked the drawing, showed it and saved it relative ($before -> $after)"
