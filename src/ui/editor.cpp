@@ -280,40 +280,36 @@ ReferenceImageSpec Editor::fresh_reference_spec() const {
 void Editor::choose_reference_image(const std::filesystem::path& path) {
     ReferenceImageSpec spec = m_doc.scene().reference_image.value_or(fresh_reference_spec());
     spec.path = relative_to_scene(m_doc.path(), path);
-    const std::uint64_t before = m_doc.revision();
-    apply_panel_edits(
-        {PanelEdit{PanelEdit::Kind::once, "Reference image", SetReferenceImage{spec}}});
+    if (!apply_once("Reference image", SetReferenceImage{spec})) return;
+    on_edit_committed();
     // Said over an older warning about the image this one replaces (a read failure is said
     // after this, by the look, when it loads the file).
-    if (m_doc.revision() != before)
-        say(info_message("Reference image: " + spec.path, "View > Reference image places it"));
+    say(info_message("Reference image: " + spec.path, "View > Reference image places it"));
 }
 
 void Editor::choose_sprite(const std::filesystem::path& path) {
     MovingObject object = m_doc.scene().object;
     object.shape = ObjectShape::sprite;
     object.sprite = relative_to_scene(m_doc.path(), path);
-    const std::uint64_t before = m_doc.revision();
-    apply_panel_edits({PanelEdit{PanelEdit::Kind::once, "Object sprite", SetObject{object}}});
-    if (m_doc.revision() != before)
-        say(info_message("Sprite: " + object.sprite, "View > Moving object turns and offsets it"));
+    if (!apply_once("Object sprite", SetObject{object})) return;
+    on_edit_committed();
+    say(info_message("Sprite: " + object.sprite, "View > Moving object turns and offsets it"));
 }
 
 namespace {
 
 // Where an image picker starts: at the image the scene names when it is there, else in that
 // image's folder when that is there, else in the scene file's folder (the working directory for
-// a scene not saved yet). A folder is given with a separator at its end, so that it is listed.
+// a scene not saved yet).
 std::filesystem::path image_dialog_start(const std::filesystem::path& scene_file,
                                          const std::string& image_path) {
     std::error_code ec;
     if (!image_path.empty()) {
         const std::filesystem::path image = resolve_scene_relative(scene_file, image_path);
         if (std::filesystem::is_regular_file(image, ec)) return image;
-        if (image.has_parent_path() && std::filesystem::is_directory(image.parent_path(), ec))
-            return image.parent_path() / "";
+        if (std::filesystem::is_directory(image.parent_path(), ec)) return image.parent_path();
     }
-    return scene_file.has_parent_path() ? scene_file.parent_path() / "" : std::filesystem::path();
+    return scene_file.parent_path();
 }
 
 } // namespace
@@ -715,15 +711,18 @@ void Editor::draw_look_windows() {
                                                                 : std::string()));
 }
 
+bool Editor::apply_once(const std::string& label, const SceneEdit& edit) {
+    const Expected<bool> r = m_doc.apply(label, edit);
+    if (!r) say(error_message(r.error().describe()));
+    return r && *r;
+}
+
 void Editor::apply_panel_edits(const std::vector<PanelEdit>& edits) {
     bool committed = false;
     for (const PanelEdit& e : edits) {
         switch (e.kind) {
         case PanelEdit::Kind::once:
-            if (Expected<bool> r = m_doc.apply(e.label, *e.edit); !r)
-                say(error_message(r.error().describe()));
-            else
-                committed = committed || *r;
+            committed = apply_once(e.label, *e.edit) || committed;
             break;
         case PanelEdit::Kind::live:
             if (!m_doc.editing()) m_doc.begin_edit(e.label);

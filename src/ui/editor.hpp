@@ -151,6 +151,8 @@ private:
     void on_file_chosen(const std::filesystem::path& path);
     void on_edit_committed();
     void switch_kind(CurveKind kind);
+    // One undoable edit; true when it changed the scene (a refused one is said in the status bar).
+    bool apply_once(const std::string& label, const SceneEdit& edit);
     // Applies what the panels returned this frame, in order.
     void apply_panel_edits(const std::vector<PanelEdit>& edits);
     void fit_view();

@@ -107,7 +107,10 @@ void FileDialog::open(Purpose purpose, const std::filesystem::path& initial) {
     m_extensions = purpose == Purpose::export_motion && initial.has_extension()
                        ? std::vector<std::string>{initial.extension().string()}
                        : extensions(purpose);
-    m_path = initial.string();
+    // A folder is shown with its separator, so that it is the folder that is listed.
+    std::error_code ec;
+    m_path =
+        std::filesystem::is_directory(initial, ec) ? directory_text(initial) : initial.string();
     m_request_open = true;
     m_focus_input = true;
     m_listed_dir.clear();
@@ -139,14 +142,11 @@ DirectoryListing list_directory(const std::filesystem::path& dir,
     return listing;
 }
 
-void FileDialog::refresh_listing() {
-    std::filesystem::path typed(m_path);
-    std::filesystem::path dir = typed.has_parent_path() ? typed.parent_path() : ".";
-    std::error_code ec;
-    if (!std::filesystem::is_directory(typed, ec))
-        ec.clear();
-    else
-        dir = typed;
+void FileDialog::refresh_listing(bool path_is_folder) {
+    const std::filesystem::path typed(m_path);
+    const std::filesystem::path dir = path_is_folder            ? typed
+                                      : typed.has_parent_path() ? typed.parent_path()
+                                                                : std::filesystem::path(".");
     if (dir == m_listed_dir) return;
     m_listed_dir = dir;
     const std::vector<std::string_view> wanted(m_extensions.begin(), m_extensions.end());
@@ -182,11 +182,13 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
     ImGui::SetNextItemWidth(-1.0f);
     const bool entered = ImGui::InputText("##path", &m_path, ImGuiInputTextFlags_EnterReturnsTrue);
     tooltip("Type a file path; Enter confirms");
-    refresh_listing();
-
+    // One look at the typed path a frame, for the listing, the hint and the button.
     std::error_code ec;
-    const bool is_dir = !m_path.empty() && std::filesystem::is_directory(m_path, ec);
-    const bool exists = !is_dir && !m_path.empty() && std::filesystem::exists(m_path, ec);
+    const std::filesystem::file_status status =
+        m_path.empty() ? std::filesystem::file_status{} : std::filesystem::status(m_path, ec);
+    const bool is_dir = std::filesystem::is_directory(status);
+    const bool exists = std::filesystem::exists(status) && !is_dir;
+    refresh_listing(is_dir);
     const bool must_exist = picks_existing(m_purpose);
     if (is_dir)
         ImGui::TextColored(theme::dim_text, "A folder: pick a file below, or type its name.");
@@ -241,9 +243,7 @@ std::optional<std::filesystem::path> FileDialog::draw(const RecentFiles& recent)
         // A name being saved to keeps its file name in the new folder; a file to pick is picked
         // from the listing there.
         const std::filesystem::path typed(m_path);
-        std::error_code dir_error;
-        const bool keep_name =
-            !must_exist && typed.has_filename() && !std::filesystem::is_directory(typed, dir_error);
+        const bool keep_name = !must_exist && !is_dir && typed.has_filename();
         m_path = keep_name ? (*enter / typed.filename()).string() : directory_text(*enter);
     }
 

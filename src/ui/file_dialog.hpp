@@ -43,7 +43,8 @@ public:
         sprite_image,
     };
 
-    // Opens the modal on the next draw(), with `initial` in the path field. The directory listing
+    // Opens the modal on the next draw(), with `initial` in the path field (a folder is listed,
+    // to pick a file in or type its name after). The directory listing
     // shows files with the purpose's extension; export_motion takes the extension of `initial`
     // (the chosen format's: .json, .html, .svg, .txt, .csv), the image pickers .png, .jpg and
     // .jpeg.
@@ -56,7 +57,7 @@ public:
     std::optional<std::filesystem::path> draw(const RecentFiles& recent);
 
 private:
-    void refresh_listing();
+    void refresh_listing(bool path_is_folder); // the typed folder, or the typed file's
 
     Purpose m_purpose = Purpose::open;
     std::vector<std::string> m_extensions; // {".json"}, ...: what the listing shows
