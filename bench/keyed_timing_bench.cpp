@@ -70,4 +70,4 @@ void BM_UpdateKey(benchmark::State& state) {
 BENCHMARK(BM_UpdateKey)->Arg(100)->Arg(10000);
 BENCHMARK(BM_KeyedSine)->Arg(2)->Arg(10000);
 BENCHMARK(BM_KeyedLinear)->Arg(10000);
-BENCHMARK(BM_KeyedCubicBezier)->Arg(10000);
+BENCHMARK(BM_KeyedCubicBezier)->Arg(2)->Arg(10000);

@@ -94,6 +94,7 @@ KeyedTiming::KeyedTiming(std::vector<ResolvedKey> keys, std::vector<TimingFuncti
     m_spans.assign(m_given.size() + 2, sentinel); // place_span sets the first one's p0
     m_kinds.resize(m_given.size());
     m_profiles.resize(m_given.size());
+    m_bezier.reset(span_count());
     m_bucket.assign(m_given.size() + 1, 0);
     m_bucket_count = static_cast<double>(span_count());
     m_continuity.assign(m_keys.size(), KeyContinuity::free);
@@ -150,6 +151,10 @@ void KeyedTiming::place_span(int i) {
     if (k + 2 == m_keys.size()) m_spans[k + 1].p0 = m_keys[k + 1].place; // the first sentinel
     m_profiles[k] = m_given[k];
     m_kinds[k] = m_given[k].kind;
+    if (m_kinds[k] == ProfileKind::cubic_bezier)
+        m_bezier.assign(i, m_given[k].cubic_bezier.x1, m_given[k].cubic_bezier.x2);
+    else
+        m_bezier.clear(i);
 }
 
 void KeyedTiming::renormalize() {
@@ -278,6 +283,9 @@ TimingSample KeyedTiming::evaluate(double t) const {
         break;
     case ProfileKind::hold:
         local = hold_ease(tau);
+        break;
+    case ProfileKind::cubic_bezier:
+        local = m_bezier.of(static_cast<int>(i)).evaluate(m_profiles[i].cubic_bezier, tau);
         break;
     default:
         local = mp::evaluate(m_profiles[i], tau);

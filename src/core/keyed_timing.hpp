@@ -18,13 +18,15 @@
 // as building everything again.
 //
 // Cost: evaluate() is a binary search over the key times plus one span profile, no allocation
-// (bench/keyed_timing_bench.cpp: 10 000 keys, random t). update_key() re-solves the two spans
-// beside the key and the smoothing of the keys at their ends: O(1) besides the O(m) shift of the
-// normalized times when the duration changes.
+// (bench/keyed_timing_bench.cpp: 10 000 keys, random t); cubic-bezier spans share a solver per
+// distinct time handles, made when the span is placed (about 10 microseconds each). update_key()
+// re-solves the two spans beside the key and the smoothing of the keys at their ends: O(1) besides
+// the O(m) shift of the normalized times when the duration changes.
 #pragma once
 
 #include "expected.hpp"
 #include "timing.hpp"
+#include "timing_cubic_bezier.hpp"
 
 #include <string>
 #include <vector>
@@ -86,7 +88,9 @@ public:
     // place (fraction of the path length, clamped to [0, 1]); v = ds/dt and a = d2s/dt2 in
     // normalized time (multiply v by 1 / duration for fractions per second). At a key's time the
     // span starting there is used (so s is that key's place exactly); t = 1 is the last key's
-    // place exactly. With one span from 0 to 1, s(t) is the span profile's s(t) bitwise.
+    // place exactly. With one span from 0 to 1, s(t) is the span profile's s(t) bitwise, except
+    // that a cubic-bezier span is solved by its prepared CubicBezierSolver, within a few ulps of
+    // evaluate() and as accurate (timing_cubic_bezier.hpp).
     TimingSample evaluate(double t) const;
     // The span holding normalized time t (clamped to [0, 1]): a bucket index (span_count() equal
     // buckets of t, each knowing the spans that overlap it) narrows the search; where a bucket
@@ -126,6 +130,8 @@ private:
     std::vector<Span> m_spans;
     std::vector<ProfileKind> m_kinds;       // the profiles without parameters need no more
     std::vector<TimingFunction> m_profiles; // as evaluated (smoothed)
+    // The cubic-bezier spans' solvers, one per distinct time handles (the smoothing leaves those).
+    CubicBezierSolverSet m_bezier;
     // The bucket index of span_at: n = span_count() buckets, b = bucket_of(t) (floor(t n), the
     // last bucket taking t = 1). m_bucket[b] is the last span whose start lies in an earlier
     // bucket (0 for b = 0), so the span holding any t of bucket b is in

@@ -9,10 +9,12 @@
 // expansions, (1, 0, 0, 1) among them: B = C = 0, D = 1/2 - t). Near the flat point the terms of
 // g are all small, so Horner in delta keeps relative accuracy, and a bracketed Newton iteration
 // in double-double finds delta to ~1e-30.
+#include "timing_cubic_bezier.hpp"
+
 #include "format_number.hpp"
-#include "timing.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -258,6 +260,24 @@ Shifted shift_double(const Cubic& k, double theta0) {
     return s;
 }
 
+// A bound on the rounding of one coordinate's cubic evaluated in doubles (a few ulps of its terms).
+double rounding_bound(const Cubic& k) {
+    constexpr double eps = 1.2e-16;
+    return 8.0 * eps * (1.0 + std::fabs(k.a.hi) + std::fabs(k.b.hi) + std::fabs(k.c.hi));
+}
+
+// Whether doubles are enough at the root delta of gx: the rounding of x(theta) - t (error_x) moves
+// theta by error_x / x', and s by y' times that plus y's own rounding (error_y); both must be
+// small.
+bool fast_path_holds(double error_x, double error_y, const Shifted& gx, const Shifted& gy,
+                     double delta) {
+    const double dx = derivative(gx, delta);
+    const double dy = derivative(gy, delta);
+    const double error_theta = dx > 0.0 ? error_x / dx : 1.0;
+    const double error_s = std::fabs(dy) * error_theta + error_y;
+    return error_theta < 1e-10 && error_s < 2e-13;
+}
+
 TimingSample slopes(double s, const Shifted& gx, const Shifted& gy, double delta) {
     const double dx = derivative(gx, delta);
     const double dy = derivative(gy, delta);
@@ -304,16 +324,7 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
         gx.d.hi -= t;
         const double delta = solve_delta(gx, theta0, false);
         const Shifted gy = shift_double(yd, theta0);
-        const double dx = derivative(gx, delta);
-        const double dy = derivative(gy, delta);
-        constexpr double eps = 1.2e-16;
-        const double error_f =
-            8.0 * eps * (1.0 + std::fabs(xd.a.hi) + std::fabs(xd.b.hi) + std::fabs(xd.c.hi));
-        const double error_theta = dx > 0.0 ? error_f / dx : 1.0;
-        const double error_s =
-            std::fabs(dy) * error_theta +
-            8.0 * eps * (1.0 + std::fabs(yd.a.hi) + std::fabs(yd.b.hi) + std::fabs(yd.c.hi));
-        if (error_theta < 1e-10 && error_s < 2e-13)
+        if (fast_path_holds(rounding_bound(xd), rounding_bound(yd), gx, gy, delta))
             return slopes(evaluate_double(gy, delta), gx, gy, delta);
     }
     // Exact path: the re-expansion in double-double.
@@ -327,6 +338,159 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
     const Shifted gy = shift(y, theta0);
     const DD s_dd = evaluate_dd(gy, delta);
     return slopes(s_dd.hi + s_dd.lo, gx, gy, delta);
+}
+
+// ---------------------------------------------------------------------------------------------
+// CubicBezierSolver (timing_cubic_bezier.hpp)
+
+CubicBezierSolver::CubicBezierSolver()
+    : CubicBezierSolver(CubicBezierProfile{}.x1, CubicBezierProfile{}.x2) {}
+
+CubicBezierSolver::CubicBezierSolver(double x1, double x2) : m_x1(x1), m_x2(x2) {
+    // The same numbers as evaluate()'s fast path computes on every call.
+    const Cubic x = power_basis_double(x1, x2);
+    m_theta0 = flattest_theta(x);
+    const Shifted g = shift_double(x, m_theta0);
+    m_a = g.a.hi;
+    m_b = g.b.hi;
+    m_c = g.c.hi;
+    m_d0 = g.d.hi;
+    m_error_f = rounding_bound(x);
+
+    // theta and dtheta/dt = 1 / x' at the cells' ends (t = j / cells is exact in binary).
+    const CubicBezierProfile p{x1, 0.0, x2, 1.0};
+    std::array<double, cells + 1> theta{}, rate{};
+    for (int j = 0; j <= cells; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        theta[k] = cubic_bezier_theta(p, static_cast<double>(j) / cells);
+        const double dx = slope(x, theta[k]);
+        rate[k] = dx > 0.0 ? 1.0 / dx : std::numeric_limits<double>::infinity();
+    }
+    for (int j = 0; j < cells; ++j) {
+        const auto k = static_cast<std::size_t>(j);
+        const double rise = theta[k + 1] - theta[k]; // > 0: x is increasing
+        // The tangents in w (per cell), at most 3 times the chord's slope (Fritsch and Carlson's
+        // limit, which keeps the cubic monotone): where x' = 0 at a cell's end theta(t) has a
+        // vertical tangent, and the chord-limited one gives a usable if poorer guess there.
+        const double m0 = std::min(rate[k] / cells, 3.0 * rise);
+        const double m1 = std::min(rate[k + 1] / cells, 3.0 * rise);
+        m_cells[k] = {theta[k], m0, 3.0 * rise - 2.0 * m0 - m1, m0 + m1 - 2.0 * rise};
+    }
+}
+
+TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) const {
+    assert(p.x1 == m_x1 && p.x2 == m_x2 && "the profile's time handles are the solver's");
+    // The ends (exact, with one-sided slopes), t outside (0, 1) and NaN are evaluate()'s.
+    if (!(t > 0.0 && t < 1.0)) return mp::evaluate(p, t);
+    const double scaled = t * cells;
+    const int j = std::min(static_cast<int>(scaled), cells - 1);
+    const double w = scaled - j;
+    const Cell& cell = m_cells[static_cast<std::size_t>(j)];
+    double delta = (cell.c0 + w * (cell.c1 + w * (cell.c2 + w * cell.c3))) - m_theta0;
+
+    // g(delta) = x(theta0 + delta) - t, rounded as evaluate()'s fast path rounds it, and y.
+    const Shifted gx{{m_a, 0.0}, {m_b, 0.0}, {m_c, 0.0}, {m_d0 - t, 0.0}};
+    const Cubic yd = power_basis_double(p.y1, p.y2);
+    const Shifted gy = shift_double(yd, m_theta0);
+    // The root is delta + h - (p / 2) h^2 + (p^2 / 2 - q / 6) h^3 + O(h^4) with h = -g / g',
+    // p = g'' / g' and q = g''' / g' (the series of solve_exact in arc_length.cpp). Its next
+    // term is about (k h)^3 h with k = |p| + sqrt|q|, doubled to cover the coefficients. One step
+    // is enough on most cells; the few next to a point where x' = 0 (ease-in's end, ease-out's
+    // start) start 1e-4 off and take two or three.
+    for (int iteration = 0; iteration < 3; ++iteration) {
+        const double g = evaluate_double(gx, delta);
+        const double g1 = derivative(gx, delta);
+        const double g2 = 6.0 * m_a * delta + 2.0 * m_b;
+        if (!(g1 > 0.0)) break; // also turns away the NaN of a vertical tangent's guess
+        const double inv = 1.0 / g1;
+        const double h = -g * inv;
+        const double pr = g2 * inv;
+        const double q = 6.0 * m_a * inv;
+        const double kh = 2.0 * (std::fabs(pr) + std::sqrt(std::fabs(q))) * std::fabs(h);
+        if (!(kh < 1.0)) break; // beyond the series' reach: evaluate()'s bracketed search
+        const double step = h * (1.0 - (0.5 * pr) * h + (0.5 * pr * pr - q * (1.0 / 6.0)) * h * h);
+        // Not yet: step again. kh <= 2^-16 also makes the reciprocal below exact to rounding.
+        if (!(kh <= 0x1p-16 && kh * kh * kh * std::fabs(h) <= 1e-17)) {
+            delta += step;
+            continue;
+        }
+        // The rounding bound of evaluate()'s fast path, with x' and y' at delta (the root is
+        // within 2^-16 relative of it for x', which the bound's margin takes).
+        const double dy = derivative(gy, delta);
+        const double error_theta = m_error_f * inv;
+        if (!(error_theta < 1e-10 && std::fabs(dy) * error_theta + rounding_bound(yd) < 2e-13))
+            break;
+        // x and y at the root delta + step by their Taylor series at delta, which end at the
+        // third derivative: no second evaluation, and 1 / x' there from 1 / x' at delta, whose
+        // relative change e is below 2^-16, to e^3.
+        const double y2 = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
+        const double y3 = 6.0 * gy.a.hi;
+        const double s = evaluate_double(gy, delta) +
+                         step * (dy + step * (0.5 * y2 + step * (y3 * (1.0 / 6.0))));
+        const double dy_root = dy + step * (y2 + step * (0.5 * y3));
+        const double ddy_root = y2 + step * y3;
+        const double dx_root = g1 + step * (g2 + step * (3.0 * m_a));
+        const double ddx_root = g2 + step * (6.0 * m_a);
+        const double e = (step * (g2 + step * (3.0 * m_a))) * inv;
+        const double inv_root = inv * (1.0 - e + e * e);
+        return {s, dy_root * inv_root,
+                (ddy_root * dx_root - dy_root * ddx_root) * (inv_root * inv_root * inv_root)};
+    }
+    return mp::evaluate(p, t);
+}
+
+void CubicBezierSolverSet::reset(int spans) {
+    m_solvers.clear();
+    m_index.clear();
+    m_of_span.assign(static_cast<std::size_t>(spans), -1);
+}
+
+void CubicBezierSolverSet::assign(int span, double x1, double x2) {
+    auto found = m_index.find({x1, x2});
+    if (found == m_index.end()) {
+        // A handle dragged in the editor makes a solver a frame: past twice the spans (and a
+        // few), the ones no span uses go.
+        if (solver_count() >= 2 * static_cast<int>(m_of_span.size()) + 8) drop_unused();
+        found = m_index.emplace(std::pair{x1, x2}, solver_count()).first;
+        m_solvers.emplace_back(x1, x2);
+    }
+    m_of_span[static_cast<std::size_t>(span)] = found->second;
+}
+
+void CubicBezierSolverSet::drop_unused() {
+    std::vector<int> renumbered(m_solvers.size(), -1);
+    std::vector<CubicBezierSolver> kept;
+    for (int& solver : m_of_span) {
+        if (solver < 0) continue;
+        int& now = renumbered[static_cast<std::size_t>(solver)];
+        if (now < 0) {
+            now = static_cast<int>(kept.size());
+            kept.push_back(m_solvers[static_cast<std::size_t>(solver)]);
+        }
+        solver = now;
+    }
+    m_solvers = std::move(kept);
+    m_index.clear();
+    for (int i = 0; i < solver_count(); ++i) {
+        const CubicBezierSolver& solver = m_solvers[static_cast<std::size_t>(i)];
+        m_index.emplace(std::pair{solver.x1(), solver.x2()}, i);
+    }
+}
+
+void CubicBezierSolverSet::clear(int span) {
+    m_of_span[static_cast<std::size_t>(span)] = -1;
+}
+
+bool CubicBezierSolverSet::operator==(const CubicBezierSolverSet& other) const {
+    if (m_of_span.size() != other.m_of_span.size()) return false;
+    for (std::size_t i = 0; i < m_of_span.size(); ++i) {
+        const int mine = m_of_span[i], theirs = other.m_of_span[i];
+        if ((mine < 0) != (theirs < 0)) return false;
+        if (mine >= 0 && !(m_solvers[static_cast<std::size_t>(mine)] ==
+                           other.m_solvers[static_cast<std::size_t>(theirs)]))
+            return false;
+    }
+    return true;
 }
 
 } // namespace mp

@@ -1,6 +1,7 @@
 // The named presets of timing_presets.hpp: each family's "in" curve f(u) with f' and f'', and the
 // out / in-out constructions of Penner's equations built from it.
 #include "timing.hpp"
+#include "timing_cubic_bezier.hpp"
 
 #include <array>
 #include <cmath>
@@ -153,20 +154,30 @@ std::string_view preset_names() {
     return all;
 }
 
+namespace {
+
+// CSS's four named curves (ease, ease-in, ease-out, ease-in-out, in Preset's order), each solver
+// made once (thread-safe statics).
+TimingSample css_curve(Preset preset, double t) {
+    static constexpr std::array<CubicBezierProfile, 4> curves{{{0.25, 0.1, 0.25, 1.0},
+                                                               {0.42, 0.0, 1.0, 1.0},
+                                                               {0.0, 0.0, 0.58, 1.0},
+                                                               {0.42, 0.0, 0.58, 1.0}}};
+    static const std::array<CubicBezierSolver, 4> solvers = [] {
+        std::array<CubicBezierSolver, 4> out;
+        for (std::size_t i = 0; i < out.size(); ++i)
+            out[i] = CubicBezierSolver(curves[i].x1, curves[i].x2);
+        return out;
+    }();
+    const auto i = static_cast<std::size_t>(preset);
+    return solvers[i].evaluate(curves[i], t);
+}
+
+} // namespace
+
 TimingSample evaluate(Preset preset, double t) {
     t = clamp_unit(t);
-    switch (preset) {
-    case Preset::ease:
-        return evaluate(CubicBezierProfile{0.25, 0.1, 0.25, 1.0}, t);
-    case Preset::ease_in:
-        return evaluate(CubicBezierProfile{0.42, 0.0, 1.0, 1.0}, t);
-    case Preset::ease_out:
-        return evaluate(CubicBezierProfile{0.0, 0.0, 0.58, 1.0}, t);
-    case Preset::ease_in_out:
-        return evaluate(CubicBezierProfile{0.42, 0.0, 0.58, 1.0}, t);
-    default:
-        break;
-    }
+    if (preset <= Preset::ease_in_out) return css_curve(preset, t);
     // The Penner presets come in threes (in, out, in-out) in the order of Family.
     const int index = static_cast<int>(preset) - static_cast<int>(Preset::in_quad);
     const auto family = static_cast<Family>(index / 3);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <limits>
 #include <random>
 
@@ -124,6 +125,42 @@ TEST(KeyedTiming, EditingOneKeyEqualsARebuild) {
         ASSERT_EQ(edited.evaluate(t).s, rebuilt.evaluate(t).s) << t;
     for (int i = 0; i <= m; ++i)
         EXPECT_EQ(edited.speeds(i).continuity, rebuilt.speeds(i).continuity) << i;
+}
+
+// Cubic-bezier spans are solved by solvers shared per time handles (timing_cubic_bezier.hpp):
+// changing spans' handles one at a time, as a drag in the graph does, gives the tables of a
+// rebuild, and the values of the profiles themselves.
+TEST(KeyedTiming, EditingSpanHandlesEqualsARebuild) {
+    std::mt19937_64 rng(8);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int m = 6;
+    std::vector<ResolvedKey> keys;
+    std::vector<TimingFunction> spans;
+    for (int i = 0; i <= m; ++i)
+        keys.push_back({static_cast<double>(i), unit(rng), i == 2});
+    for (int i = 0; i < m; ++i)
+        spans.push_back(i == 4 ? profile(ProfileKind::sine) : bezier(0.42, 0.0, 0.58, 1.0));
+    KeyedTiming edited(keys, spans);
+    for (int e = 0; e < 60; ++e) {
+        const int i = static_cast<int>(rng() % m);
+        spans[static_cast<std::size_t>(i)] =
+            e % 7 == 0 ? profile(ProfileKind::linear)
+                       : bezier(unit(rng), 3.0 * unit(rng) - 1.0, unit(rng), unit(rng));
+        edited.update_span(i, spans[static_cast<std::size_t>(i)]);
+    }
+    const KeyedTiming rebuilt(keys, spans);
+    EXPECT_TRUE(edited == rebuilt);
+    for (double t = 0.0; t <= 1.0; t += 0.00123) {
+        ASSERT_EQ(edited.evaluate(t).s, rebuilt.evaluate(t).s) << t;
+        const int i = rebuilt.span_at(t);
+        const double width =
+            keys[static_cast<std::size_t>(i) + 1].time - keys[static_cast<std::size_t>(i)].time;
+        const double tau = (t * keys.back().time - keys[static_cast<std::size_t>(i)].time) / width;
+        const double p0 = keys[static_cast<std::size_t>(i)].place;
+        const double p1 = keys[static_cast<std::size_t>(i) + 1].place;
+        const double expected = p0 + evaluate(rebuilt.span_profile(i), tau).s * (p1 - p0);
+        EXPECT_NEAR(edited.evaluate(t).s, std::clamp(expected, 0.0, 1.0), 1e-12) << t;
+    }
 }
 
 // Retiming a key moves a span start across buckets of the span index: the incremental update of

@@ -1,6 +1,7 @@
 // The exact cubic-bezier solver against an independent reference: bisection in long double on
 // x(theta) - t (x is monotone for x1, x2 in [0, 1]) and, where x is flat, the closed form.
 #include "core/timing.hpp"
+#include "core/timing_cubic_bezier.hpp"
 
 #include <gtest/gtest.h>
 
@@ -117,3 +118,87 @@ TEST(CubicBezier, ValidateNamesTheHandle) {
 }
 
 } // namespace
+
+// The prepared solver (timing_cubic_bezier.hpp) keeps evaluate()'s accuracy: against the
+// long-double reference, and within a few ulps of evaluate() itself, on its cells' ends and
+// inside them, for ordinary eases, handles at the ends (x' = 0 at theta = 0 or 1) and random ones.
+TEST(CubicBezierSolver, AgreesWithEvaluateAndTheReference) {
+    std::mt19937_64 rng(33);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), y(-2.0, 3.0);
+    for (int i = 0; i < 300; ++i) {
+        double x1 = unit(rng), x2 = unit(rng);
+        if (i % 5 == 0) x1 = 0.0;
+        if (i % 5 == 1) x2 = 1.0;
+        if (i % 5 == 2) x1 = 0.42, x2 = 0.58;
+        const CubicBezierProfile p{x1, y(rng), x2, y(rng)};
+        const mp::CubicBezierSolver solver(x1, x2);
+        for (int j = 1; j < 40; ++j) {
+            // An inner cell end (j / 32; t = 0 and 1 are evaluate()'s, below), just beside
+            // one, or anywhere.
+            const double t = j < 32   ? j / 32.0
+                             : j < 35 ? std::nextafter(unit(rng) < 0.5 ? 0.25 : 0.75, 1.0)
+                                      : unit(rng);
+            const mp::TimingSample mine = solver.evaluate(p, t);
+            const mp::TimingSample theirs = mp::evaluate(p, t);
+            EXPECT_NEAR(mine.s, static_cast<double>(reference(p, t)), 1e-12)
+                << x1 << " " << p.y1 << " " << x2 << " " << p.y2 << " t = " << t;
+            EXPECT_NEAR(mine.s, theirs.s, 1e-14) << x1 << " " << x2 << " t = " << t;
+            if (std::isfinite(theirs.v))
+                EXPECT_NEAR(mine.v, theirs.v, 1e-9 * (1.0 + std::fabs(theirs.v))) << t;
+            else
+                EXPECT_EQ(mine.v, theirs.v) << t;
+        }
+    }
+}
+
+TEST(CubicBezierSolver, EndsAndFlatPointsAreEvaluates) {
+    // t = 0 and 1 are evaluate()'s exactly (one-sided slopes); so is (1, 0, 0, 1) at its flat
+    // point, where the solver hands over to evaluate()'s double-double search.
+    const CubicBezierProfile p{1.0, 0.0, 0.0, 1.0};
+    const mp::CubicBezierSolver solver(1.0, 0.0);
+    for (double t : {0.0, 1.0, 0.5, 0.5 + 1e-12, std::nextafter(0.5, 0.0)}) {
+        EXPECT_EQ(solver.evaluate(p, t).s, mp::evaluate(p, t).s) << t;
+        EXPECT_EQ(solver.evaluate(p, t).v, mp::evaluate(p, t).v) << t;
+    }
+    for (double t : {0.25, 0.75, 0.01, 0.99, 0.5 - 1e-9}) {
+        const long double th = 0.5L + std::cbrt((static_cast<long double>(t) - 0.5L) / 4.0L);
+        const long double s = 3.0L * th * th - 2.0L * th * th * th;
+        EXPECT_NEAR(solver.evaluate(p, t).s, static_cast<double>(s), 1e-12) << t;
+    }
+}
+
+TEST(CubicBezierSolverSet, SharesSolversAndComparesByHandles) {
+    mp::CubicBezierSolverSet a, b;
+    a.reset(3);
+    b.reset(3);
+    a.assign(0, 0.42, 0.58);
+    a.assign(1, 0.25, 0.25);
+    a.assign(2, 0.42, 0.58);
+    EXPECT_EQ(a.solver_count(), 2) << "spans 0 and 2 share one";
+    EXPECT_EQ(&a.of(0), &a.of(2));
+    // The same handles per span made in another order: equal.
+    b.assign(1, 0.25, 0.25);
+    b.assign(2, 0.42, 0.58);
+    b.assign(0, 0.42, 0.58);
+    EXPECT_TRUE(a == b);
+    b.clear(1);
+    EXPECT_FALSE(a == b);
+    b.assign(1, 0.25, 0.26);
+    EXPECT_FALSE(a == b);
+}
+
+TEST(CubicBezierSolverSet, ADraggedHandleDoesNotPileUpSolvers) {
+    // A drag of span 1's handle makes a new solver each frame; the unused ones are dropped.
+    mp::CubicBezierSolverSet set;
+    set.reset(3);
+    set.assign(0, 0.42, 0.58);
+    set.assign(2, 0.1, 0.9);
+    for (int frame = 0; frame < 100; ++frame) {
+        const double x1 = 0.2 + 0.005 * frame;
+        set.assign(1, x1, 0.7);
+        EXPECT_LE(set.solver_count(), 2 * 3 + 8 + 1);
+        EXPECT_EQ(set.of(1).x1(), x1);
+    }
+    EXPECT_EQ(set.of(0).x1(), 0.42);
+    EXPECT_EQ(set.of(2).x2(), 0.9);
+}
