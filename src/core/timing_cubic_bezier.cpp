@@ -266,16 +266,10 @@ double rounding_bound(const Cubic& k) {
     return 8.0 * eps * (1.0 + std::fabs(k.a.hi) + std::fabs(k.b.hi) + std::fabs(k.c.hi));
 }
 
-// Whether doubles are enough at the root delta of gx: the rounding of x(theta) - t (error_x) moves
-// theta by error_x / x', and s by y' times that plus y's own rounding (error_y); both must be
-// small.
-bool fast_path_holds(double error_x, double error_y, const Shifted& gx, const Shifted& gy,
-                     double delta) {
-    const double dx = derivative(gx, delta);
-    const double dy = derivative(gy, delta);
-    const double error_theta = dx > 0.0 ? error_x / dx : 1.0;
-    const double error_s = std::fabs(dy) * error_theta + error_y;
-    return error_theta < 1e-10 && error_s < 2e-13;
+// Whether doubles are enough at a root: the rounding of x(theta) - t moves theta by error_theta
+// (its bound over x'), and s by y' times that plus y's own rounding (error_y); both must be small.
+bool doubles_suffice(double error_theta, double dy, double error_y) {
+    return error_theta < 1e-10 && std::fabs(dy) * error_theta + error_y < 2e-13;
 }
 
 TimingSample slopes(double s, const Shifted& gx, const Shifted& gy, double delta) {
@@ -324,7 +318,9 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
         gx.d.hi -= t;
         const double delta = solve_delta(gx, theta0, false);
         const Shifted gy = shift_double(yd, theta0);
-        if (fast_path_holds(rounding_bound(xd), rounding_bound(yd), gx, gy, delta))
+        const double dx = derivative(gx, delta);
+        const double error_theta = dx > 0.0 ? rounding_bound(xd) / dx : 1.0;
+        if (doubles_suffice(error_theta, derivative(gy, delta), rounding_bound(yd)))
             return slopes(evaluate_double(gy, delta), gx, gy, delta);
     }
     // Exact path: the re-expansion in double-double.
@@ -417,9 +413,7 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
         // The rounding bound of evaluate()'s fast path, with x' and y' at delta (the root is
         // within 2^-16 relative of it for x', which the bound's margin takes).
         const double dy = derivative(gy, delta);
-        const double error_theta = m_error_f * inv;
-        if (!(error_theta < 1e-10 && std::fabs(dy) * error_theta + rounding_bound(yd) < 2e-13))
-            break;
+        if (!doubles_suffice(m_error_f * inv, dy, rounding_bound(yd))) break;
         // x and y at the root delta + step by their Taylor series at delta, which end at the
         // third derivative: no second evaluation, and 1 / x' there from 1 / x' at delta, whose
         // relative change e is below 2^-16, to e^3.
