@@ -7,11 +7,12 @@
 // the fourth tabulates theta(t) on 32 cells of t, each a cubic Hermite polynomial from the exact
 // theta and its slope 1 / x'(theta) at the cell's ends. An evaluation then takes that guess (about
 // 1e-7 on an ordinary ease), one third-order step of the inverted Taylor series of x (the cubic has
-// no fourth derivative, so the series' remainder is its only error), and the slopes: no loop, one
-// division and one square root. The step is taken only when the series' next term is below 1e-17
-// in theta and evaluate()'s own bound on the rounding of x(theta) - t holds; elsewhere (near a flat
-// point of x, where the guess is poor and doubles are not enough) evaluate() is called, so the
-// accuracy is evaluate()'s either way (timing.hpp), though the last bits may differ from it.
+// no fourth derivative, so the series' remainder is its only error), and the slopes: one division
+// and one square root (up to three steps in the cells next to a point where x' = 0). The step is
+// taken only when the series' next term is below 1e-17 in theta and evaluate()'s own bound on the
+// rounding of x(theta) - t holds; elsewhere (near a flat point of x, where the guess is poor and
+// doubles are not enough) evaluate() is called, so the accuracy is evaluate()'s either way
+// (timing.hpp), though the last bits may differ from it.
 #pragma once
 
 #include "timing.hpp"
