@@ -119,7 +119,9 @@ TimingSample min_jerk_ease(double t);
 // the bound does not cover: x' with a double root inside (0, 1) at a point that is not a double
 // ((x2 - x1)^2 = x1 (1 - x2) with an irrational root), where the 1e-31 residual of the expansion
 // can move theta by cbrt(1e-31 / |a|) ~ 3e-11. tests/core/timing_cubic_bezier_test.cpp checks the
-// solver against a long-double bisection and against the closed form of (1, 0, 0, 1).
+// solver against a long-double bisection, against the closed form of (1, 0, 0, 1), and next to the
+// ends (t within 1e-16 .. 1e-4 of 0 or 1, handles at or within 1e-9 of the ends among them)
+// against a 113-bit bisection.
 // v = y'(theta*) / x'(theta*) (infinite where x' = 0 and y' != 0, e.g. x1 = 0 at t = 0).
 // Cost: a few Newton steps in doubles when their error bound (rounding of x(theta) - t over x',
 // times y') is below 2e-13, else a few in double-double; no allocation.

@@ -192,13 +192,25 @@ double depressed_root(const Shifted& g) {
 // Newton: in doubles until the step is below 1e-12 of delta (cheap, and near the flat point the
 // re-expanded terms are small, so already accurate), then in double-double until it is within
 // two ulps.
-double solve_delta(const Shifted& g, double theta0, bool allow_precise = true) {
+// `off` (when given) bounds how far delta may be from the root of the rounded g beyond the
+// iteration's own convergence: 0, or the last step (up to 1e-12 |delta|) when that step would have
+// left the bracket and was not taken. That happens where the rounding of g decides its sign near
+// the root, for instance with the root far from theta0 (theta* within 1e-15 of an end, theta0 at
+// the other), where s was up to 4e-11 off before this was counted.
+double solve_delta(const Shifted& g, double theta0, bool allow_precise = true,
+                   double* off = nullptr) {
+    if (off) *off = 0.0;
     // g is non-decreasing on [-theta0, 1 - theta0], g(lo) = -t < 0 < 1 - t = g(hi).
     double lo = -theta0, hi = 1.0 - theta0;
     double delta = depressed_root(g);
     if (!(delta > lo && delta < hi)) delta = 0.5 * (lo + hi);
     double step_before = hi - lo;
     bool precise = false;
+    // Below this, the sign of g in doubles is its rounding's (|delta| <= 1): such a sign must not
+    // move the bracket, or the double-double search that follows may be shut out of the root
+    // (x = 3 theta^2 - 2 theta^3 at t = 1 - 6e-16 landed 5 % of 1 - theta away).
+    const double noise = 1e-15 * (1.0 + std::fabs(g.a.hi) + std::fabs(g.b.hi) + std::fabs(g.c.hi) +
+                                  std::fabs(g.d.hi));
     for (int i = 0; i < 300; ++i) {
         double f;
         if (precise) {
@@ -207,8 +219,16 @@ double solve_delta(const Shifted& g, double theta0, bool allow_precise = true) {
         } else {
             f = evaluate_double(g, delta);
         }
-        if (f == 0.0) {
-            if (precise || !allow_precise) break;
+        if (precise ? f == 0.0 : std::fabs(f) <= noise) {
+            if (precise) break;
+            if (!allow_precise) {
+                // Doubles can tell no more: one last Newton step, within the rounding bound the
+                // caller checks.
+                const double df = derivative(g, delta);
+                const double next = delta - f / df;
+                if (df > 0.0 && next > lo && next < hi) delta = next;
+                break;
+            }
             precise = true;
             continue;
         }
@@ -223,7 +243,10 @@ double solve_delta(const Shifted& g, double theta0, bool allow_precise = true) {
         // of the bracket): in doubles, hand over to double-double; there, stop.
         if (df > 0.0 && step <= (precise ? 4.5e-16 : 1e-12) * std::fabs(delta)) {
             if (precise || !allow_precise) {
-                if (next > lo && next < hi) delta = next;
+                if (next > lo && next < hi)
+                    delta = next;
+                else if (off) // the root is between delta and the bracket's end beyond it
+                    *off = std::min(step, hi - lo);
                 break;
             }
             precise = true;
@@ -241,6 +264,7 @@ double solve_delta(const Shifted& g, double theta0, bool allow_precise = true) {
             precise = true;
         }
         delta = next;
+        if (i == 299 && off) *off = hi - lo;
     }
     return delta;
 }
@@ -316,10 +340,11 @@ TimingSample evaluate(const CubicBezierProfile& p, double t) {
         const double theta0 = flattest_theta(xd);
         Shifted gx = shift_double(xd, theta0);
         gx.d.hi -= t;
-        const double delta = solve_delta(gx, theta0, false);
+        double off = 0.0;
+        const double delta = solve_delta(gx, theta0, false, &off);
         const Shifted gy = shift_double(yd, theta0);
         const double dx = derivative(gx, delta);
-        const double error_theta = dx > 0.0 ? rounding_bound(xd) / dx : 1.0;
+        const double error_theta = dx > 0.0 ? rounding_bound(xd) / dx + off : 1.0;
         if (doubles_suffice(error_theta, derivative(gy, delta), rounding_bound(yd)))
             return slopes(evaluate_double(gy, delta), gx, gy, delta);
     }

@@ -202,3 +202,52 @@ TEST(CubicBezierSolverSet, ADraggedHandleDoesNotPileUpSolvers) {
     EXPECT_EQ(set.of(0).x1(), 0.42);
     EXPECT_EQ(set.of(2).x2(), 0.9);
 }
+
+// t within 1e-16 .. 1e-4 of an end, with theta0 at the other end (x' larger there): the double
+// iteration once stopped a step of 1e-12 short of the root there (that step left the bracket, which
+// the rounding of x(theta) - t decides near the root), and s was up to 4e-11 off. Both evaluate()
+// and the solver now stay within the bound.
+TEST(CubicBezier, NextToTheEndsAgainstQuadBisection) {
+    std::mt19937_64 rng(78);
+    std::uniform_real_distribution<double> unit(0.0, 1.0), handle(0.05, 0.95), y(-3.0, 3.0);
+    for (int i = 0; i < 400; ++i) {
+        const CubicBezierProfile p{handle(rng), y(rng), handle(rng), y(rng)};
+        const mp::CubicBezierSolver solver(p.x1, p.x2);
+        for (int j = 0; j < 10; ++j) {
+            const double near = std::pow(10.0, -4.0 - 12.0 * unit(rng));
+            const double t = j % 2 == 0 ? near : 1.0 - near;
+            const double expected = reference_quad(p, t);
+            EXPECT_NEAR(mp::evaluate(p, t).s, expected, 1e-12)
+                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+            EXPECT_NEAR(solver.evaluate(p, t).s, expected, 1e-12)
+                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+        }
+    }
+}
+
+// Handles at or within 1e-9 of the ends (x' = 0 or nearly at theta = 0 or 1) with t next to an
+// end: the signs of x(theta) - t in doubles are rounding there, and once narrowed the bracket past
+// the root, so that the double-double search could not reach it (x = 3 theta^2 - 2 theta^3 at
+// t = 1 - 6e-16 gave s 2e-7 off). |y| up to 100, the bound's range.
+TEST(CubicBezier, FlatEndsNextToTheEndsAgainstQuadBisection) {
+    std::mt19937_64 rng(79);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const double near_zero[] = {0.0, 1e-9, 3e-8, 0.2};
+    for (int i = 0; i < 320; ++i) {
+        const double x1 = near_zero[i % 4];
+        const double x2 = 1.0 - near_zero[(i / 4) % 4];
+        const double scale = i % 5 == 0 ? 100.0 : 3.0;
+        const CubicBezierProfile p{x1, scale * (2.0 * unit(rng) - 1.0), x2,
+                                   scale * (2.0 * unit(rng) - 1.0)};
+        const mp::CubicBezierSolver solver(p.x1, p.x2);
+        for (int j = 0; j < 8; ++j) {
+            const double near = std::pow(10.0, -6.0 - 10.0 * unit(rng));
+            const double t = j % 2 == 0 ? near : 1.0 - near;
+            const double expected = reference_quad(p, t);
+            EXPECT_NEAR(mp::evaluate(p, t).s, expected, 1e-12)
+                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+            EXPECT_NEAR(solver.evaluate(p, t).s, expected, 1e-12)
+                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+        }
+    }
+}
