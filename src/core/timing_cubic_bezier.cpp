@@ -119,6 +119,10 @@ double derivative(const Shifted& s, double delta) {
     return (3.0 * s.a.hi * delta + 2.0 * s.b.hi) * delta + s.c.hi;
 }
 
+double second_derivative(const Shifted& s, double delta) {
+    return 6.0 * s.a.hi * delta + 2.0 * s.b.hi;
+}
+
 // The double in [0, 1] where x' is smallest: the inflection -b / (3a) when x' is convex there
 // (a > 0), else an end.
 double flattest_theta(const Cubic& x) {
@@ -299,8 +303,8 @@ bool doubles_suffice(double error_theta, double dy, double error_y) {
 TimingSample slopes(double s, const Shifted& gx, const Shifted& gy, double delta) {
     const double dx = derivative(gx, delta);
     const double dy = derivative(gy, delta);
-    const double ddx = 6.0 * gx.a.hi * delta + 2.0 * gx.b.hi;
-    const double ddy = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
+    const double ddx = second_derivative(gx, delta);
+    const double ddy = second_derivative(gy, delta);
     if (!(dx > 0.0)) {
         const double inf = std::numeric_limits<double>::infinity();
         // x' = 0 inside: where y' = 0 too the slope is the ratio of the second derivatives.
@@ -310,6 +314,14 @@ TimingSample slopes(double s, const Shifted& gx, const Shifted& gy, double delta
     return {s, dy / dx, (ddy * dx - dy * ddx) / (dx * dx * dx)};
 }
 
+// theta* of t in (0, 1) from x re-expanded around theta0 in double-double (shift(), with t not
+// yet taken off).
+double exact_theta(const Shifted& around_theta0, double theta0, double t) {
+    Shifted g = around_theta0;
+    g.d = g.d + (-t);
+    return std::clamp(theta0 + solve_delta(g, theta0), 0.0, 1.0);
+}
+
 } // namespace
 
 double cubic_bezier_theta(const CubicBezierProfile& p, double t) {
@@ -317,9 +329,7 @@ double cubic_bezier_theta(const CubicBezierProfile& p, double t) {
     if (t == 0.0 || t == 1.0) return t;
     const Cubic x = power_basis(p.x1, p.x2);
     const double theta0 = flattest_theta(x);
-    Shifted g = shift(x, theta0);
-    g.d = g.d + (-t);
-    return std::clamp(theta0 + solve_delta(g, theta0), 0.0, 1.0);
+    return exact_theta(shift(x, theta0), theta0, t);
 }
 
 TimingSample evaluate(const CubicBezierProfile& p, double t) {
@@ -378,12 +388,17 @@ CubicBezierSolver::CubicBezierSolver(double x1, double x2) : m_x1(x1), m_x2(x2) 
     m_d0 = g.d.hi;
     m_error_f = rounding_bound(x);
 
-    // theta and dtheta/dt = 1 / x' at the cells' ends (t = j / cells is exact in binary).
-    const CubicBezierProfile p{x1, 0.0, x2, 1.0};
+    // theta and dtheta/dt = 1 / x' at the cells' ends (t = j / cells is exact in binary), theta
+    // as cubic_bezier_theta() finds it, from one double-double re-expansion for all of them.
+    const Cubic exact = power_basis(x1, x2);
+    const double exact_theta0 = flattest_theta(exact);
+    const Shifted around = shift(exact, exact_theta0);
     std::array<double, cells + 1> theta{}, rate{};
     for (int j = 0; j <= cells; ++j) {
         const auto k = static_cast<std::size_t>(j);
-        theta[k] = cubic_bezier_theta(p, static_cast<double>(j) / cells);
+        theta[k] = j == 0       ? 0.0
+                   : j == cells ? 1.0
+                                : exact_theta(around, exact_theta0, static_cast<double>(j) / cells);
         const double dx = slope(x, theta[k]);
         rate[k] = dx > 0.0 ? 1.0 / dx : std::numeric_limits<double>::infinity();
     }
@@ -421,7 +436,7 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
     for (int iteration = 0; iteration < 3; ++iteration) {
         const double g = evaluate_double(gx, delta);
         const double g1 = derivative(gx, delta);
-        const double g2 = 6.0 * m_a * delta + 2.0 * m_b;
+        const double g2 = second_derivative(gx, delta);
         if (!(g1 > 0.0)) break; // also turns away the NaN of a vertical tangent's guess
         const double inv = 1.0 / g1;
         const double h = -g * inv;
@@ -442,15 +457,16 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
         // x and y at the root delta + step by their Taylor series at delta, which end at the
         // third derivative: no second evaluation, and 1 / x' there from 1 / x' at delta, whose
         // relative change e is below 2^-16, to e^3.
-        const double y2 = 6.0 * gy.a.hi * delta + 2.0 * gy.b.hi;
+        const double y2 = second_derivative(gy, delta);
         const double y3 = 6.0 * gy.a.hi;
         const double s = evaluate_double(gy, delta) +
                          step * (dy + step * (0.5 * y2 + step * (y3 * (1.0 / 6.0))));
         const double dy_root = dy + step * (y2 + step * (0.5 * y3));
         const double ddy_root = y2 + step * y3;
-        const double dx_root = g1 + step * (g2 + step * (3.0 * m_a));
+        const double dx_change = step * (g2 + step * (3.0 * m_a));
+        const double dx_root = g1 + dx_change;
         const double ddx_root = g2 + step * (6.0 * m_a);
-        const double e = (step * (g2 + step * (3.0 * m_a))) * inv;
+        const double e = dx_change * inv;
         const double inv_root = inv * (1.0 - e + e * e);
         return {s, dy_root * inv_root,
                 (ddy_root * dx_root - dy_root * ddx_root) * (inv_root * inv_root * inv_root)};

@@ -28,8 +28,8 @@ class CubicBezierSolver {
 public:
     // The handles of CubicBezierProfile{}.
     CubicBezierSolver();
-    // x1, x2 in [0, 1] (validate's range). Cost: 33 solves of x(theta) = t by evaluate()'s exact
-    // path, about 10 microseconds.
+    // x1, x2 in [0, 1] (validate's range). Cost: 31 solves of x(theta) = t by evaluate()'s exact
+    // path on one re-expansion, about 6 microseconds.
     CubicBezierSolver(double x1, double x2);
 
     double x1() const { return m_x1; }

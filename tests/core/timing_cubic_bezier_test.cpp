@@ -42,6 +42,13 @@ double reference_quad(const CubicBezierProfile& p, double t) {
     return static_cast<double>(bezier_q(p.y1, p.y2, (lo + hi) / 2));
 }
 
+// s of (1, 0, 0, 1) in closed form: x - 1/2 = 4 (theta - 1/2)^3, so theta* = 1/2 + cbrt((t - 1/2)
+// / 4), and y = 3 theta^2 - 2 theta^3.
+double flat_at_half(double t) {
+    const long double th = 0.5L + std::cbrt((static_cast<long double>(t) - 0.5L) / 4.0L);
+    return static_cast<double>(3.0L * th * th - 2.0L * th * th * th);
+}
+
 TEST(CubicBezier, EndsAreExact) {
     const CubicBezierProfile p{0.3, -0.4, 0.7, 1.6};
     EXPECT_EQ(mp::evaluate(p, 0.0).s, 0.0);
@@ -51,14 +58,11 @@ TEST(CubicBezier, EndsAreExact) {
 }
 
 TEST(CubicBezier, FlatXAtHalfMatchesTheClosedForm) {
-    // (1, 0, 0, 1): x - 1/2 = 4 (theta - 1/2)^3, so theta* = 1/2 + cbrt((t - 1/2) / 4) and
-    // y = 3 theta^2 - 2 theta^3.
+    // (1, 0, 0, 1), x flat at 1/2, against its closed form (flat_at_half).
     const CubicBezierProfile p{1.0, 0.0, 0.0, 1.0};
     for (double t : {0.5, std::nextafter(0.5, 1.0), std::nextafter(0.5, 0.0), 0.5 + 1e-12,
                      0.5 - 1e-9, 0.25, 0.75, 0.01, 0.99}) {
-        const long double th = 0.5L + std::cbrt((static_cast<long double>(t) - 0.5L) / 4.0L);
-        const long double y = 3.0L * th * th - 2.0L * th * th * th;
-        EXPECT_NEAR(mp::evaluate(p, t).s, static_cast<double>(y), 1e-12) << t;
+        EXPECT_NEAR(mp::evaluate(p, t).s, flat_at_half(t), 1e-12) << t;
     }
     EXPECT_EQ(mp::evaluate(p, 0.5).s, 0.5);
 }
@@ -161,9 +165,7 @@ TEST(CubicBezierSolver, EndsAndFlatPointsAreEvaluates) {
         EXPECT_EQ(solver.evaluate(p, t).v, mp::evaluate(p, t).v) << t;
     }
     for (double t : {0.25, 0.75, 0.01, 0.99, 0.5 - 1e-9}) {
-        const long double th = 0.5L + std::cbrt((static_cast<long double>(t) - 0.5L) / 4.0L);
-        const long double s = 3.0L * th * th - 2.0L * th * th * th;
-        EXPECT_NEAR(solver.evaluate(p, t).s, static_cast<double>(s), 1e-12) << t;
+        EXPECT_NEAR(solver.evaluate(p, t).s, flat_at_half(t), 1e-12) << t;
     }
 }
 
@@ -203,6 +205,16 @@ TEST(CubicBezierSolverSet, ADraggedHandleDoesNotPileUpSolvers) {
     EXPECT_EQ(set.of(2).x2(), 0.9);
 }
 
+// evaluate() and the solver for p both within the bound (1e-12) of the 113-bit bisection at t.
+void expect_both_near_quad_reference(const CubicBezierProfile& p,
+                                     const mp::CubicBezierSolver& solver, double t) {
+    const double expected = reference_quad(p, t);
+    EXPECT_NEAR(mp::evaluate(p, t).s, expected, 1e-12)
+        << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+    EXPECT_NEAR(solver.evaluate(p, t).s, expected, 1e-12)
+        << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+}
+
 // t within 1e-16 .. 1e-4 of an end, with theta0 at the other end (x' larger there): the double
 // iteration once stopped a step of 1e-12 short of the root there (that step left the bracket, which
 // the rounding of x(theta) - t decides near the root), and s was up to 4e-11 off. Both evaluate()
@@ -215,12 +227,7 @@ TEST(CubicBezier, NextToTheEndsAgainstQuadBisection) {
         const mp::CubicBezierSolver solver(p.x1, p.x2);
         for (int j = 0; j < 10; ++j) {
             const double near = std::pow(10.0, -4.0 - 12.0 * unit(rng));
-            const double t = j % 2 == 0 ? near : 1.0 - near;
-            const double expected = reference_quad(p, t);
-            EXPECT_NEAR(mp::evaluate(p, t).s, expected, 1e-12)
-                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
-            EXPECT_NEAR(solver.evaluate(p, t).s, expected, 1e-12)
-                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+            expect_both_near_quad_reference(p, solver, j % 2 == 0 ? near : 1.0 - near);
         }
     }
 }
@@ -242,12 +249,7 @@ TEST(CubicBezier, FlatEndsNextToTheEndsAgainstQuadBisection) {
         const mp::CubicBezierSolver solver(p.x1, p.x2);
         for (int j = 0; j < 8; ++j) {
             const double near = std::pow(10.0, -6.0 - 10.0 * unit(rng));
-            const double t = j % 2 == 0 ? near : 1.0 - near;
-            const double expected = reference_quad(p, t);
-            EXPECT_NEAR(mp::evaluate(p, t).s, expected, 1e-12)
-                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
-            EXPECT_NEAR(solver.evaluate(p, t).s, expected, 1e-12)
-                << p.x1 << " " << p.y1 << " " << p.x2 << " " << p.y2 << " t = " << t;
+            expect_both_near_quad_reference(p, solver, j % 2 == 0 ? near : 1.0 - near);
         }
     }
 }
