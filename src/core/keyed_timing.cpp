@@ -152,7 +152,7 @@ void KeyedTiming::place_span(int i) {
     m_profiles[k] = m_given[k];
     m_kinds[k] = m_given[k].kind;
     if (m_kinds[k] == ProfileKind::cubic_bezier)
-        m_bezier.assign(i, m_given[k].cubic_bezier.x1, m_given[k].cubic_bezier.x2);
+        m_bezier.assign(i, m_given[k].cubic_bezier);
     else
         m_bezier.clear(i);
 }
@@ -208,6 +208,7 @@ void KeyedTiming::smooth_key(int i) {
             const double y2 = 1.0 - slope * (1.0 - b.x2);
             b.y2 = std::clamp(y2, -max_bezier_y, max_bezier_y);
             clamped = clamped || b.y2 != y2;
+            m_bezier.assign(i - 1, b);
         }
         if (free_right) {
             CubicBezierProfile& b = m_profiles[k].cubic_bezier;
@@ -215,6 +216,7 @@ void KeyedTiming::smooth_key(int i) {
             const double y1 = slope * b.x1;
             b.y1 = std::clamp(y1, -max_bezier_y, max_bezier_y);
             clamped = clamped || b.y1 != y1;
+            m_bezier.assign(i, b);
         }
     }
     const KeySpeeds now = speeds(i);
@@ -285,7 +287,7 @@ TimingSample KeyedTiming::evaluate(double t) const {
         local = hold_ease(tau);
         break;
     case ProfileKind::cubic_bezier:
-        local = m_bezier.of(static_cast<int>(i)).evaluate(m_profiles[i].cubic_bezier, tau);
+        local = m_bezier.evaluate(static_cast<int>(i), tau);
         break;
     default:
         local = mp::evaluate(m_profiles[i], tau);

@@ -393,24 +393,38 @@ CubicBezierSolver::CubicBezierSolver(double x1, double x2) : m_x1(x1), m_x2(x2) 
     const Cubic exact = power_basis(x1, x2);
     const double exact_theta0 = flattest_theta(exact);
     const Shifted around = shift(exact, exact_theta0);
-    std::array<double, cells + 1> theta{}, rate{};
+    // The slopes are per cell (in w): theta' = 1 / x' and theta'' = -x'' / x'^3, times the
+    // cell's width and its square.
+    std::array<double, cells + 1> theta{}, rate{}, bend{};
     for (int j = 0; j <= cells; ++j) {
         const auto k = static_cast<std::size_t>(j);
         theta[k] = j == 0       ? 0.0
                    : j == cells ? 1.0
                                 : exact_theta(around, exact_theta0, static_cast<double>(j) / cells);
         const double dx = slope(x, theta[k]);
-        rate[k] = dx > 0.0 ? 1.0 / dx : std::numeric_limits<double>::infinity();
+        const double ddx = 6.0 * x.a.hi * theta[k] + 2.0 * x.b.hi;
+        rate[k] = dx > 0.0 ? 1.0 / (dx * cells) : std::numeric_limits<double>::infinity();
+        bend[k] = -ddx * rate[k] * rate[k] * rate[k] * cells;
     }
     for (int j = 0; j < cells; ++j) {
         const auto k = static_cast<std::size_t>(j);
         const double rise = theta[k + 1] - theta[k]; // > 0: x is increasing
-        // The tangents in w (per cell), at most 3 times the chord's slope (Fritsch and Carlson's
-        // limit, which keeps the cubic monotone): where x' = 0 at a cell's end theta(t) has a
-        // vertical tangent, and the chord-limited one gives a usable if poorer guess there.
-        const double m0 = std::min(rate[k] / cells, 3.0 * rise);
-        const double m1 = std::min(rate[k + 1] / cells, 3.0 * rise);
-        m_cells[k] = {theta[k], m0, 3.0 * rise - 2.0 * m0 - m1, m0 + m1 - 2.0 * rise};
+        const double m0 = rate[k], m1 = rate[k + 1], n0 = bend[k], n1 = bend[k + 1];
+        // Next to a point where x' = 0, theta(t) has a vertical tangent: there the cell is the
+        // cubic Hermite with tangents at most 3 times the chord's slope (Fritsch and Carlson's
+        // limit, which keeps it monotone), a usable if poorer guess that refine() improves on.
+        if (!(m0 <= 3.0 * rise && m1 <= 3.0 * rise && std::isfinite(n0) && std::isfinite(n1))) {
+            const double c0 = std::min(m0, 3.0 * rise), c1 = std::min(m1, 3.0 * rise);
+            m_cells[k] = {theta[k], c0, 3.0 * rise - 2.0 * c0 - c1, c0 + c1 - 2.0 * rise, 0.0, 0.0};
+            continue;
+        }
+        // Elsewhere the quintic Hermite matching theta, theta' and theta'' at both ends.
+        m_cells[k] = {theta[k],
+                      m0,
+                      0.5 * n0,
+                      10.0 * rise - 6.0 * m0 - 4.0 * m1 - 1.5 * n0 + 0.5 * n1,
+                      -15.0 * rise + 8.0 * m0 + 7.0 * m1 + 1.5 * n0 - n1,
+                      6.0 * rise - 3.0 * m0 - 3.0 * m1 - 0.5 * n0 + 0.5 * n1};
     }
 }
 
@@ -422,17 +436,52 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
     const int j = std::min(static_cast<int>(scaled), cells - 1);
     const double w = scaled - j;
     const Cell& cell = m_cells[static_cast<std::size_t>(j)];
-    double delta = (cell.c0 + w * (cell.c1 + w * (cell.c2 + w * cell.c3))) - m_theta0;
+    const double delta =
+        (cell.c0 + w * (cell.c1 + w * (cell.c2 + w * (cell.c3 + w * (cell.c4 + w * cell.c5))))) -
+        m_theta0;
 
-    // g(delta) = x(theta0 + delta) - t, rounded as evaluate()'s fast path rounds it, and y.
+    // One Newton step on g(delta) = x(theta0 + delta) - t, rounded as evaluate()'s fast path
+    // rounds it. The root is delta + h - (p / 2) h^2 + (p^2 / 2 - q / 6) h^3 + O(h^4) with
+    // h = -g / g', p = g'' / g' and q = g''' / g' (solve_exact's series, arc_length.cpp). Where
+    // (p^2 + |q|) h^2 <= 2^-32 the terms after h^2 shrink by 2^-16 or more each, so the step
+    // leaves less than (|p| + |q h|) h^2, which must be below 1e-17. On an ordinary cell the
+    // guess is 1e-13 .. 1e-10 off, and what the step leaves below 1e-19.
+    const double g = ((m_a * delta + m_b) * delta + m_c) * delta + (m_d0 - t);
+    const double g1 = (3.0 * m_a * delta + 2.0 * m_b) * delta + m_c;
+    const double g2 = 6.0 * m_a * delta + 2.0 * m_b;
+    const double inv = 1.0 / g1;
+    const double h = -g * inv;
+    const double pr = g2 * inv, q = 6.0 * m_a * inv, hh = h * h;
+    // !(... <= ...) also sends g' <= 0 (a guess at or past a flat point) and NaN the slow way.
+    if (!(g1 > 0.0 && (pr * pr + std::fabs(q)) * hh <= 0x1p-32 &&
+          (std::fabs(pr) + std::fabs(q * h)) * hh <= 1e-17))
+        return refine(p, t, delta);
+
+    // y and its slopes at the root in the power basis (evaluate()'s rounding bound is for it).
+    const Cubic yd = power_basis_double(p.y1, p.y2);
+    const double ya = yd.a.hi, yb = yd.b.hi, yc = yd.c.hi;
+    const double root = delta + h;
+    const double theta = m_theta0 + root;
+    const double dy = (3.0 * ya * theta + 2.0 * yb) * theta + yc;
+    if (!doubles_suffice(m_error_f * inv, dy, rounding_bound(yd))) return mp::evaluate(p, t);
+    const double s = ((ya * theta + yb) * theta + yc) * theta;
+    const double ddy = 6.0 * ya * theta + 2.0 * yb;
+    const double dx = (3.0 * m_a * root + 2.0 * m_b) * root + m_c;
+    const double ddx = 6.0 * m_a * root + 2.0 * m_b;
+    const double r = 1.0 / dx;
+    const double v = dy * r;
+    return {s, v, (ddy - v * ddx) * (r * r)};
+}
+
+// A guess too far off for one Newton step (in the cells next to a point where x' = 0, ease-in's
+// end and ease-out's start, it can be 1e-4 off): up to three steps of the third-order series.
+TimingSample CubicBezierSolver::refine(const CubicBezierProfile& p, double t, double delta) const {
     const Shifted gx{{m_a, 0.0}, {m_b, 0.0}, {m_c, 0.0}, {m_d0 - t, 0.0}};
     const Cubic yd = power_basis_double(p.y1, p.y2);
     const Shifted gy = shift_double(yd, m_theta0);
     // The root is delta + h - (p / 2) h^2 + (p^2 / 2 - q / 6) h^3 + O(h^4) with h = -g / g',
-    // p = g'' / g' and q = g''' / g' (the series of solve_exact in arc_length.cpp). Its next
-    // term is about (k h)^3 h with k = |p| + sqrt|q|, doubled to cover the coefficients. One step
-    // is enough on most cells; the few next to a point where x' = 0 (ease-in's end, ease-out's
-    // start) start 1e-4 off and take two or three.
+    // p = g'' / g' and q = g''' / g'. Its next term is about (k h)^3 h with k = |p| + sqrt|q|,
+    // doubled to cover the coefficients.
     for (int iteration = 0; iteration < 3; ++iteration) {
         const double g = evaluate_double(gx, delta);
         const double g1 = derivative(gx, delta);
@@ -477,32 +526,32 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
 void CubicBezierSolverSet::reset(int spans) {
     m_solvers.clear();
     m_index.clear();
-    m_of_span.assign(static_cast<std::size_t>(spans), -1);
+    m_spans.assign(static_cast<std::size_t>(spans), Entry{});
 }
 
-void CubicBezierSolverSet::assign(int span, double x1, double x2) {
-    auto found = m_index.find({x1, x2});
+void CubicBezierSolverSet::assign(int span, const CubicBezierProfile& p) {
+    auto found = m_index.find({p.x1, p.x2});
     if (found == m_index.end()) {
         // A handle dragged in the editor makes a solver a frame: past twice the spans (and a
         // few), the ones no span uses go.
-        if (solver_count() >= 2 * static_cast<int>(m_of_span.size()) + 8) drop_unused();
-        found = m_index.emplace(std::pair{x1, x2}, solver_count()).first;
-        m_solvers.emplace_back(x1, x2);
+        if (solver_count() >= 2 * static_cast<int>(m_spans.size()) + 8) drop_unused();
+        found = m_index.emplace(std::pair{p.x1, p.x2}, solver_count()).first;
+        m_solvers.emplace_back(p.x1, p.x2);
     }
-    m_of_span[static_cast<std::size_t>(span)] = found->second;
+    m_spans[static_cast<std::size_t>(span)] = {found->second, p.y1, p.y2};
 }
 
 void CubicBezierSolverSet::drop_unused() {
     std::vector<int> renumbered(m_solvers.size(), -1);
     std::vector<CubicBezierSolver> kept;
-    for (int& solver : m_of_span) {
-        if (solver < 0) continue;
-        int& now = renumbered[static_cast<std::size_t>(solver)];
+    for (Entry& entry : m_spans) {
+        if (entry.solver < 0) continue;
+        int& now = renumbered[static_cast<std::size_t>(entry.solver)];
         if (now < 0) {
             now = static_cast<int>(kept.size());
-            kept.push_back(m_solvers[static_cast<std::size_t>(solver)]);
+            kept.push_back(m_solvers[static_cast<std::size_t>(entry.solver)]);
         }
-        solver = now;
+        entry.solver = now;
     }
     m_solvers = std::move(kept);
     m_index.clear();
@@ -513,16 +562,18 @@ void CubicBezierSolverSet::drop_unused() {
 }
 
 void CubicBezierSolverSet::clear(int span) {
-    m_of_span[static_cast<std::size_t>(span)] = -1;
+    m_spans[static_cast<std::size_t>(span)] = Entry{};
 }
 
 bool CubicBezierSolverSet::operator==(const CubicBezierSolverSet& other) const {
-    if (m_of_span.size() != other.m_of_span.size()) return false;
-    for (std::size_t i = 0; i < m_of_span.size(); ++i) {
-        const int mine = m_of_span[i], theirs = other.m_of_span[i];
-        if ((mine < 0) != (theirs < 0)) return false;
-        if (mine >= 0 && !(m_solvers[static_cast<std::size_t>(mine)] ==
-                           other.m_solvers[static_cast<std::size_t>(theirs)]))
+    if (m_spans.size() != other.m_spans.size()) return false;
+    for (std::size_t i = 0; i < m_spans.size(); ++i) {
+        const Entry &mine = m_spans[i], &theirs = other.m_spans[i];
+        if ((mine.solver < 0) != (theirs.solver < 0)) return false;
+        if (mine.solver < 0) continue;
+        if (mine.y1 != theirs.y1 || mine.y2 != theirs.y2 ||
+            !(m_solvers[static_cast<std::size_t>(mine.solver)] ==
+              other.m_solvers[static_cast<std::size_t>(theirs.solver)]))
             return false;
     }
     return true;

@@ -136,11 +136,11 @@ TEST(CubicBezierSolver, AgreesWithEvaluateAndTheReference) {
         if (i % 5 == 2) x1 = 0.42, x2 = 0.58;
         const CubicBezierProfile p{x1, y(rng), x2, y(rng)};
         const mp::CubicBezierSolver solver(x1, x2);
-        for (int j = 1; j < 40; ++j) {
-            // An inner cell end (j / 32; t = 0 and 1 are evaluate()'s, below), just beside
+        for (int j = 1; j < 72; ++j) {
+            // An inner cell end (j / 64; t = 0 and 1 are evaluate()'s, below), just beside
             // one, or anywhere.
-            const double t = j < 32   ? j / 32.0
-                             : j < 35 ? std::nextafter(unit(rng) < 0.5 ? 0.25 : 0.75, 1.0)
+            const double t = j < 64   ? j / 64.0
+                             : j < 67 ? std::nextafter(unit(rng) < 0.5 ? 0.25 : 0.75, 1.0)
                                       : unit(rng);
             const mp::TimingSample mine = solver.evaluate(p, t);
             const mp::TimingSample theirs = mp::evaluate(p, t);
@@ -173,19 +173,29 @@ TEST(CubicBezierSolverSet, SharesSolversAndComparesByHandles) {
     mp::CubicBezierSolverSet a, b;
     a.reset(3);
     b.reset(3);
-    a.assign(0, 0.42, 0.58);
-    a.assign(1, 0.25, 0.25);
-    a.assign(2, 0.42, 0.58);
+    a.assign(0, {0.42, 0.0, 0.58, 1.0});
+    a.assign(1, {0.25, 0.0, 0.25, 1.0});
+    a.assign(2, {0.42, 0.0, 0.58, 1.0});
     EXPECT_EQ(a.solver_count(), 2) << "spans 0 and 2 share one";
     EXPECT_EQ(&a.of(0), &a.of(2));
     // The same handles per span made in another order: equal.
-    b.assign(1, 0.25, 0.25);
-    b.assign(2, 0.42, 0.58);
-    b.assign(0, 0.42, 0.58);
+    b.assign(1, {0.25, 0.0, 0.25, 1.0});
+    b.assign(2, {0.42, 0.0, 0.58, 1.0});
+    b.assign(0, {0.42, 0.0, 0.58, 1.0});
+    EXPECT_TRUE(a == b);
+    // Other heights on the same time handles: the same solver, another profile.
+    b.assign(2, {0.42, 0.3, 0.58, 0.9});
+    EXPECT_EQ(b.solver_count(), 2);
+    EXPECT_FALSE(a == b);
+    const CubicBezierProfile lifted{0.42, 0.3, 0.58, 0.9};
+    EXPECT_EQ(b.evaluate(2, 0.3).s, b.of(2).evaluate(lifted, 0.3).s);
+    EXPECT_NEAR(b.evaluate(2, 0.3).s, mp::evaluate(lifted, 0.3).s, 1e-14);
+    EXPECT_NE(b.evaluate(2, 0.3).s, a.evaluate(2, 0.3).s);
+    b.assign(2, {0.42, 0.0, 0.58, 1.0});
     EXPECT_TRUE(a == b);
     b.clear(1);
     EXPECT_FALSE(a == b);
-    b.assign(1, 0.25, 0.26);
+    b.assign(1, {0.25, 0.0, 0.26, 1.0});
     EXPECT_FALSE(a == b);
 }
 
@@ -193,11 +203,11 @@ TEST(CubicBezierSolverSet, ADraggedHandleDoesNotPileUpSolvers) {
     // A drag of span 1's handle makes a new solver each frame; the unused ones are dropped.
     mp::CubicBezierSolverSet set;
     set.reset(3);
-    set.assign(0, 0.42, 0.58);
-    set.assign(2, 0.1, 0.9);
+    set.assign(0, {0.42, 0.0, 0.58, 1.0});
+    set.assign(2, {0.1, 0.0, 0.9, 1.0});
     for (int frame = 0; frame < 100; ++frame) {
         const double x1 = 0.2 + 0.005 * frame;
-        set.assign(1, x1, 0.7);
+        set.assign(1, {x1, 0.0, 0.7, 1.0});
         EXPECT_LE(set.solver_count(), 2 * 3 + 8 + 1);
         EXPECT_EQ(set.of(1).x1(), x1);
     }
