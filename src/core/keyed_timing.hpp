@@ -130,7 +130,8 @@ private:
     std::vector<Span> m_spans;
     std::vector<ProfileKind> m_kinds;       // the profiles without parameters need no more
     std::vector<TimingFunction> m_profiles; // as evaluated (smoothed)
-    // The cubic-bezier spans' solvers, one per distinct time handles (the smoothing leaves those).
+    // The cubic-bezier spans as evaluate() reads them: a solver per distinct time handles (the
+    // smoothing leaves those) and each span's y1, y2 as m_profiles holds them (smoothed).
     CubicBezierSolverSet m_bezier;
     // The bucket index of span_at: n = span_count() buckets, b = bucket_of(t) (floor(t n), the
     // last bucket taking t = 1). m_bucket[b] is the last span whose start lies in an earlier
