@@ -208,7 +208,7 @@ void KeyedTiming::smooth_key(int i) {
             const double y2 = 1.0 - slope * (1.0 - b.x2);
             b.y2 = std::clamp(y2, -max_bezier_y, max_bezier_y);
             clamped = clamped || b.y2 != y2;
-            m_bezier.assign(i - 1, b);
+            m_bezier.set_heights(i - 1, b.y1, b.y2);
         }
         if (free_right) {
             CubicBezierProfile& b = m_profiles[k].cubic_bezier;
@@ -216,7 +216,7 @@ void KeyedTiming::smooth_key(int i) {
             const double y1 = slope * b.x1;
             b.y1 = std::clamp(y1, -max_bezier_y, max_bezier_y);
             clamped = clamped || b.y1 != y1;
-            m_bezier.assign(i, b);
+            m_bezier.set_heights(i, b.y1, b.y2);
         }
     }
     const KeySpeeds now = speeds(i);

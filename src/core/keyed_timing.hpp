@@ -19,7 +19,7 @@
 //
 // Cost: evaluate() is a binary search over the key times plus one span profile, no allocation
 // (bench/keyed_timing_bench.cpp: 10 000 keys, random t); cubic-bezier spans share a solver per
-// distinct time handles, made when the span is placed (about 6 microseconds each). update_key()
+// distinct time handles, made when the span is placed (about 12 microseconds each). update_key()
 // re-solves the two spans beside the key and the smoothing of the keys at their ends: O(1) besides
 // the O(m) shift of the normalized times when the duration changes.
 #pragma once

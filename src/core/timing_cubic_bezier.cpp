@@ -94,6 +94,10 @@ double slope(const Cubic& k, double theta) {
     return (3.0 * k.a.hi * theta + 2.0 * k.b.hi) * theta + k.c.hi;
 }
 
+double second_slope(const Cubic& k, double theta) {
+    return 6.0 * k.a.hi * theta + 2.0 * k.b.hi;
+}
+
 // The value of the cubic at theta0 + delta, both doubles, in double-double, by the re-expansion:
 // A delta^3 + B delta^2 + C delta + D0 with D0 = value(theta0).
 struct Shifted {
@@ -402,7 +406,7 @@ CubicBezierSolver::CubicBezierSolver(double x1, double x2) : m_x1(x1), m_x2(x2) 
                    : j == cells ? 1.0
                                 : exact_theta(around, exact_theta0, static_cast<double>(j) / cells);
         const double dx = slope(x, theta[k]);
-        const double ddx = 6.0 * x.a.hi * theta[k] + 2.0 * x.b.hi;
+        const double ddx = second_slope(x, theta[k]);
         rate[k] = dx > 0.0 ? 1.0 / (dx * cells) : std::numeric_limits<double>::infinity();
         bend[k] = -ddx * rate[k] * rate[k] * rate[k] * cells;
     }
@@ -446,9 +450,10 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
     // (p^2 + |q|) h^2 <= 2^-32 the terms after h^2 shrink by 2^-16 or more each, so the step
     // leaves less than (|p| + |q h|) h^2, which must be below 1e-17. On an ordinary cell the
     // guess is 1e-13 .. 1e-10 off, and what the step leaves below 1e-19.
-    const double g = ((m_a * delta + m_b) * delta + m_c) * delta + (m_d0 - t);
-    const double g1 = (3.0 * m_a * delta + 2.0 * m_b) * delta + m_c;
-    const double g2 = 6.0 * m_a * delta + 2.0 * m_b;
+    const Shifted gx{{m_a, 0.0}, {m_b, 0.0}, {m_c, 0.0}, {m_d0 - t, 0.0}};
+    const double g = evaluate_double(gx, delta);
+    const double g1 = derivative(gx, delta);
+    const double g2 = second_derivative(gx, delta);
     const double inv = 1.0 / g1;
     const double h = -g * inv;
     const double pr = g2 * inv, q = 6.0 * m_a * inv, hh = h * h;
@@ -459,15 +464,14 @@ TimingSample CubicBezierSolver::evaluate(const CubicBezierProfile& p, double t) 
 
     // y and its slopes at the root in the power basis (evaluate()'s rounding bound is for it).
     const Cubic yd = power_basis_double(p.y1, p.y2);
-    const double ya = yd.a.hi, yb = yd.b.hi, yc = yd.c.hi;
     const double root = delta + h;
     const double theta = m_theta0 + root;
-    const double dy = (3.0 * ya * theta + 2.0 * yb) * theta + yc;
+    const double dy = slope(yd, theta);
     if (!doubles_suffice(m_error_f * inv, dy, rounding_bound(yd))) return mp::evaluate(p, t);
-    const double s = ((ya * theta + yb) * theta + yc) * theta;
-    const double ddy = 6.0 * ya * theta + 2.0 * yb;
-    const double dx = (3.0 * m_a * root + 2.0 * m_b) * root + m_c;
-    const double ddx = 6.0 * m_a * root + 2.0 * m_b;
+    const double s = ((yd.a.hi * theta + yd.b.hi) * theta + yd.c.hi) * theta;
+    const double ddy = second_slope(yd, theta);
+    const double dx = derivative(gx, root);
+    const double ddx = second_derivative(gx, root);
     const double r = 1.0 / dx;
     const double v = dy * r;
     return {s, v, (ddy - v * ddx) * (r * r)};
@@ -559,6 +563,13 @@ void CubicBezierSolverSet::drop_unused() {
         const CubicBezierSolver& solver = m_solvers[static_cast<std::size_t>(i)];
         m_index.emplace(std::pair{solver.x1(), solver.x2()}, i);
     }
+}
+
+void CubicBezierSolverSet::set_heights(int span, double y1, double y2) {
+    Entry& entry = m_spans[static_cast<std::size_t>(span)];
+    assert(entry.solver >= 0 && "set_heights on a span without a profile");
+    entry.y1 = y1;
+    entry.y2 = y2;
 }
 
 void CubicBezierSolverSet::clear(int span) {

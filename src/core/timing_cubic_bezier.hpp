@@ -75,6 +75,9 @@ public:
     // Span `span` evaluates p (precondition: validate(p) ok), with the solver for (p.x1, p.x2),
     // made now if no span had it. O(log solvers).
     void assign(int span, const CubicBezierProfile& p);
+    // Span `span` evaluates its profile with y1, y2 instead (the smoothing's change). O(1).
+    // Precondition: assign(span, ...) since the last reset or clear.
+    void set_heights(int span, double y1, double y2);
     // Span `span` has no profile (it is not a cubic-bezier).
     void clear(int span);
     // evaluate(p, t) with p the profile of `span`. Precondition: assign(span, p) since the last

@@ -27,6 +27,16 @@ TimingFunction bezier(double x1, double y1, double x2, double y2) {
     return f;
 }
 
+// Keys 0 .. m at 0 .. m seconds and random places, key i smooth where smooth(i) holds.
+template <class Smooth>
+std::vector<ResolvedKey> keys_a_second_apart(std::mt19937_64& rng, int m, Smooth smooth) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<ResolvedKey> keys;
+    for (int i = 0; i <= m; ++i)
+        keys.push_back({static_cast<double>(i), unit(rng), smooth(i)});
+    return keys;
+}
+
 TEST(KeyedTiming, KeysAreHitAtTheirTimes) {
     const KeyedTiming k(
         {{0.0, 0.1, false}, {1.5, 0.6, false}, {2.0, 0.6, false}, {4.0, 0.2, false}},
@@ -105,10 +115,8 @@ TEST(KeyedTiming, EditingOneKeyEqualsARebuild) {
     std::mt19937_64 rng(4);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int m = 40;
-    std::vector<ResolvedKey> keys;
+    std::vector<ResolvedKey> keys = keys_a_second_apart(rng, m, [](int i) { return i % 3 == 1; });
     std::vector<TimingFunction> spans;
-    for (int i = 0; i <= m; ++i)
-        keys.push_back({static_cast<double>(i), unit(rng), i % 3 == 1});
     for (int i = 0; i < m; ++i)
         spans.push_back(bezier(unit(rng), unit(rng), unit(rng), unit(rng)));
     KeyedTiming edited(keys, spans);
@@ -134,10 +142,8 @@ TEST(KeyedTiming, EditingSpanHandlesEqualsARebuild) {
     std::mt19937_64 rng(8);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int m = 6;
-    std::vector<ResolvedKey> keys;
+    const std::vector<ResolvedKey> keys = keys_a_second_apart(rng, m, [](int i) { return i == 2; });
     std::vector<TimingFunction> spans;
-    for (int i = 0; i <= m; ++i)
-        keys.push_back({static_cast<double>(i), unit(rng), i == 2});
     for (int i = 0; i < m; ++i)
         spans.push_back(i == 4 ? profile(ProfileKind::sine) : bezier(0.42, 0.0, 0.58, 1.0));
     KeyedTiming edited(keys, spans);
